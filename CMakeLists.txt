@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(contacto VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CONTACTO_BUILD_TESTS "Build the GoogleTest suites (CTest)" ON)
+option(CONTACTO_BUILD_BENCHMARKS "Build the Google Benchmark target contacto_bench" OFF)
+option(CONTACTO_BUILD_APPS "Build the contacto command-line tool" ON)
+option(CONTACTO_NATIVE "Compile with -march=native (benchmarks on this machine only)" OFF)
+
+set(CONTACTO_WARNINGS -Wall -Wextra -Wpedantic)
+if(CONTACTO_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+if(CONTACTO_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+endif()
+
+if(CONTACTO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Shared test helpers (tests/testing/*.hpp): data paths, finite differences.
+  add_library(contacto_testing INTERFACE)
+  target_include_directories(contacto_testing INTERFACE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(contacto_testing INTERFACE
+    CONTACTO_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
+include(cmake/ContactoLayer.cmake)
+
+# Layers, bottom to top; dependencies only point downwards (docs/architecture.md).
+contacto_add_layer(core        DEPS Eigen3::Eigen)
+contacto_add_layer(taylor      DEPS contacto_core)
+contacto_add_layer(poly        DEPS contacto_taylor)
+contacto_add_layer(constraints DEPS contacto_poly)
+contacto_add_layer(spline      DEPS contacto_poly)
+contacto_add_layer(model       DEPS contacto_taylor contacto_spline urdfdom::urdfdom_model)
+contacto_add_layer(motion      DEPS contacto_model contacto_spline)
+contacto_add_layer(contact     DEPS contacto_model yaml-cpp)
+contacto_add_layer(nlp         DEPS contacto_core PkgConfig::IPOPT)
+contacto_add_layer(forces      DEPS contacto_contact contacto_constraints contacto_nlp contacto_motion)
+contacto_add_layer(io          DEPS contacto_forces yaml-cpp nlohmann_json::nlohmann_json)
+
+add_library(contacto INTERFACE)
+target_link_libraries(contacto INTERFACE contacto_io)
+
+if(CONTACTO_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(CONTACTO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
