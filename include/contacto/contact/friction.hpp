@@ -1,0 +1,119 @@
+#pragma once
+// Friction functions of one contact point (DESIGN.md §2 "Friction", paper Sec. V): f is the force
+// the environment applies on the robot, n the unit normal pointing INTO the robot, (t1, t2) a unit
+// tangent basis (the surface frame axes, contact_surface.hpp). Constraints g(f) >= 0:
+//
+//   normal:   g_n = n.f                                   (unilateral contact)
+//   cone:     g_c = mu^2 (n.f)^2 - |f - (n.f) n|^2        (exact Coulomb cone; smooth, quadratic;
+//                                                           with g_n >= 0 it selects the upper nappe)
+//   pyramid:  g_p = (mu n.f + t1.f, mu n.f - t1.f, mu n.f + t2.f, mu n.f - t2.f)   (linear option)
+//             With the cone's mu this 4-sided pyramid CIRCUMSCRIBES the cone (|t_i.f| <= mu f_n allows
+//             |f_t| up to sqrt(2) mu f_n on the edges); pass inscribedPyramidMu(mu) = mu / sqrt(2) for
+//             the conservative inscribed pyramid.
+//
+// Each comes with its gradient and (constant) Hessian w.r.t. f so the force problem can chain them
+// through f = Y d_f + Z f~ (eq. (11)). Values and gradients are templated: n, t and f may be double
+// or Jet<K> (Taylor coefficients of g come out of jets of f); Hessians are constant (double).
+// Diagnostics (double): cone margin mu f_n - |f_t| [N] and ratio |f_t| / (mu f_n) (< 1 inside,
+// as plotted in the paper's Figs. 4-5).
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+namespace contacto {
+
+namespace friction_detail {
+template <class DA, class DB>
+auto dot3(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
+  return b(0) * a(0) + b(1) * a(1) + b(2) * a(2);
+}
+}  // namespace friction_detail
+
+/// Unit normal (into the robot) and unit tangents of one contact point, world frame.
+struct PointFrame {
+  Eigen::Vector3d normal;
+  Eigen::Vector3d tangent1;
+  Eigen::Vector3d tangent2;
+};
+
+/// g_n = n.f (normal force, >= 0 for a unilateral contact).
+template <class DN, class DF>
+auto normalFunction(const Eigen::MatrixBase<DN>& n, const Eigen::MatrixBase<DF>& f) {
+  return friction_detail::dot3(n, f);
+}
+
+/// dg_n/df = n; the Hessian is zero.
+inline Eigen::Vector3d normalGradient(const Eigen::Vector3d& n) { return n; }
+
+/// g_c = mu^2 (n.f)^2 - |f_t|^2 with f_t = f - (n.f) n (n unit).
+template <class DN, class DF>
+auto coneFunction(double mu, const Eigen::MatrixBase<DN>& n, const Eigen::MatrixBase<DF>& f) {
+  const auto fn = friction_detail::dot3(n, f);
+  const auto tx = f(0) - fn * n(0);
+  const auto ty = f(1) - fn * n(1);
+  const auto tz = f(2) - fn * n(2);
+  return fn * fn * (mu * mu) - (tx * tx + ty * ty + tz * tz);
+}
+
+/// dg_c/df = 2 mu^2 (n.f) n - 2 f_t (n unit). Returns a 3-vector of the promoted scalar.
+template <class DN, class DF>
+auto coneGradient(double mu, const Eigen::MatrixBase<DN>& n, const Eigen::MatrixBase<DF>& f) {
+  const auto fn = friction_detail::dot3(n, f);
+  using S = std::decay_t<decltype(fn)>;
+  Eigen::Matrix<S, 3, 1> g;
+  for (int i = 0; i < 3; ++i) {
+    const S ti = f(i) - fn * n(i);
+    g(i) = fn * n(i) * (2.0 * mu * mu) - ti * 2.0;
+  }
+  return g;
+}
+
+/// d^2 g_c / df^2 = 2 (1 + mu^2) n n^T - 2 I (constant; n unit).
+inline Eigen::Matrix3d coneHessian(double mu, const Eigen::Vector3d& n) {
+  return 2.0 * (1.0 + mu * mu) * n * n.transpose() - 2.0 * Eigen::Matrix3d::Identity();
+}
+
+/// The 4 pyramid faces (mu n.f + t1.f, mu n.f - t1.f, mu n.f + t2.f, mu n.f - t2.f), all >= 0 inside.
+template <class DF>
+auto pyramidFunctions(double mu, const PointFrame& frame, const Eigen::MatrixBase<DF>& f) {
+  using S = typename DF::Scalar;
+  const S fn = friction_detail::dot3(frame.normal, f) * mu;
+  const S f1 = friction_detail::dot3(frame.tangent1, f);
+  const S f2 = friction_detail::dot3(frame.tangent2, f);
+  Eigen::Matrix<S, 4, 1> g;
+  g(0) = fn + f1;
+  g(1) = fn - f1;
+  g(2) = fn + f2;
+  g(3) = fn - f2;
+  return g;
+}
+
+/// Friction coefficient of the 4-sided pyramid inscribed in the cone of coefficient mu.
+inline double inscribedPyramidMu(double mu) { return mu / std::sqrt(2.0); }
+
+/// Rows: gradients of the 4 pyramid faces w.r.t. f (constant; the Hessians are zero).
+inline Eigen::Matrix<double, 4, 3> pyramidGradient(double mu, const PointFrame& frame) {
+  Eigen::Matrix<double, 4, 3> G;
+  G.row(0) = (mu * frame.normal + frame.tangent1).transpose();
+  G.row(1) = (mu * frame.normal - frame.tangent1).transpose();
+  G.row(2) = (mu * frame.normal + frame.tangent2).transpose();
+  G.row(3) = (mu * frame.normal - frame.tangent2).transpose();
+  return G;
+}
+
+/// Cone margin mu f_n - |f_t| [N] (>= 0 inside the cone, including its upper nappe only).
+inline double coneMargin(double mu, const Eigen::Vector3d& n, const Eigen::Vector3d& f) {
+  const double fn = n.dot(f);
+  return mu * fn - (f - fn * n).norm();
+}
+
+/// Cone ratio |f_t| / (mu f_n) (< 1 strictly inside). f_n <= 0: +infinity (outside, whatever f_t).
+inline double coneRatio(double mu, const Eigen::Vector3d& n, const Eigen::Vector3d& f) {
+  const double fn = n.dot(f);
+  if (!(fn > 0.0)) return std::numeric_limits<double>::infinity();
+  return (f - fn * n).norm() / (mu * fn);
+}
+
+}  // namespace contacto
