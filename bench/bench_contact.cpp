@@ -44,3 +44,66 @@ void BM_FedForces8PointsDouble(benchmark::State& state) {
 BENCHMARK(BM_FedForces8PointsDouble);
 
 }  // namespace
+
+#include "contacto/taylor/jet.hpp"
+
+namespace {
+
+void BM_FedForces8PointsJet5(benchmark::State& state) {
+  using J = contacto::Jet<5>;
+  const contacto::FedParametrization fed(rootCorners(), 4);
+  const Eigen::Matrix3Xd movingD = movingCorners();
+  Eigen::Matrix<J, 3, Eigen::Dynamic> moving(3, 4);
+  Eigen::Matrix<J, 6, 1> d;
+  Eigen::Matrix<J, Eigen::Dynamic, 1> ft(fed.reducedDimension()), f(fed.forceDimension());
+  for (int k = 0; k < 4; ++k)
+    for (int a = 0; a < 3; ++a) {
+      moving(a, k) = J(movingD(a, k));
+      for (int j = 1; j <= 5; ++j) moving(a, k)[j] = 0.01 / j;
+    }
+  for (int c = 0; c < 6; ++c)
+    for (int j = 0; j <= 5; ++j) d(c)[j] = (c == 2 && j == 0 ? 550.0 : 3.0 / (j + 1 + c));
+  for (Eigen::Index i = 0; i < ft.size(); ++i)
+    for (int j = 0; j <= 5; ++j) ft(i)[j] = 10.0 * (i % 7) - 20.0 + j;
+  for (auto _ : state) {
+    fed.forces(d, moving, ft, f);
+    benchmark::DoNotOptimize(f.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FedForces8PointsJet5);
+
+}  // namespace
+
+#include "contacto/contact/friction.hpp"
+
+namespace {
+
+void BM_FedNullSpaceMatrix8PointsDouble(benchmark::State& state) {
+  const contacto::FedParametrization fed(rootCorners(), 4);
+  const Eigen::Matrix3Xd moving = movingCorners();
+  Eigen::MatrixXd Z(fed.forceDimension(), fed.reducedDimension());
+  for (auto _ : state) {
+    fed.nullSpaceMatrix(moving, Z);
+    benchmark::DoNotOptimize(Z.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FedNullSpaceMatrix8PointsDouble);
+
+void BM_FrictionCone8PointsJet5(benchmark::State& state) {
+  using J = contacto::Jet<5>;
+  Eigen::Matrix<J, 24, 1> f;
+  for (int i = 0; i < 24; ++i)
+    for (int j = 0; j <= 5; ++j) f(i)[j] = (i % 3 == 2 ? 70.0 : 5.0) / (j + 1) + i;
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix<J, 8, 1> g;
+  for (auto _ : state) {
+    for (int k = 0; k < 8; ++k) g(k) = contacto::coneFunction(0.7, n, f.segment<3>(3 * k));
+    benchmark::DoNotOptimize(g.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FrictionCone8PointsJet5);
+
+}  // namespace

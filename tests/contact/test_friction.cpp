@@ -108,3 +108,13 @@ TEST(Friction, GradientsAndHessiansMatchFiniteDifferences) {
                 1e-10 * (scale + h.squaredNorm()));
   }
 }
+
+TEST(Friction, PointFrameRotatesTheSurfaceAxesWithTheLink) {
+  const ContactSurface s = makeContactSurface("S", "L", 0.5, Eigen::Matrix3Xd::Zero(3, 1), Eigen::Vector3d(0, 0, -1),
+                                              Eigen::Vector3d::Zero());
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const PointFrame fr = pointFrame(s, R);
+  EXPECT_TRUE(fr.normal.isApprox(R * Eigen::Vector3d::UnitZ(), 1e-15));  // inward = -outward, rotated
+  EXPECT_TRUE(fr.tangent1.isApprox(R.col(0), 1e-15));
+  EXPECT_TRUE(fr.tangent2.isApprox(R.col(1), 1e-15));
+}

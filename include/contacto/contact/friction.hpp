@@ -22,6 +22,8 @@
 
 #include <Eigen/Core>
 
+#include "contacto/contact/contact_surface.hpp"
+
 namespace contacto {
 
 namespace friction_detail {
@@ -37,6 +39,12 @@ struct PointFrame {
   Eigen::Vector3d tangent1;
   Eigen::Vector3d tangent2;
 };
+
+/// World frame of a surface's points for a world orientation of its link: (R t1, R t2, R n).
+inline PointFrame pointFrame(const ContactSurface& surface, const Eigen::Matrix3d& worldFromLinkRotation) {
+  const Eigen::Matrix3d a = worldFromLinkRotation * surface.axes;
+  return {a.col(2), a.col(0), a.col(1)};
+}
 
 /// g_n = n.f (normal force, >= 0 for a unilateral contact).
 template <class DN, class DF>
