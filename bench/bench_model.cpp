@@ -4,6 +4,7 @@
 #include <string>
 
 #include "contacto/model/dynamics.hpp"
+#include "contacto/model/expansion.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/model/posture.hpp"
@@ -41,4 +42,24 @@ void BM_Model_Hrp2ForwardKinematicsDouble(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Model_Hrp2ForwardKinematicsDouble);
+void BM_Model_Hrp2ExpansionOrder5Wrench8Points(benchmark::State& state) {
+  using namespace contacto;
+  constexpr int K = 5;
+  const Model m = Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"));
+  const Eigen::VectorXd q0 = loadPosture(m, robotFile("hrp2", "halfsitting.yaml"));
+  const FixedRoot root(m, "RLEG_LINK5", Eigen::Isometry3d::Identity());
+  Eigen::MatrixXd c = 0.1 * Eigen::MatrixXd::Random(m.nq(), K + 3);
+  c.col(0) += q0;
+  std::vector<LinkPoint> pts;
+  for (const char* foot : {"RLEG_LINK5", "LLEG_LINK5"})
+    for (double x : {-0.1, 0.13})
+      for (double y : {-0.075, 0.056}) pts.push_back(m.linkPoint(foot, Eigen::Vector3d(x, y, -0.105)));
+  DataJet<K> d(m);
+  IntervalExpansion<K> out;
+  for (auto _ : state) {
+    expandOnInterval<K>(m, root, d, c, pts, out);
+    benchmark::DoNotOptimize(out.wrench.data());
+  }
+}
+BENCHMARK(BM_Model_Hrp2ExpansionOrder5Wrench8Points);
 }  // namespace

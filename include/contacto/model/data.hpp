@@ -24,7 +24,8 @@ struct Data {
         rotation(nbodies), translation(nbodies), com(nbodies),
         axis(nbodies), jointPoint(nbodies), jointValue(nbodies),
         angularVelocity(nbodies), linearVelocity(nbodies),
-        angularAcceleration(nbodies), linearAcceleration(nbodies) {}
+        angularAcceleration(nbodies), linearAcceleration(nbodies),
+        q(static_cast<std::size_t>(model.nq())), qd(q.size()), qdd(q.size()) {}
 
   std::size_t nbodies;
   // --- forwardKinematics ---
@@ -39,6 +40,8 @@ struct Data {
   Vec<Vector3<Scalar>> linearVelocity;       ///< velocity of the body point currently at the world origin
   Vec<Vector3<Scalar>> angularAcceleration;  ///< w_i'
   Vec<Vector3<Scalar>> linearAcceleration;   ///< spatial (not classical) linear acceleration at the origin
+  // --- joint-space buffers (size nq) for callers that build q, qdot, qddot in place (expandOnInterval) ---
+  std::vector<Scalar> q, qd, qdd;
 };
 
 }  // namespace contacto

@@ -33,8 +33,6 @@ inline void checkSizes(const Model& model, const FixedRoot& root, std::size_t da
 /// Position pass on a raw array of nq joint values.
 template <class S, class QVec>
 void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, const QVec& q) {
-  using std::cos;
-  using std::sin;
   const auto& bodies = model.bodies();
   const std::size_t rb = root.rootBody();
   data.rotation[rb] = castMatrix<S>(root.rootBodyPose().linear());
@@ -57,7 +55,8 @@ void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, 
       RM = RJ;
       pM = pJ + scaled(axisW, theta);
     } else {
-      const S c = cos(theta), s = sin(theta);
+      S s, c;
+      sinCos(theta, s, c);
       RM = st.axisKind >= 0 ? mulAxisRotation(RJ, st.axisKind, c, s) : mul(RJ, axisRotation<S>(st.axis, c, s));
       pM = pJ;
     }

@@ -2,11 +2,24 @@
 // 3-vector / 3x3 helpers written with explicit scalar operations, so that they need only
 // Scalar+Scalar, Scalar*Scalar and Scalar*double: the same code serves double and Taylor jets,
 // and products with constant double matrices stay Scalar*double (cheap for jets).
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "contacto/model/pose.hpp"
+#include "contacto/taylor/jet.hpp"
 
 namespace contacto::detail {
+
+/// sin and cos together (one recurrence for jets).
+inline void sinCos(double x, double& s, double& c) {
+  s = std::sin(x);
+  c = std::cos(x);
+}
+template <int K>
+inline void sinCos(const Jet<K>& x, Jet<K>& s, Jet<K>& c) {
+  contacto::sincos(x, s, c);
+}
 
 template <class S>
 inline Vector3<S> cross(const Vector3<S>& a, const Vector3<S>& b) {

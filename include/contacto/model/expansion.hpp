@@ -1,0 +1,82 @@
+#pragma once
+// Taylor expansion on one interval (paper Sec. IV, DESIGN.md §2 "Taylor on intervals"): the
+// order-K Taylor coefficients, in tau = t - t_mid, of the Newton–Euler wrench d_f(t) and of contact
+// point positions p_k(t), for a joint trajectory that is one polynomial on the interval.
+//
+// The joint trajectory enters with order K + 2 (d_f needs q''). Instead of running forward
+// kinematics on Jet<K+2> and differentiating the momentum twice, we feed jets of q, q' and q''
+// (each truncated to order K: the coefficients of q'' up to tau^K involve those of q up to
+// tau^(K+2)) to the same recursive velocity / acceleration pass as the double code. Truncated
+// series arithmetic is exact up to its order, so the result equals the order-K Taylor polynomial
+// of d_f(t) (tests check it against the momentum-rate route on Jet<K+2>), at the cost of jets of
+// order K only.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "contacto/core/error.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/dynamics.hpp"
+#include "contacto/model/fixed_root.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/model/model.hpp"
+#include "contacto/taylor/jet.hpp"
+
+namespace contacto {
+
+/// Workspace for expansions of order K (a Data on jets).
+template <int K>
+using DataJet = Data<Jet<K>>;
+
+/// Result of expandOnInterval: jets in tau = t - t_mid.
+template <int K>
+struct IntervalExpansion {
+  /// d_f = [F; M_O] (6 jets of order K).
+  Vector6<Jet<K>> wrench;
+  /// World positions of the requested points, in the order given (3-vectors of jets).
+  std::vector<Vector3<Jet<K>>, Eigen::aligned_allocator<Vector3<Jet<K>>>> points;
+  /// Whole-body centre of mass (jets of order K).
+  Vector3<Jet<K>> com;
+};
+
+/// Order-K expansion of d_f and of `points` from the Taylor coefficients of q about t_mid:
+/// q_taylor is nq x (K + 3), column j = coefficient of tau^j (q enters with order K + 2).
+/// `out.points` is resized to points.size() (no allocation once sized). Throws NumericError on
+/// size mismatches or non-finite coefficients.
+template <int K, class Derived>
+void expandOnInterval(const Model& model, const FixedRoot& root, DataJet<K>& data,
+                      const Eigen::MatrixBase<Derived>& q_taylor, const std::vector<LinkPoint>& points,
+                      IntervalExpansion<K>& out) {
+  const int nq = model.nq();
+  if (q_taylor.rows() != nq || q_taylor.cols() != K + 3)
+    throw NumericError("expandOnInterval: expected q_taylor of size nq x (K+3) = " + std::to_string(nq) + " x " +
+                       std::to_string(K + 3) + ", got " + std::to_string(q_taylor.rows()) + " x " +
+                       std::to_string(q_taylor.cols()));
+  detail::checkSizes(model, root, data.nbodies, nq, "expandOnInterval");
+  for (int i = 0; i < nq; ++i) {
+    Jet<K>& q = data.q[i];
+    Jet<K>& qd = data.qd[i];
+    Jet<K>& qdd = data.qdd[i];
+    for (int j = 0; j <= K; ++j) {
+      q[j] = q_taylor(i, j);
+      qd[j] = (j + 1) * q_taylor(i, j + 1);
+      qdd[j] = (j + 1) * (j + 2) * q_taylor(i, j + 2);
+    }
+    if (!std::isfinite(q[0] + qd[0] + qdd[0] + q_taylor.row(i).sum()))
+      throw NumericError("expandOnInterval: non-finite Taylor coefficient for joint '" + model.jointNames()[i] + "'");
+  }
+  detail::forwardPositions(model, root, data, data.q);
+  detail::forwardVelocities(root, data, data.qd);
+  detail::forwardAccelerations(root, data, data.qd, data.qdd);
+  out.wrench = newtonEulerWrench(model, data);
+  out.com = centerOfMass(model, data);
+  out.points.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (points[k].link >= model.nlinks()) throw NumericError("expandOnInterval: point link index out of range");
+    out.points[k] = pointPosition(model, data, points[k]);
+  }
+}
+
+}  // namespace contacto
