@@ -1,5 +1,6 @@
 // nlp layer: IPOPT solve times of HS071 and of a sparse QP the size of the paper's double-support
 // problem (360 variables, 176 constraints).
+#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -12,23 +13,46 @@ namespace {
 using namespace contacto::nlp;
 using contacto::nlp::testing::buildSparseQp;
 
-void reportSolve(benchmark::State& state, const std::vector<SolverResults>& runs) {
-  double time = 0, iters = 0;
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Per-solve IPOPT iterations and time per iteration, wall (solve_time_s) and CPU (this thread:
+// IPOPT, MUMPS and the reference BLAS run single-threaded). The machine is shared, so CPU time is
+// the stable figure.
+struct SolveRun {
+  SolverResults results;
+  double cpu_s = 0;
+};
+
+SolveRun timedSolve(Problem& p) {
+  const double t0 = threadCpuSeconds();
+  SolveRun run{solve(p, SolverSettings{}), 0.0};
+  run.cpu_s = threadCpuSeconds() - t0;
+  return run;
+}
+
+void reportSolve(benchmark::State& state, const std::vector<SolveRun>& runs) {
+  double wall = 0, cpu = 0, iters = 0;
   for (const auto& r : runs) {
-    if (!isSolved(r.status)) state.SkipWithError("not solved");
-    time += r.solve_time_s;
-    iters += r.iterations;
+    if (!isSolved(r.results.status)) state.SkipWithError("not solved");
+    wall += r.results.solve_time_s;
+    cpu += r.cpu_s;
+    iters += r.results.iterations;
   }
   state.counters["iterations"] = iters / static_cast<double>(runs.size());
-  state.counters["us_per_iter"] = 1e6 * time / iters;
+  state.counters["wall_us_per_iter"] = 1e6 * wall / iters;
+  state.counters["cpu_us_per_iter"] = 1e6 * cpu / iters;
 }
 
 void BM_NlpHs071Solve(benchmark::State& state) {
-  std::vector<SolverResults> runs;
+  std::vector<SolveRun> runs;
   for (auto _ : state) {
     Problem p;
     testing::buildHs071(p);
-    runs.push_back(solve(p, SolverSettings{}));
+    runs.push_back(timedSolve(p));
   }
   reportSolve(state, runs);
 }
@@ -36,11 +60,11 @@ BENCHMARK(BM_NlpHs071Solve)->Unit(benchmark::kMillisecond);
 
 // Setup (building and finalizing the problem) plus solve; state.range(0) variables, range(1) rows.
 void BM_NlpSparseQpSolve(benchmark::State& state) {
-  std::vector<SolverResults> runs;
+  std::vector<SolveRun> runs;
   for (auto _ : state) {
     Problem p;
     buildSparseQp(p, state.range(0), state.range(1));
-    runs.push_back(solve(p, SolverSettings{}));
+    runs.push_back(timedSolve(p));
   }
   reportSolve(state, runs);
 }

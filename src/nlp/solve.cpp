@@ -59,34 +59,50 @@ void validate(const SolverSettings& s) {
                                 "')");
 }
 
+// Sets IPOPT options after checking them against IPOPT's option registry, so that a bad value
+// becomes an InputError naming the settings field (instead of IPOPT printing to stdout).
 class OptionSetter {
  public:
   explicit OptionSetter(Ipopt::IpoptApplication& app) : app_(app) {}
   void str(const std::string& name, const std::string& value, const std::string& field) {
-    if (!app_.Options()->SetStringValue(name, value)) reject(field, name, value);
+    const auto opt = lookup(name, field);
+    if (opt->Type() != Ipopt::OT_String) wrongType(field, name, "a string");
+    if (!opt->IsValidStringSetting(value)) {
+      std::string valid;
+      for (const auto& e : opt->GetValidStrings()) valid += (valid.empty() ? "" : ", ") + e.value_;
+      reject(field, name, value, "valid: " + valid);
+    }
+    if (!app_.Options()->SetStringValue(name, value)) reject(field, name, value, "");
   }
   void integer(const std::string& name, int value, const std::string& field) {
-    if (!app_.Options()->SetIntegerValue(name, value)) reject(field, name, std::to_string(value));
+    const auto opt = lookup(name, field);
+    if (opt->Type() != Ipopt::OT_Integer) wrongType(field, name, "an integer");
+    if (!opt->IsValidIntegerSetting(value)) reject(field, name, std::to_string(value), "out of range");
+    if (!app_.Options()->SetIntegerValue(name, value)) reject(field, name, std::to_string(value), "");
   }
   void number(const std::string& name, double value, const std::string& field) {
-    if (!app_.Options()->SetNumericValue(name, value)) reject(field, name, std::to_string(value));
+    const auto opt = lookup(name, field);
+    if (opt->Type() != Ipopt::OT_Number) wrongType(field, name, "a number");
+    if (!opt->IsValidNumberSetting(value)) reject(field, name, std::to_string(value), "out of range");
+    if (!app_.Options()->SetNumericValue(name, value)) reject(field, name, std::to_string(value), "");
   }
   // Free-form option: parse the text as the option's registered type.
   void any(const std::string& name, const std::string& value) {
     const std::string field = "extra_options['" + name + "']";
-    Ipopt::SmartPtr<const Ipopt::RegisteredOption> opt = app_.RegOptions()->GetOption(name);
-    if (Ipopt::IsNull(opt)) throw InputError("SolverSettings." + field + ": unknown IPOPT option");
+    const auto opt = lookup(name, field);
     char* end = nullptr;
     switch (opt->Type()) {
       case Ipopt::OT_Number: {
         const double v = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0') throw InputError("SolverSettings." + field + ": expected a number, got '" + value + "'");
+        if (value.empty() || *end != '\0')
+          throw InputError("SolverSettings." + field + ": expected a number, got '" + value + "'");
         number(name, v, field);
         break;
       }
       case Ipopt::OT_Integer: {
         const long v = std::strtol(value.c_str(), &end, 10);
-        if (value.empty() || *end != '\0') throw InputError("SolverSettings." + field + ": expected an integer, got '" + value + "'");
+        if (value.empty() || *end != '\0')
+          throw InputError("SolverSettings." + field + ": expected an integer, got '" + value + "'");
         integer(name, static_cast<int>(v), field);
         break;
       }
@@ -95,8 +111,18 @@ class OptionSetter {
   }
 
  private:
-  [[noreturn]] void reject(const std::string& field, const std::string& name, const std::string& value) {
-    throw InputError("SolverSettings." + field + ": IPOPT rejected " + name + " = '" + value + "'");
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> lookup(const std::string& name, const std::string& field) {
+    Ipopt::SmartPtr<const Ipopt::RegisteredOption> opt = app_.RegOptions()->GetOption(name);
+    if (Ipopt::IsNull(opt)) throw InputError("SolverSettings." + field + ": unknown IPOPT option '" + name + "'");
+    return opt;
+  }
+  [[noreturn]] static void wrongType(const std::string& field, const std::string& name, const char* expected) {
+    throw InputError("SolverSettings." + field + ": IPOPT option " + name + " is not " + expected);
+  }
+  [[noreturn]] static void reject(const std::string& field, const std::string& name, const std::string& value,
+                                  const std::string& why) {
+    throw InputError("SolverSettings." + field + ": IPOPT rejected " + name + " = '" + value + "'" +
+                     (why.empty() ? "" : " (" + why + ")"));
   }
   Ipopt::IpoptApplication& app_;
 };
