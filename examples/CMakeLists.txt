@@ -1,0 +1,13 @@
+# Example programs: one folder per example, one executable per folder (examples/<name>/*.cpp).
+file(GLOB example_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${example_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(example_${name} ${sources})
+      target_link_libraries(example_${name} PRIVATE contacto)
+      target_compile_options(example_${name} PRIVATE ${CONTACTO_WARNINGS})
+    endif()
+  endif()
+endforeach()
