@@ -2,6 +2,15 @@
 
 namespace contacto {
 
+Eigen::Isometry3d linkPoseFromBase(const Model& model, std::size_t link, const Eigen::Isometry3d& base_pose,
+                                   const Eigen::VectorXd& q) {
+  if (link >= model.nlinks()) throw NumericError("linkPoseFromBase: link index out of range");
+  const FixedRoot base(model, model.urdfRootLinkIndex(), base_pose);
+  Data<double> data(model);
+  forwardKinematics(model, base, data, q);
+  return toIsometry(framePose(model, data, link));
+}
+
 void frameJacobian(const Model& model, const FixedRoot& root, const Data<double>& data, std::size_t link,
                    const Eigen::Vector3d& point_in_link, Eigen::Ref<Eigen::MatrixXd> J) {
   if (J.rows() != 6 || J.cols() != model.nq())

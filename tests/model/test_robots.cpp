@@ -70,3 +70,19 @@ TEST(Robots, Jvrc1MassCountsCom) {
         EXPECT_LT(p.z(), 0.0028) << foot;
       }
 }
+
+TEST(Robots, Hrp2RootedAtTheRightSole) {
+  // The right sole's half-sitting pose from the base pose, then the base back from the sole.
+  const Model m = Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"));
+  const Eigen::VectorXd q = loadPosture(m, robotFile("hrp2", "halfsitting.yaml"));
+  const Eigen::Isometry3d foot = linkPoseFromBase(m, m.linkIndex("RLEG_LINK5"), translation(0, 0, 0.648702), q);
+  EXPECT_NEAR(foot.translation().z(), 0.105, 1e-6);  // ankle above the flat sole
+  EXPECT_LT((foot.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  const FixedRoot root(m, "RLEG_LINK5", foot);
+  Data<double> d(m);
+  forwardKinematics(m, root, d, q);
+  const Pose<double> base = urdfRootPose(m, d);
+  EXPECT_LT((base.translation - Eigen::Vector3d(0, 0, 0.648702)).norm(), 1e-12);
+  EXPECT_LT((base.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_NEAR(centerOfMass(m, d).z(), 0.809, 5e-4);
+}

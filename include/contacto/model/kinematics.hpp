@@ -185,6 +185,12 @@ Vector3<Scalar> centerOfMass(const Model& model, const Data<Scalar>& data) {
   return Vector3<Scalar>(c[0] * inv, c[1] * inv, c[2] * inv);
 }
 
+/// World pose of `link` when the URDF root link is at `base_pose` and the joints at q (double).
+/// Setup helper (allocates a Data): gives a support foot the world pose it has at a posture, to
+/// build FixedRoot(model, foot, linkPoseFromBase(model, foot, base_pose, q_halfsitting)).
+Eigen::Isometry3d linkPoseFromBase(const Model& model, std::size_t link, const Eigen::Isometry3d& base_pose,
+                                   const Eigen::VectorXd& q);
+
 /// Geometric Jacobian (double) of a point attached to `link`, at `point_in_link`, with respect to q:
 /// J (6 x nq) maps qdot to [linear velocity of the point; angular velocity of the link], world
 /// coordinates, the root being fixed. Needs forwardKinematics on `data`. No allocation.
