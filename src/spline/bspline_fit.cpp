@@ -1,0 +1,106 @@
+// Least-squares B-spline fit with an optional derivative-energy smoothing term.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "contacto/core/error.hpp"
+#include "contacto/spline/bspline.hpp"
+
+namespace contacto {
+
+namespace {
+
+/// Gauss–Legendre nodes and weights on [-1, 1] (Golub–Welsch: eigen-decomposition of the
+/// Jacobi matrix of the Legendre polynomials); exact for polynomials of degree <= 2g - 1.
+void gaussLegendre(int g, Eigen::VectorXd& nodes, Eigen::VectorXd& weights) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(g, g);
+  for (int k = 1; k < g; ++k) {
+    const double beta = k / std::sqrt(4.0 * k * k - 1.0);
+    J(k, k - 1) = J(k - 1, k) = beta;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(J);
+  nodes = es.eigenvalues();
+  weights = 2.0 * es.eigenvectors().row(0).transpose().array().square();
+}
+
+}  // namespace
+
+BSpline BSpline::fit(int degree, std::vector<double> knots, const std::vector<double>& times,
+                     const Eigen::MatrixXd& samples, double smoothing, int smoothing_derivative) {
+  const std::string where = "BSpline::fit: ";
+  const Eigen::Index d = samples.rows();
+  if (d < 1) throw InputError(where + "samples: 0 rows, expected dimension >= 1");
+  const long n_guess = static_cast<long>(knots.size()) - degree - 1;
+  // The constructor validates degree and knots (control points are solved for below).
+  BSpline spline(degree, std::move(knots), Eigen::MatrixXd::Zero(d, std::max<long>(n_guess, 0)));
+  const int p = spline.degree();
+  const int n = spline.numControlPoints();
+  const std::size_t m = times.size();
+  if (static_cast<std::size_t>(samples.cols()) != m)
+    throw InputError(where + "samples has " + std::to_string(samples.cols()) + " columns, expected one per time (" +
+                     std::to_string(m) + ")");
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!std::isfinite(times[i]) || times[i] < spline.t0() || times[i] > spline.t1())
+      throw InputError(where + "times[" + std::to_string(i) + "] = " + std::to_string(times[i]) +
+                       ": expected a finite time in [t0, t1] = [" + std::to_string(spline.t0()) + ", " +
+                       std::to_string(spline.t1()) + "]");
+    for (Eigen::Index r = 0; r < d; ++r)
+      if (!std::isfinite(samples(r, i)))
+        throw InputError(where + "samples(" + std::to_string(r) + ", " + std::to_string(i) + "): expected a finite number");
+  }
+  if (!std::isfinite(smoothing) || smoothing < 0)
+    throw InputError(where + "smoothing = " + std::to_string(smoothing) + ": expected a finite number >= 0");
+  const int s = smoothing_derivative == -1 ? (p >= 3 ? 3 : 2) : smoothing_derivative;
+  if (smoothing > 0 && (s < 1 || s > p))
+    throw InputError(where + "smoothing_derivative = " + std::to_string(s) + ": expected 1..degree = " +
+                     std::to_string(p) + " (a positive smoothing penalizes the energy of that derivative)");
+  if (smoothing == 0 && m < static_cast<std::size_t>(n))
+    throw InputError(where + std::to_string(m) + " samples for " + std::to_string(n) +
+                     " control points: expected at least as many samples as control points");
+
+  // Normal equations (B^T B + smoothing G) X = B^T Y, X = P^T (n x d); B_ik = N_k(t_i),
+  // G_kl = integral N_k^{(s)} N_l^{(s)} dt. Both are banded with bandwidth p.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, d);
+  Eigen::VectorXd N(p + 1);
+  int first = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    spline.basisFunctions(times[i], 0, first, N);
+    A.block(first, first, p + 1, p + 1).noalias() += N * N.transpose();
+    rhs.middleRows(first, p + 1).noalias() += N * samples.col(i).transpose();
+  }
+  if (smoothing > 0) {
+    // N^{(s)} has degree p - s on a span: p + 1 Gauss points integrate its square exactly.
+    Eigen::VectorXd x, w;
+    gaussLegendre(p + 1, x, w);
+    const std::vector<double>& U = spline.knots();
+    for (int span = p; span < n; ++span) {
+      const double a = U[span], b = U[span + 1];
+      if (!(a < b)) continue;
+      const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+      for (int g = 0; g <= p; ++g) {
+        spline.basisOnSpan(span, mid + half * x[g], s, N.data());
+        A.block(span - p, span - p, p + 1, p + 1).noalias() += (smoothing * w[g] * half) * (N * N.transpose());
+      }
+    }
+  }
+  // Rank check on the eigenvalues (A is symmetric positive semi-definite). LDLT's rcond()
+  // cannot be used: its solve pseudo-inverts zero pivots and the estimate misses rank loss.
+  // O(n^3) once per fit, off any hot path.
+  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues();
+  const double rcond = eig.maxCoeff() > 0 ? eig.minCoeff() / eig.maxCoeff() : 0.0;
+  const Eigen::LLT<Eigen::MatrixXd> llt(A);
+  if (llt.info() != Eigen::Success || !(rcond > 1e-13))
+    throw InputError(where + "ill-posed least-squares problem (reciprocal condition number " +
+                     std::to_string(rcond) + "): the " + std::to_string(m) +
+                     " sample times do not determine the " + std::to_string(n) +
+                     " control points (every span's control points need samples nearby: Schoenberg–Whitney)");
+  const Eigen::MatrixXd X = llt.solve(rhs);
+  spline.setControlPoints(X.transpose());
+  return spline;
+}
+
+}  // namespace contacto
