@@ -1,0 +1,36 @@
+# The paper's first example (Sec. V, Figs. 2, 4, 6) on HRP-2: single support on the right foot
+# (4 contact points, f~ of dimension 6); the robot lowers its CoM while the orientation of its
+# right wrist is held constant. The motion first reaches a single-support posture (CoM over the
+# right sole, left foot lifted), then lowers the CoM.
+name: hrp2_single_support
+description: HRP-2 on its right foot lowers its CoM by 5 cm, right wrist orientation held
+robot:
+  urdf: ../data/robots/hrp2/hrp2.urdf
+  posture: ../data/robots/hrp2/halfsitting.yaml
+  base_pose:
+    position: [0.0, 0.0, 0.648702]
+    orientation: [1.0, 0.0, 0.0, 0.0]
+contacts:
+  file: ../data/robots/hrp2/contacts.yaml
+  surfaces: [RightFoot]
+  root: RightFoot
+  mu: 0.7
+motion:
+  generated:
+    kind: single_support_lower_com
+    duration: 2.2
+    com_offset: -0.05
+    wrist_link: RARM_LINK6
+    lifted_link: LLEG_LINK5
+    foot_lift: 0.05
+forces:
+  degree: 3
+  control_points: 20
+constraints:
+  formulation: continuous-min
+  friction: cone
+  taylor_order: 5
+intervals:
+  max_length: 0.2
+solver:
+  max_iterations: 500

@@ -1,0 +1,32 @@
+# HRP-2 sways its CoM sideways in double support (3 cm amplitude, 1 Hz, smooth start and stop):
+# the horizontal CoM acceleration must come from friction, so the cones are really used.
+name: hrp2_sway
+description: HRP-2 sways its CoM by +-3 cm at 1 Hz in double support
+robot:
+  urdf: ../data/robots/hrp2/hrp2.urdf
+  posture: ../data/robots/hrp2/halfsitting.yaml
+  base_pose:
+    position: [0.0, 0.0, 0.648702]
+    orientation: [1.0, 0.0, 0.0, 0.0]
+contacts:
+  file: ../data/robots/hrp2/contacts.yaml
+  surfaces: [RightFoot, LeftFoot]
+  root: RightFoot
+  mu: 0.7
+motion:
+  generated:
+    kind: sway_com
+    duration: 4.0
+    com_offset: 0.03            # m, lateral amplitude
+    sway_frequency: 1.0         # Hz
+    sway_ramp: 1.0              # s, minimum-jerk on / off windows
+    control_points: 25
+forces:
+  degree: 3
+  control_points: 30
+constraints:
+  formulation: continuous-min
+intervals:
+  max_length: 0.2
+solver:
+  max_iterations: 500

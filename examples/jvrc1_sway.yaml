@@ -1,0 +1,27 @@
+# JVRC-1 sways its CoM sideways in double support (3 cm, 1 Hz).
+name: jvrc1_sway
+description: JVRC-1 sways its CoM by +-3 cm at 1 Hz in double support
+robot:
+  urdf: ../data/robots/jvrc1/jvrc1.urdf
+  posture: ../data/robots/jvrc1/halfsitting.yaml
+  base_pose:
+    position: [0.0, 0.0, 0.8275]
+    orientation: [1.0, 0.0, 0.0, 0.0]
+contacts:
+  file: ../data/robots/jvrc1/contacts.yaml
+  surfaces: [RightFoot, LeftFoot]
+  root: RightFoot
+  mu: 0.7
+motion:
+  generated:
+    kind: sway_com
+    duration: 4.0
+    com_offset: 0.03
+    sway_frequency: 1.0
+    sway_ramp: 1.0
+    control_points: 25
+forces:
+  degree: 3
+  control_points: 30
+solver:
+  max_iterations: 500

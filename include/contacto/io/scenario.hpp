@@ -1,0 +1,134 @@
+#pragma once
+// A scenario file (YAML) as plain, validated data: robot, contacts, motion, force splines,
+// constraint formulation, intervals, solver options, outputs. Format: docs/scenarios.md.
+// Loading checks every field's type and range and rejects unknown keys; checks that need the
+// robot model or the motion (link names, root collinearity, knots) happen in buildScenarioProblem
+// (scenario_problem.hpp), with messages naming the same field paths.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace contacto::io {
+
+/// robot: the URDF, the reference posture and the world pose of the URDF root link in that posture.
+struct ScenarioRobot {
+  std::filesystem::path urdf;     ///< absolute (resolved relative to the scenario file)
+  std::filesystem::path posture;  ///< joint-name -> angle YAML (model layer's posture format)
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< URDF root link, reference posture
+};
+
+/// contacts: which surfaces of a contacts file, the fixed root, friction.
+struct ScenarioContacts {
+  std::filesystem::path file;
+  std::vector<std::string> surfaces;         ///< empty: every surface of the file, file order
+  std::string root;                          ///< name of the fixed root surface
+  std::optional<double> mu;                  ///< one coefficient for every surface ...
+  std::map<std::string, double> surface_mu;  ///< ... or one per surface (then every used surface has one)
+  double scale = 1.0;                        ///< scaling of the soles about their centroid
+  /// mu of a surface (surface_mu entry, else the global mu); nullopt if none is given.
+  std::optional<double> muOf(const std::string& surface) const;
+};
+
+enum class MotionSource { Generated, Csv };
+
+/// motion.generated: parameters of the motion layer's generator (MotionSpec). The root link and
+/// the links held 6D are the contact surfaces' links (root first).
+struct GeneratedMotionParams {
+  std::string kind;  ///< "lower_com", "single_support_lower_com", "sway_com"
+  double duration = 2.2;
+  double com_offset = -0.10;
+  double sway_frequency = 1.0;
+  double sway_ramp = 1.0;
+  std::string wrist_link;   ///< single_support_lower_com: link whose orientation is held
+  std::string lifted_link;  ///< single_support_lower_com: free foot, lifted by foot_lift
+  double foot_lift = 0.05;
+  std::optional<Eigen::Vector3d> support_point;  ///< in the root link frame; default: the root sole's centroid
+  int control_points = 16;
+  int degree = 5;
+  double keyframe_step = 0.01;
+  double posture_weight = 1e-2;
+};
+
+/// motion.csv: a joint trajectory file (trajectory.csv's format), fitted by a B-spline.
+struct CsvMotionParams {
+  std::filesystem::path file;
+  int degree = 5;
+  int control_points = 0;       ///< 0: one knot span per span_duration
+  double span_duration = 0.2;
+};
+
+struct ScenarioMotion {
+  MotionSource source = MotionSource::Generated;
+  GeneratedMotionParams generated;
+  CsvMotionParams csv;
+};
+
+/// forces: the f~ B-splines.
+struct ScenarioForces {
+  int degree = 3;
+  int control_points = 20;
+  double regularization = 0.0;
+};
+
+/// constraints: formulation and friction model.
+struct ScenarioConstraints {
+  std::string formulation = "continuous-min";  ///< continuous-min, continuous-critical, sampled, hull
+  int samples_per_interval = 1;                ///< sampled only
+  std::string friction = "cone";               ///< cone, pyramid
+  int taylor_order = 5;                        ///< K in [3, 7]
+};
+
+/// intervals: automatic (knots, subdivided to max_length) or fixed boundaries.
+struct ScenarioIntervals {
+  double max_length = 0.2;
+  std::vector<double> boundaries;  ///< empty: automatic; else t_0 = 0 < t_1 < ... < t_N = T
+};
+
+/// solver: IPOPT options.
+struct ScenarioSolver {
+  double tolerance = 1e-8;
+  double acceptable_tolerance = 1e-6;
+  int max_iterations = 3000;
+  double time_limit = 300.0;  ///< s (IPOPT max_cpu_time)
+  int print_level = 0;
+  std::string hessian = "exact";  ///< exact, limited-memory
+};
+
+/// output: sampling rate of the CSV files and the dense check, figures.
+struct ScenarioOutput {
+  double rate = 1000.0;  ///< Hz
+  bool figures = true;
+};
+
+struct Scenario {
+  std::filesystem::path path;  ///< the scenario file (absolute)
+  std::string name;            ///< default: the file's stem
+  std::string description;
+  ScenarioRobot robot;
+  ScenarioContacts contacts;
+  ScenarioMotion motion;
+  ScenarioForces forces;
+  ScenarioConstraints constraints;
+  ScenarioIntervals intervals;
+  ScenarioSolver solver;
+  ScenarioOutput output;
+};
+
+/// Reads and validates a scenario file. InputError "<file>: <field.path>: <what was expected>, got
+/// <value> (line L)" for a missing file, malformed YAML, unknown keys, wrong types or ranges, and
+/// referenced files that do not exist.
+Scenario loadScenario(const std::filesystem::path& path);
+
+/// Same from YAML text; relative paths are resolved against `base_dir`; `file` names it in messages.
+Scenario parseScenario(const std::string& yaml, const std::string& file, const std::filesystem::path& base_dir);
+
+/// Accepted values (for docs and the CLI's --formulation).
+const std::vector<std::string>& formulationNames();
+const std::vector<std::string>& motionKindNames();
+
+}  // namespace contacto::io

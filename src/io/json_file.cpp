@@ -1,0 +1,51 @@
+#include "contacto/io/json_file.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "contacto/core/atomic_file.hpp"
+#include "contacto/core/error.hpp"
+
+namespace contacto::io {
+
+nlohmann::json readJson(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the JSON file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path.string() + ": malformed JSON: " + e.what());
+  }
+}
+
+namespace {
+void requireFiniteJson(const nlohmann::json& v, const std::string& where) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>()))
+    throw NumericError("writeJson: non-finite number at " + (where.empty() ? std::string("<root>") : where));
+  if (v.is_object())
+    for (auto it = v.begin(); it != v.end(); ++it) requireFiniteJson(it.value(), where + "/" + it.key());
+  if (v.is_array())
+    for (std::size_t i = 0; i < v.size(); ++i) requireFiniteJson(v[i], where + "/" + std::to_string(i));
+}
+}  // namespace
+
+void writeJson(const std::filesystem::path& path, const nlohmann::json& value) {
+  requireFiniteJson(value, "");
+  writeFileAtomically(path, [&](std::ostream& out) { out << value.dump(2) << '\n'; });
+}
+
+const nlohmann::json& requireField(const nlohmann::json& object, const std::string& key, const std::string& file,
+                                   const std::string& path) {
+  const std::string where = path.empty() ? key : path + "." + key;
+  if (!object.is_object() || !object.contains(key)) throw InputError(file + ": " + where + ": required field is missing");
+  return object.at(key);
+}
+
+double requireNumber(const nlohmann::json& object, const std::string& key, const std::string& file,
+                     const std::string& path) {
+  const nlohmann::json& v = requireField(object, key, file, path);
+  if (!v.is_number()) throw InputError(file + ": " + (path.empty() ? key : path + "." + key) + ": expected a number");
+  return v.get<double>();
+}
+
+}  // namespace contacto::io

@@ -1,0 +1,211 @@
+#include "contacto/io/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "contacto/core/error.hpp"
+#include "contacto/io/yaml_field.hpp"
+
+namespace contacto::io {
+
+namespace fs = std::filesystem;
+
+std::optional<double> ScenarioContacts::muOf(const std::string& surface) const {
+  const auto it = surface_mu.find(surface);
+  if (it != surface_mu.end()) return it->second;
+  return mu;
+}
+
+const std::vector<std::string>& formulationNames() {
+  static const std::vector<std::string> names{"continuous-min", "continuous-critical", "sampled", "hull"};
+  return names;
+}
+
+const std::vector<std::string>& motionKindNames() {
+  static const std::vector<std::string> names{"lower_com", "single_support_lower_com", "sway_com"};
+  return names;
+}
+
+namespace {
+
+/// A referenced file: resolved against the scenario's folder, must exist.
+fs::path existingFile(const YamlField& f, const fs::path& base_dir) {
+  const fs::path p = fs::path(f.string());
+  const fs::path resolved = (p.is_absolute() ? p : base_dir / p).lexically_normal();
+  if (!fs::is_regular_file(resolved))
+    f.fail("file '" + p.string() + "' not found (looked for " + resolved.string() + ")");
+  return resolved;
+}
+
+Eigen::Isometry3d readPose(const YamlField& f) {
+  f.requireMap({"position", "orientation", "rpy"});
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = f.required("position").vector(3);
+  const YamlField q = f.child("orientation"), rpy = f.child("rpy");
+  if (q.present() && rpy.present()) rpy.fail("give either orientation (quaternion w, x, y, z) or rpy, not both");
+  if (q.present()) {
+    const Eigen::VectorXd v = q.vector(4);
+    if (!(std::abs(v.norm() - 1.0) <= 1e-6))
+      q.expected("a unit quaternion [w, x, y, z] (norm 1 within 1e-6)");
+    T.linear() = Eigen::Quaterniond(v(0), v(1), v(2), v(3)).normalized().toRotationMatrix();
+  } else if (rpy.present()) {
+    const Eigen::VectorXd a = rpy.vector(3);  // URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)
+    T.linear() = (Eigen::AngleAxisd(a(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a(1), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(a(0), Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  return T;
+}
+
+void readRobot(const YamlField& f, const fs::path& base, ScenarioRobot& r) {
+  f.requireMap({"urdf", "posture", "base_pose"});
+  r.urdf = existingFile(f.required("urdf"), base);
+  r.posture = existingFile(f.required("posture"), base);
+  r.base_pose = readPose(f.required("base_pose"));
+}
+
+void readContacts(const YamlField& f, const fs::path& base, ScenarioContacts& c) {
+  f.requireMap({"file", "surfaces", "root", "mu", "scale"});
+  c.file = existingFile(f.required("file"), base);
+  if (f.child("surfaces").present()) c.surfaces = f.child("surfaces").strings(1);
+  c.root = f.required("root").string();
+  if (!c.surfaces.empty()) {
+    bool found = false;
+    for (const auto& s : c.surfaces) found = found || s == c.root;
+    if (!found) f.child("root").fail("root surface '" + c.root + "' is not in contacts.surfaces");
+  }
+  const YamlField mu = f.required("mu");
+  if (mu.node().IsMap()) {
+    for (const auto& [name, value] : mu.entries()) {
+      if (!c.surfaces.empty()) {
+        bool used = false;
+        for (const auto& s : c.surfaces) used = used || s == name;
+        if (!used) value.fail("surface '" + name + "' is not in contacts.surfaces");
+      }
+      c.surface_mu[name] = value.positive();
+    }
+    for (const auto& s : c.surfaces)
+      if (!c.surface_mu.count(s)) mu.fail("no friction coefficient for surface '" + s + "'");
+  } else {
+    c.mu = mu.positive();
+  }
+  c.scale = f.child("scale").positive(1.0);
+}
+
+void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
+  f.requireMap({"generated", "csv"});
+  const YamlField g = f.child("generated"), csv = f.child("csv");
+  if (g.present() == csv.present()) f.fail("give exactly one of motion.generated or motion.csv");
+  if (g.present()) {
+    m.source = MotionSource::Generated;
+    GeneratedMotionParams& p = m.generated;
+    g.requireMap({"kind", "duration", "com_offset", "sway_frequency", "sway_ramp", "wrist_link", "lifted_link",
+                  "foot_lift", "support_point", "control_points", "degree", "keyframe_step", "posture_weight"});
+    p.kind = g.required("kind").oneOf({"lower_com", "single_support_lower_com", "sway_com"});
+    p.duration = g.required("duration").positive();
+    p.com_offset = g.child("com_offset").number(p.com_offset);
+    p.sway_frequency = g.child("sway_frequency").positive(p.sway_frequency);
+    p.sway_ramp = g.child("sway_ramp").positive(p.sway_ramp);
+    if (p.kind == "sway_com" && !(p.sway_ramp <= p.duration / 2))
+      g.child("sway_ramp").fail("expected a ramp <= duration / 2 (" + std::to_string(p.duration / 2) + " s)");
+    p.wrist_link = g.child("wrist_link").string("");
+    p.lifted_link = g.child("lifted_link").string("");
+    if (p.kind == "single_support_lower_com" && p.lifted_link.empty())
+      g.required("lifted_link").string();
+    p.foot_lift = g.child("foot_lift").nonNegative(p.foot_lift);
+    if (g.child("support_point").present()) p.support_point = Eigen::Vector3d(g.child("support_point").vector(3));
+    p.degree = g.child("degree").integer(3, 9, p.degree);
+    p.control_points = g.child("control_points").integer(p.degree + 1, 10000, p.control_points);
+    p.keyframe_step = g.child("keyframe_step").positive(p.keyframe_step);
+    if (!(p.keyframe_step <= p.duration / 4))
+      g.child("keyframe_step").fail("expected a step <= duration / 4");
+    p.posture_weight = g.child("posture_weight").nonNegative(p.posture_weight);
+  } else {
+    m.source = MotionSource::Csv;
+    CsvMotionParams& p = m.csv;
+    csv.requireMap({"file", "degree", "control_points", "span_duration"});
+    p.file = existingFile(csv.required("file"), base);
+    p.degree = csv.child("degree").integer(3, 9, p.degree);
+    p.control_points = csv.child("control_points").integer(0, 100000, p.control_points);
+    if (p.control_points != 0 && p.control_points < p.degree + 1)
+      csv.child("control_points").expected("0 (automatic) or an integer >= degree + 1 = " + std::to_string(p.degree + 1));
+    p.span_duration = csv.child("span_duration").positive(p.span_duration);
+  }
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml, const std::string& file, const fs::path& base_dir) {
+  const YamlField root = YamlField::parse(yaml, file);
+  if (!root.node().IsMap()) root.expected("a map (robot, contacts, motion, ...)");
+  root.requireMap({"name", "description", "robot", "contacts", "motion", "forces", "constraints", "intervals",
+                   "solver", "output"});
+  Scenario s;
+  s.path = fs::absolute(fs::path(file)).lexically_normal();
+  s.name = root.child("name").string(fs::path(file).stem().string());
+  s.description = root.child("description").present() ? root.child("description").string() : "";
+  const fs::path base = fs::absolute(base_dir).lexically_normal();
+  readRobot(root.required("robot"), base, s.robot);
+  readContacts(root.required("contacts"), base, s.contacts);
+  readMotion(root.required("motion"), base, s.motion);
+
+  if (const YamlField f = root.child("forces"); f.present()) {
+    f.requireMap({"degree", "control_points", "regularization"});
+    s.forces.degree = f.child("degree").integer(1, 7, s.forces.degree);
+    s.forces.control_points = f.child("control_points").integer(s.forces.degree + 1, 100000, s.forces.control_points);
+    s.forces.regularization = f.child("regularization").nonNegative(s.forces.regularization);
+  }
+  if (const YamlField f = root.child("constraints"); f.present()) {
+    f.requireMap({"formulation", "samples_per_interval", "friction", "taylor_order"});
+    if (f.child("formulation").present())
+      s.constraints.formulation =
+          f.child("formulation").oneOf({"continuous-min", "continuous-critical", "sampled", "hull"});
+    s.constraints.samples_per_interval = f.child("samples_per_interval").integer(1, 1000, 1);
+    if (f.child("friction").present()) s.constraints.friction = f.child("friction").oneOf({"cone", "pyramid"});
+    s.constraints.taylor_order = f.child("taylor_order").integer(3, 7, s.constraints.taylor_order);
+  }
+  if (const YamlField f = root.child("intervals"); f.present()) {
+    f.requireMap({"max_length", "boundaries"});
+    s.intervals.max_length = f.child("max_length").positive(s.intervals.max_length);
+    if (const YamlField b = f.child("boundaries"); b.present()) {
+      const auto items = b.items(2);
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const double t = items[i].number();
+        if (i == 0 && t != 0.0) items[i].expected("0 (intervals start at t = 0)");
+        if (i > 0 && !(t > s.intervals.boundaries.back()))
+          items[i].expected("a time > the previous boundary " + std::to_string(s.intervals.boundaries.back()));
+        s.intervals.boundaries.push_back(t);
+      }
+    }
+  }
+  if (const YamlField f = root.child("solver"); f.present()) {
+    f.requireMap({"tolerance", "acceptable_tolerance", "max_iterations", "time_limit", "print_level", "hessian"});
+    s.solver.tolerance = f.child("tolerance").positive(s.solver.tolerance);
+    s.solver.acceptable_tolerance = f.child("acceptable_tolerance").positive(s.solver.acceptable_tolerance);
+    s.solver.max_iterations = f.child("max_iterations").integer(0, 1000000, s.solver.max_iterations);
+    s.solver.time_limit = f.child("time_limit").positive(s.solver.time_limit);
+    s.solver.print_level = f.child("print_level").integer(0, 12, s.solver.print_level);
+    if (f.child("hessian").present()) s.solver.hessian = f.child("hessian").oneOf({"exact", "limited-memory"});
+  }
+  if (const YamlField f = root.child("output"); f.present()) {
+    f.requireMap({"rate", "figures"});
+    s.output.rate = f.child("rate").positive(s.output.rate);
+    s.output.figures = f.child("figures").boolean(s.output.figures);
+  }
+  if (s.motion.source == MotionSource::Generated && !s.intervals.boundaries.empty() &&
+      std::abs(s.intervals.boundaries.back() - s.motion.generated.duration) > 1e-12)
+    root.child("intervals").child("boundaries").fail("the last boundary must be the motion's duration " +
+                                                      std::to_string(s.motion.generated.duration) + " s");
+  return s;
+}
+
+Scenario loadScenario(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), path.string(), path.has_parent_path() ? path.parent_path() : fs::path("."));
+}
+
+}  // namespace contacto::io
