@@ -62,4 +62,29 @@ void BM_Model_Hrp2ExpansionOrder5Wrench8Points(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Model_Hrp2ExpansionOrder5Wrench8Points);
+
+void BM_Model_Hrp2ExpansionOrder5FromBSpline(benchmark::State& state) {
+  // Same, from a quintic joint B-spline (span polynomial re-centred at t_mid included).
+  using namespace contacto;
+  constexpr int K = 5;
+  const Model m = Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"));
+  const Eigen::VectorXd q0 = loadPosture(m, robotFile("hrp2", "halfsitting.yaml"));
+  const FixedRoot root(m, "RLEG_LINK5", Eigen::Isometry3d::Identity());
+  const int degree = 5, n = 12;
+  Eigen::MatrixXd P = 0.1 * Eigen::MatrixXd::Random(m.nq(), n);
+  P.colwise() += q0;
+  const BSpline spline(degree, BSpline::clampedUniformKnots(degree, n, 0.0, 3.0), P);
+  const double ta = spline.breakpoints()[2] + 0.01, tb = ta + 0.2;
+  std::vector<LinkPoint> pts;
+  for (const char* foot : {"RLEG_LINK5", "LLEG_LINK5"})
+    for (double x : {-0.1, 0.13})
+      for (double y : {-0.075, 0.056}) pts.push_back(m.linkPoint(foot, Eigen::Vector3d(x, y, -0.105)));
+  DataJet<K> d(m);
+  IntervalExpansion<K> out;
+  for (auto _ : state) {
+    expandOnInterval<K>(m, root, d, spline, ta, tb, pts, out);
+    benchmark::DoNotOptimize(out.wrench.data());
+  }
+}
+BENCHMARK(BM_Model_Hrp2ExpansionOrder5FromBSpline);
 }  // namespace

@@ -11,6 +11,7 @@
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/model/posture.hpp"
+#include "contacto/spline/bspline.hpp"
 #include "testing/data.hpp"
 
 using namespace contacto;
@@ -181,4 +182,42 @@ TEST(Expansion, RejectsBadSizes) {
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(m.nq(), 8);
   c(3, 2) = std::nan("");
   EXPECT_THROW(expandOnInterval<5>(m, root, d, c, {}, out), NumericError);
+}
+
+TEST(Expansion, FromJointBSpline) {
+  // The B-spline overload equals the coefficient overload fed with the spline's own Taylor
+  // coefficients S^(j)(t_mid) / j! (de Boor evaluation, an independent route), for a degree below
+  // and above K + 2; and it rejects an interval that straddles a knot.
+  const Model m = Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"));
+  const Eigen::VectorXd q0 = loadPosture(m, robotFile("hrp2", "halfsitting.yaml"));
+  const FixedRoot root(m, "RLEG_LINK5", Eigen::Isometry3d::Identity());
+  constexpr int K = 5;
+  for (int degree : {5, 9}) {
+    const int n = degree + 4;
+    const std::vector<double> knots = BSpline::clampedUniformKnots(degree, n, 0.0, 2.0);
+    Eigen::MatrixXd P = 0.3 * Eigen::MatrixXd::Random(m.nq(), n);
+    P.colwise() += q0;
+    const BSpline spline(degree, knots, P);
+    const double ta = knots[degree + 1] + 0.01, tb = ta + 0.2;  // inside the second span
+    DataJet<K> d(m);
+    IntervalExpansion<K> a, b;
+    expandOnInterval<K>(m, root, d, spline, ta, tb, soleCorners(m), a);
+    EXPECT_DOUBLE_EQ(a.tMid, 0.5 * (ta + tb));
+    EXPECT_DOUBLE_EQ(a.halfWidth, 0.1);
+    Eigen::MatrixXd c(m.nq(), K + 3);
+    double fact = 1;
+    for (int j = 0; j < K + 3; ++j) {
+      if (j > 0) fact *= j;
+      c.col(j) = spline.evaluate(a.tMid, j) / fact;
+    }
+    expandOnInterval<K>(m, root, d, c, soleCorners(m), b);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j <= K; ++j) EXPECT_NEAR(a.wrench[i][j], b.wrench[i][j], 1e-8 * (1 + std::abs(b.wrench[i][j])));
+    for (std::size_t k = 0; k < a.points.size(); ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j <= K; ++j) EXPECT_NEAR(a.points[k][i][j], b.points[k][i][j], 1e-9);
+    EXPECT_THROW(expandOnInterval<K>(m, root, d, spline, knots[degree + 1] - 0.05, knots[degree + 1] + 0.05,
+                                     soleCorners(m), a),
+                 NumericError);
+  }
 }

@@ -42,6 +42,8 @@ struct Data {
   Vec<Vector3<Scalar>> linearAcceleration;   ///< spatial (not classical) linear acceleration at the origin
   // --- joint-space buffers (size nq) for callers that build q, qdot, qddot in place (expandOnInterval) ---
   std::vector<Scalar> q, qd, qdd;
+  // --- expandOnInterval(BSpline): polynomial piece of q (sized on first use, then reused) ---
+  Eigen::MatrixXd polynomialBuffer, taylorBuffer;
 };
 
 }  // namespace contacto

@@ -10,6 +10,7 @@
 // series arithmetic is exact up to its order, so the result equals the order-K Taylor polynomial
 // of d_f(t) (tests check it against the momentum-rate route on Jet<K+2>), at the cost of jets of
 // order K only.
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "contacto/model/fixed_root.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
+#include "contacto/spline/bspline.hpp"
 #include "contacto/taylor/jet.hpp"
 
 namespace contacto {
@@ -33,6 +35,8 @@ using DataJet = Data<Jet<K>>;
 /// Result of expandOnInterval: jets in tau = t - t_mid.
 template <int K>
 struct IntervalExpansion {
+  double tMid = 0.0;       ///< expansion point t_mid = (t_a + t_b) / 2 (0 when given q_taylor directly)
+  double halfWidth = 0.0;  ///< h = (t_b - t_a) / 2: tau ranges over [-h, h]
   /// d_f = [F; M_O] (6 jets of order K).
   Vector6<Jet<K>> wrench;
   /// World positions of the requested points, in the order given (3-vectors of jets).
@@ -77,6 +81,31 @@ void expandOnInterval(const Model& model, const FixedRoot& root, DataJet<K>& dat
     if (points[k].link >= model.nlinks()) throw NumericError("expandOnInterval: point link index out of range");
     out.points[k] = pointPosition(model, data, points[k]);
   }
+}
+
+/// Order-K expansion on [t_a, t_b] of a joint trajectory given as a B-spline of dimension nq
+/// (Model::jointNames() order). The interval must lie inside one knot span (NumericError
+/// otherwise, from BSpline::spanOfInterval); the span's polynomial is re-centred at
+/// t_mid = (t_a + t_b) / 2 and passed with order K + 2 (higher-degree terms cannot affect the
+/// order-K coefficients of q, q', q''). No allocation once data's buffers are sized.
+template <int K>
+void expandOnInterval(const Model& model, const FixedRoot& root, DataJet<K>& data, const BSpline& q, double t_a,
+                      double t_b, const std::vector<LinkPoint>& points, IntervalExpansion<K>& out) {
+  if (q.dimension() != model.nq())
+    throw NumericError("expandOnInterval: joint B-spline has dimension " + std::to_string(q.dimension()) +
+                       ", expected nq = " + std::to_string(model.nq()));
+  const int span = q.spanOfInterval(t_a, t_b);
+  const double t_mid = 0.5 * (t_a + t_b);
+  const int p = q.degree();
+  data.polynomialBuffer.resize(model.nq(), p + 1);
+  q.spanPolynomial(span, t_mid, data.polynomialBuffer);
+  data.taylorBuffer.resize(model.nq(), K + 3);
+  const int copy = std::min(p + 1, K + 3);
+  data.taylorBuffer.leftCols(copy) = data.polynomialBuffer.leftCols(copy);
+  data.taylorBuffer.rightCols(K + 3 - copy).setZero();
+  expandOnInterval<K>(model, root, data, data.taylorBuffer, points, out);
+  out.tMid = t_mid;
+  out.halfWidth = 0.5 * (t_b - t_a);
 }
 
 }  // namespace contacto
