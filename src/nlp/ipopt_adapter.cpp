@@ -7,6 +7,8 @@
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpIpoptData.hpp>
 
+#include "contacto/core/error.hpp"
+
 namespace contacto::nlp {
 
 namespace {
@@ -54,6 +56,18 @@ IpoptAdapter::IpoptAdapter(Problem& problem, SolverResults& results, const Solve
                            const ProgressCallback* progress)
     : problem_(problem), results_(results), warm_start_(warm_start), progress_(progress) {
   problem_.finalize();
+  if (warm_start_ != nullptr) {
+    const Eigen::Index n = problem_.numVariables(), m = problem_.numConstraints();
+    const auto& w = *warm_start_;
+    // Duals may be empty (primal-only start); when present they must fit.
+    const bool duals_ok = (w.z_lower.size() == 0 || w.z_lower.size() == n) &&
+                          (w.z_upper.size() == 0 || w.z_upper.size() == n) && (w.lambda.size() == 0 || w.lambda.size() == m);
+    if (w.x.size() != n || !duals_ok)
+      throw InputError("IpoptAdapter: warm-start point has sizes (x " + std::to_string(w.x.size()) + ", z_lower " +
+                       std::to_string(w.z_lower.size()) + ", z_upper " + std::to_string(w.z_upper.size()) +
+                       ", lambda " + std::to_string(w.lambda.size()) + "), expected x and z of size " +
+                       std::to_string(n) + " and lambda of size " + std::to_string(m));
+  }
 }
 
 bool IpoptAdapter::update(Ipopt::Index n, const Ipopt::Number* x, bool new_x) {
@@ -88,12 +102,12 @@ bool IpoptAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number
                                       Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) {
   if (init_x) MutVec(x, n) = warm_start_ ? warm_start_->x : problem_.initialValues();
   if (init_z) {
-    if (!warm_start_) return false;  // IPOPT asks for duals only with warm_start_init_point
+    if (!warm_start_ || warm_start_->z_lower.size() == 0 || warm_start_->z_upper.size() == 0) return false;  // IPOPT asks for duals only with warm_start_init_point
     MutVec(z_L, n) = warm_start_->z_lower;
     MutVec(z_U, n) = warm_start_->z_upper;
   }
   if (init_lambda) {
-    if (!warm_start_) return false;
+    if (!warm_start_ || warm_start_->lambda.size() != m) return false;
     MutVec(lambda, m) = warm_start_->lambda;
   }
   return true;

@@ -199,6 +199,37 @@ TEST(DerivativeCheck, CatchesAWrongJacobianAndAMissingStructuralEntry) {
   EXPECT_EQ(m.jacobian.worst_col, 3);
 }
 
+TEST(IpoptAdapterContract, StructureCallsAndWarmStartSizes) {
+  Problem p;
+  buildHs071(p);
+  SolverResults results, warm;
+  warm.x = Eigen::Vector4d(1, 2, 3, 4);
+  warm.lambda = Eigen::Vector3d(1, 2, 3);  // m = 2
+  EXPECT_THROW(IpoptAdapter(p, results, &warm, nullptr), InputError);
+  warm.lambda = Eigen::Vector2d(0.5, -0.25);
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(p, results, &warm, nullptr);
+  // Primal point from the warm start; no bound duals available -> IPOPT's request is refused.
+  std::vector<double> x(4), zl(4), zu(4), lambda(2);
+  ASSERT_TRUE(adapter->get_starting_point(4, true, x.data(), false, nullptr, nullptr, 2, true, lambda.data()));
+  EXPECT_EQ(x, (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(lambda, (std::vector<double>{0.5, -0.25}));
+  EXPECT_FALSE(adapter->get_starting_point(4, true, x.data(), true, zl.data(), zu.data(), 2, false, nullptr));
+  // Bounds: infinities become IPOPT's "no bound" (|b| >= 1e19).
+  std::vector<double> xl(4), xu(4), gl(2), gu(2);
+  ASSERT_TRUE(adapter->get_bounds_info(4, xl.data(), xu.data(), 2, gl.data(), gu.data()));
+  EXPECT_EQ(gl[0], 25.0);
+  EXPECT_GE(gu[0], 1e19);
+  EXPECT_EQ(gl[1], 40.0);
+  EXPECT_EQ(gu[1], 40.0);
+  EXPECT_EQ(xl[2], 1.0);
+  EXPECT_EQ(xu[2], 5.0);
+  // Jacobian structure in C indexing, row-major sorted: row 0 = product, row 1 = sphere.
+  std::vector<Ipopt::Index> r(8), c(8);
+  ASSERT_TRUE(adapter->eval_jac_g(4, nullptr, false, 2, 8, r.data(), c.data(), nullptr));
+  EXPECT_EQ(r, (std::vector<Ipopt::Index>{0, 0, 0, 0, 1, 1, 1, 1}));
+  EXPECT_EQ(c, (std::vector<Ipopt::Index>{0, 1, 2, 3, 0, 1, 2, 3}));
+}
+
 TEST(NoAllocation, AdapterCallbacksAllocateNothing) {
   Problem p;
   buildHs071(p);
