@@ -14,8 +14,10 @@
 namespace contacto::poly {
 namespace {
 
-// Unchecked: candidate points of p' (degree n of p >= 2) in [a, b], ascending.
-int candidates(const double* c, int n, double a, double b, double* out, bool complexParts) {
+// Unchecked: stationary candidates of p (degree n >= 2) in [a, b] as roots of p' in t: real ones
+// (im == 0) and, if complexParts, complex pairs whose real part lies in [a, b] (im scaled to t).
+// At most n - 1 entries (real ones first if the two root finders disagree), sorted by re.
+int candidates(const double* c, int n, double a, double b, Root* out, bool complexParts) {
   if (n < 2) return 0;
   std::array<double, kMaxDegree> d, du;
   const int nd = n - 1;  // degree of p'
@@ -31,33 +33,29 @@ int candidates(const double* c, int n, double a, double b, double* out, bool com
     scale(dspan, rad, duspan);
   }
   // Real critical points by robust isolation on [-1, 1] (slightly widened so that a root on an
-  // end is not lost to rounding of the change of variable).
-  std::array<Root, kMaxDegree> rs;
+  // end is not lost to rounding of the change of variable), then Newton on the original p'.
   std::array<double, kMaxDegree> real;
   const double wide = 1.0 + 1e-12;
-  int k = detail::realRootsIn(du.data(), nd, -wide, wide, real.data());
-  for (int i = 0; i < k; ++i) rs[i] = {real[i], 0.0};
-  if (complexParts) {
-    // Real parts of complex pairs from the closed forms (companion matrix above degree 4).
-    std::array<Root, kMaxDegree> all;
-    const int na = detail::solveRoots(du.data(), nd, all.data(), false);
-    for (int i = 0; i < na; ++i)
-      if (all[i].im != 0.0) rs[k++] = all[i];
-  }
+  const int k = detail::realRootsIn(du.data(), nd, -wide, wide, real.data());
   int count = 0;
   for (int i = 0; i < k; ++i) {
-    if (rs[i].im != 0.0 && !complexParts) continue;
-    const double u = rs[i].re;
-    if (!(u >= -1.0 - 1e-9 && u <= 1.0 + 1e-9)) continue;
-    double t = mid + rad * u;
-    if (rs[i].im == 0.0) t = detail::polishRoot(d.data(), nd, t);  // Newton on the original p'
+    double t = detail::polishRoot(d.data(), nd, mid + rad * real[i]);
     if (t < a || t > b) {
       if (t < a - 1e-9 * (b - a) || t > b + 1e-9 * (b - a)) continue;
       t = std::clamp(t, a, b);
     }
-    out[count++] = t;
+    out[count++] = {t, 0.0};
   }
-  std::sort(out, out + count);
+  if (complexParts) {
+    // Real parts of complex pairs from the closed forms (companion matrix above degree 4).
+    std::array<Root, kMaxDegree> all;
+    const int na = detail::solveRoots(du.data(), nd, all.data(), false);
+    for (int i = 0; i < na && count < nd; ++i) {
+      if (all[i].im == 0.0 || !(all[i].re >= -1.0 && all[i].re <= 1.0)) continue;
+      out[count++] = {mid + rad * all[i].re, rad * all[i].im};
+    }
+  }
+  std::sort(out, out + count, [](const Root& x, const Root& y) { return x.re < y.re; });
   return count;
 }
 
@@ -71,10 +69,21 @@ int criticalPoints(std::span<const double> c, double a, double b, std::span<doub
   if (out.size() < need)
     throw NumericError("poly::criticalPoints: output holds " + std::to_string(out.size()) + " entries, need " +
                        std::to_string(need));
-  std::array<double, kMaxDegree> pts;
+  std::array<Root, kMaxDegree> pts;
   const int k = candidates(c.data(), n, a, b, pts.data(), which == CriticalSet::RealAndComplexParts);
-  std::copy(pts.begin(), pts.begin() + k, out.begin());
+  for (int i = 0; i < k; ++i) out[i] = pts[i].re;
   return k;
+}
+
+int criticalRoots(std::span<const double> c, double a, double b, std::span<Root> out, CriticalSet which) {
+  requireCoefficients(c, "poly::criticalRoots");
+  requireInterval(a, b, "poly::criticalRoots");
+  const int n = static_cast<int>(c.size()) - 1;
+  const std::size_t need = n >= 2 ? static_cast<std::size_t>(n - 1) : 0;
+  if (out.size() < need)
+    throw NumericError("poly::criticalRoots: output holds " + std::to_string(out.size()) + " entries, need " +
+                       std::to_string(need));
+  return candidates(c.data(), n, a, b, out.data(), which == CriticalSet::RealAndComplexParts);
 }
 
 IntervalMinimum intervalMinimum(std::span<const double> c, double a, double b) {
@@ -84,11 +93,11 @@ IntervalMinimum intervalMinimum(std::span<const double> c, double a, double b) {
   IntervalMinimum best{evaluate(c, a), a};
   const double vb = evaluate(c, b);
   if (vb < best.value) best = {vb, b};
-  std::array<double, kMaxDegree> pts;
+  std::array<Root, kMaxDegree> pts;
   const int k = candidates(c.data(), n, a, b, pts.data(), false);
   for (int i = 0; i < k; ++i) {
-    const double v = evaluate(c, pts[i]);
-    if (v < best.value) best = {v, pts[i]};
+    const double v = evaluate(c, pts[i].re);
+    if (v < best.value) best = {v, pts[i].re};
   }
   return best;
 }

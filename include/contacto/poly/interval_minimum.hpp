@@ -3,6 +3,8 @@
 // closed interval is attained at an end point or at a real critical point (root of p') inside.
 #include <span>
 
+#include "contacto/poly/roots.hpp"
+
 namespace contacto::poly {
 
 /// Which stationary candidates criticalPoints() reports.
@@ -11,6 +13,13 @@ enum class CriticalSet {
   RealAndComplexParts,   ///< also the real parts of complex roots of p' lying in [a, b]
                          ///< (the paper's backup variant, Sec. IV last paragraph)
 };
+
+/// Same candidates as roots of p' in t: real ones (im == 0) and, with RealAndComplexParts, the
+/// complex pairs (re +- i im) whose real part lies in [a, b]; sorted by re, at most c.size() - 2
+/// entries (if the real isolation and the closed form disagree on the count, real ones win).
+/// Used by the continuous-critical formulation, which differentiates the complex roots.
+int criticalRoots(std::span<const double> c, double a, double b, std::span<Root> out,
+                  CriticalSet which = CriticalSet::RealAndComplexParts);
 
 /// Minimum value and a point where it is attained.
 struct IntervalMinimum {

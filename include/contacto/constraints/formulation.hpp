@@ -1,0 +1,103 @@
+#pragma once
+// "g(x, t) >= 0 for every t of an interval" as a FIXED number of smooth constraints on x
+// (paper Sec. IV). Per interval the caller gives the interval [a, b] in tau = t - t_mid, the K + 1
+// Taylor coefficients of g~ (eq. 14's expansion) and their Jacobian with respect to x as a dense
+// (K + 1) x m block (m global variable indices, fixed for the interval).
+//
+// Interface choice: a virtual base class. One call per interval (~0.1-1 us of work) makes the
+// virtual dispatch irrelevant, and a base class lets the forces layer hold "a formulation"
+// picked at run time from a scenario file without a variant visitor at every use.
+//
+// All four formulations are linear in the coefficients once their evaluation points are fixed:
+// constraint r = sum_j W(r, j) coef_j(x). The weight matrix W (the "value weights") is what the
+// Hessian of the Lagrangian needs: H += lambda_r sum_j W(r, j) d^2 coef_j / dx^2. The Jacobian row
+// is sum_j G(r, j) d coef_j / dx with gradient weights G, equal to W except for constraints at a
+// point that moves with x off a critical point (real parts of complex roots, continuous-critical).
+// Hessian caveat: at an interior critical point tau*(x) the exact Hessian of g~(x, tau*(x)) has
+// the extra term -(d g~'/dx)(d g~'/dx)^T / g~''(tau*); sum_j W d^2 coef_j omits it (exact for
+// sampled, hull and end-point constraints).
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace contacto::constraints {
+
+/// The four formulations.
+enum class FormulationKind {
+  ContinuousMin,       ///< eqs. (15, 17): one constraint per interval, g~(tau_min(x))
+  ContinuousCritical,  ///< paper's backup: end points and all critical points (K + 1 slots)
+  Sampled,             ///< g~ at S fixed points per interval (refs. [3], [8])
+  Hull,                ///< all Bernstein coefficients of g~ (ref. [2], Lengagne et al.)
+};
+
+/// "continuous-min", "continuous-critical", "sampled", "hull".
+std::string_view toString(FormulationKind kind);
+/// Inverse of toString; throws InputError naming the accepted names otherwise.
+FormulationKind formulationKindFromString(std::string_view name);
+
+/// Weights of the last evaluation of one interval, and the formulation's scratch. Create with
+/// IntervalFormulation::makeWeights() (sizes fixed once; evaluation allocates nothing). One per
+/// thread; it may be shared by all intervals of a problem.
+struct IntervalWeights {
+  Eigen::MatrixXd value;     ///< W: constraints x (K + 1), constraint r = W.row(r) . coef
+  Eigen::MatrixXd gradient;  ///< G: constraints x (K + 1), Jacobian row r = G.row(r) * dcoef
+  Eigen::VectorXd points;    ///< tau of each constraint (NaN for hull: no single point)
+  // Cache of interval-only weights (sampled, hull): valid while [a, b] is unchanged.
+  double cachedA = 0.0, cachedB = 0.0;
+  bool cacheValid = false;
+};
+
+/// Common interface; see the file comment.
+class IntervalFormulation {
+ public:
+  virtual ~IntervalFormulation() = default;
+
+  virtual FormulationKind kind() const = 0;
+  /// Taylor order K (K + 1 coefficients per interval).
+  int order() const { return order_; }
+  /// Constraints per interval: fixed, independent of x (IPOPT's structure is computed once).
+  virtual int constraintsPerInterval() const = 0;
+
+  /// Workspace sized for this formulation.
+  IntervalWeights makeWeights() const;
+
+  /// Values (constraintsPerInterval() entries) and Jacobian rows, row-major: jacobian[r * m + k]
+  /// is d constraint_r / d x_{columns[k]} (same column order as dcoef). coef has K + 1 entries,
+  /// dcoef is (K + 1) x m. Weights are left in w. Throws NumericError on NaN/Inf coefficients or
+  /// Jacobian entries, a non-finite, empty or reversed interval, or wrong sizes.
+  void evaluate(double a, double b, std::span<const double> coef, const Eigen::Ref<const Eigen::MatrixXd>& dcoef,
+                std::span<double> values, std::span<double> jacobian, IntervalWeights& w) const;
+
+  /// Values only (same checks on coef and the interval).
+  void evaluateValues(double a, double b, std::span<const double> coef, std::span<double> values,
+                      IntervalWeights& w) const;
+
+  /// Sparsity of one interval's block: rows rowOffset + r, columns columns[k], in the order of
+  /// evaluate()'s jacobian. rows and cols need constraintsPerInterval() * columns.size() entries.
+  void jacobianStructure(int rowOffset, std::span<const int> columns, std::span<int> rows,
+                         std::span<int> cols) const;
+
+ protected:
+  explicit IntervalFormulation(int order);
+  /// Fill w.value, w.gradient, w.points for this interval (inputs already checked).
+  virtual void computeWeights(double a, double b, std::span<const double> coef, IntervalWeights& w) const = 0;
+
+ private:
+  void check(double a, double b, std::span<const double> coef, std::size_t values) const;
+  int order_;
+};
+
+/// Settings to build a formulation at run time.
+struct FormulationSettings {
+  FormulationKind kind = FormulationKind::ContinuousMin;
+  int order = 5;    ///< K (the paper's 5)
+  int samples = 5;  ///< S, sampled formulation only: uniform points including both ends
+};
+
+/// Builds the formulation; throws InputError on an order outside [1, 32] or samples < 1.
+std::unique_ptr<IntervalFormulation> makeFormulation(const FormulationSettings& settings);
+
+}  // namespace contacto::constraints

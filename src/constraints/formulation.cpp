@@ -1,0 +1,136 @@
+#include "contacto/constraints/formulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "contacto/constraints/continuous_critical.hpp"
+#include "contacto/constraints/continuous_min.hpp"
+#include "contacto/constraints/hull.hpp"
+#include "contacto/constraints/sampled.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/core/finite.hpp"
+#include "contacto/poly/checks.hpp"
+#include "contacto/poly/polynomial.hpp"
+
+namespace contacto::constraints {
+
+std::string_view toString(FormulationKind kind) {
+  switch (kind) {
+    case FormulationKind::ContinuousMin: return "continuous-min";
+    case FormulationKind::ContinuousCritical: return "continuous-critical";
+    case FormulationKind::Sampled: return "sampled";
+    case FormulationKind::Hull: return "hull";
+  }
+  return "unknown";
+}
+
+FormulationKind formulationKindFromString(std::string_view name) {
+  for (auto k : {FormulationKind::ContinuousMin, FormulationKind::ContinuousCritical, FormulationKind::Sampled,
+                 FormulationKind::Hull})
+    if (name == toString(k)) return k;
+  throw InputError("constraint formulation '" + std::string(name) +
+                   "' is unknown (expected continuous-min, continuous-critical, sampled or hull)");
+}
+
+IntervalFormulation::IntervalFormulation(int order) : order_(order) {
+  if (order < 1 || order > poly::kMaxDegree)
+    throw InputError("constraint formulation: Taylor order K = " + std::to_string(order) + " outside [1, " +
+                     std::to_string(poly::kMaxDegree) + "]");
+}
+
+IntervalWeights IntervalFormulation::makeWeights() const {
+  IntervalWeights w;
+  const int nc = constraintsPerInterval();
+  w.value = Eigen::MatrixXd::Zero(nc, order_ + 1);
+  w.gradient = Eigen::MatrixXd::Zero(nc, order_ + 1);
+  w.points = Eigen::VectorXd::Constant(nc, std::numeric_limits<double>::quiet_NaN());
+  return w;
+}
+
+void IntervalFormulation::check(double a, double b, std::span<const double> coef, std::size_t values) const {
+  if (coef.size() != static_cast<std::size_t>(order_ + 1))
+    throw NumericError("constraints::" + std::string(toString(kind())) + ": " + std::to_string(coef.size()) +
+                       " Taylor coefficients given, expected K + 1 = " + std::to_string(order_ + 1));
+  if (values < static_cast<std::size_t>(constraintsPerInterval()))
+    throw NumericError("constraints::" + std::string(toString(kind())) + ": values buffer holds " +
+                       std::to_string(values) + " entries, need " + std::to_string(constraintsPerInterval()));
+  poly::requireCoefficients(coef, "constraints: Taylor coefficients of g");
+  poly::requireInterval(a, b, "constraints: interval in tau");
+}
+
+void IntervalFormulation::evaluateValues(double a, double b, std::span<const double> coef, std::span<double> values,
+                                         IntervalWeights& w) const {
+  check(a, b, coef, values.size());
+  computeWeights(a, b, coef, w);
+  const Eigen::Map<const Eigen::VectorXd> c(coef.data(), order_ + 1);
+  for (int r = 0; r < constraintsPerInterval(); ++r) values[r] = w.value.row(r).dot(c);
+}
+
+void IntervalFormulation::evaluate(double a, double b, std::span<const double> coef,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& dcoef, std::span<double> values,
+                                   std::span<double> jacobian, IntervalWeights& w) const {
+  check(a, b, coef, values.size());
+  const int nc = constraintsPerInterval();
+  const Eigen::Index m = dcoef.cols();
+  if (dcoef.rows() != order_ + 1)
+    throw NumericError("constraints::" + std::string(toString(kind())) + ": coefficient Jacobian has " +
+                       std::to_string(dcoef.rows()) + " rows, expected K + 1 = " + std::to_string(order_ + 1));
+  if (jacobian.size() < static_cast<std::size_t>(nc * m))
+    throw NumericError("constraints::" + std::string(toString(kind())) + ": Jacobian buffer holds " +
+                       std::to_string(jacobian.size()) + " entries, need " + std::to_string(nc * m));
+  computeWeights(a, b, coef, w);
+  const Eigen::Map<const Eigen::VectorXd> c(coef.data(), order_ + 1);
+  for (int r = 0; r < nc; ++r) values[r] = w.value.row(r).dot(c);
+  // J = G dcoef, row-major into the caller's buffer. One row (continuous-min): plain dot products
+  // over the contiguous columns of dcoef; several rows: Eigen's small-product kernel.
+  double probe = 0.0;  // s - s is 0 for finite s and NaN for NaN/Inf
+  if (nc == 1) {
+    const double* g = w.gradient.data();
+    const Eigen::Index ldD = dcoef.outerStride();
+    const int K1 = order_ + 1;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double* col = dcoef.data() + k * ldD;
+      double sum = 0.0;
+      for (int j = 0; j < K1; ++j) sum += g[j] * col[j];
+      jacobian[k] = sum;
+      probe += sum - sum;
+    }
+  } else {
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jacobian.data(), nc, m);
+    J.noalias() = w.gradient * dcoef;
+    probe = (J.array() - J.array()).sum();
+  }
+  // NaN/Inf in dcoef always reach J (0 * NaN and 0 * Inf are NaN), so checking the output is
+  // enough; the input is searched only to name the culprit.
+  if (probe != 0.0) {
+    requireFinite(dcoef, "constraints: Jacobian of the Taylor coefficients");
+    throw NumericError("constraints::" + std::string(toString(kind())) +
+                       ": Jacobian overflowed from finite inputs (coefficient Jacobian too large)");
+  }
+}
+
+void IntervalFormulation::jacobianStructure(int rowOffset, std::span<const int> columns, std::span<int> rows,
+                                            std::span<int> cols) const {
+  const std::size_t m = columns.size(), nc = static_cast<std::size_t>(constraintsPerInterval());
+  if (rows.size() < nc * m || cols.size() < nc * m)
+    throw NumericError("constraints::jacobianStructure: buffers hold " + std::to_string(std::min(rows.size(), cols.size())) +
+                       " entries, need " + std::to_string(nc * m));
+  for (std::size_t r = 0; r < nc; ++r)
+    for (std::size_t k = 0; k < m; ++k) {
+      rows[r * m + k] = rowOffset + static_cast<int>(r);
+      cols[r * m + k] = columns[k];
+    }
+}
+
+std::unique_ptr<IntervalFormulation> makeFormulation(const FormulationSettings& settings) {
+  switch (settings.kind) {
+    case FormulationKind::ContinuousMin: return std::make_unique<ContinuousMin>(settings.order);
+    case FormulationKind::ContinuousCritical: return std::make_unique<ContinuousCritical>(settings.order);
+    case FormulationKind::Sampled: return std::make_unique<Sampled>(settings.order, settings.samples);
+    case FormulationKind::Hull: return std::make_unique<Hull>(settings.order);
+  }
+  throw InputError("constraint formulation: unknown kind");
+}
+
+}  // namespace contacto::constraints
