@@ -14,6 +14,7 @@
 
 #include <Eigen/LU>
 
+#include "contacto/constraints/formulation.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/problem.hpp"
 #include "contacto/nlp/solve.hpp"
@@ -187,205 +188,169 @@ class TaylorEqualityConstraints final : public nlp::ConstraintSet {
   std::vector<IntervalJets> jets_;
 };
 
-/// Curvature correction of a continuous-min constraint g_min(x) = g~(x, tau*(x)) (eq. 15): at an
-/// interior minimizer g~'(x, tau*) = 0 defines tau*(x), so d tau*/dx = -(d g~'/dx) / g~'' and
-/// d^2 g_min/dx^2 = d^2 g~/dx^2 - (d g~'/dx)(d g~'/dx)^T / g~''. At an end point tau* is fixed.
-/// Stored per row: whether the correction applies, 1 / g~'', and d g~'/dx over the row's columns.
-template <int N>
-struct MinCurvature {
-  bool interior = false;
-  double inv_curvature = 0.0;
-  Eigen::Matrix<double, N, 1> dslope = Eigen::Matrix<double, N, 1>::Zero();
-};
-
-/// True if tau is strictly inside [-h, h] and the curvature is positive (a proper minimum).
-bool interiorMinimum(double tau, double h, double curvature) {
-  return std::abs(tau) < h * (1.0 - 1e-12) && curvature > 1e-14;
-}
-
-/// Continuous-min (eqs. 15, 17) of eps - h~ >= 0 and eps + h~ >= 0 on every interval, optionally
-/// with `samples` extra rows per side at fixed uniform points of the interval (both ends
-/// included). Local columns of interval s: q1 control points s..s+3, then q2 control points s..s+3.
-/// Row (2 s + side) R + r, R = 1 + samples: r = 0 is the minimum, r >= 1 the samples.
-class BandConstraints final : public nlp::ConstraintSet {
+/// "g~(x, tau) >= 0 on every interval" through a formulation of the constraints layer (Sec. IV):
+/// per interval, `sides` constraint polynomials g~_side whose K + 1 Taylor coefficients and their
+/// Jacobian over the interval's `local` columns are filled by the derived class (fill()); the
+/// formulation turns each into constraintsPerInterval() rows. The Hessian of the Lagrangian uses
+/// the formulation's value weights: sum_r lambda_r sum_j W(r, j) d^2 coef_j / dx^2 (exact for
+/// sampled and hull; for the continuous formulations the term from a moving minimizer is omitted,
+/// as documented in constraints/formulation.hpp).
+template <int Local>
+class IntervalFormulationConstraints : public nlp::ConstraintSet {
  public:
-  BandConstraints(std::shared_ptr<const UniformCubicSpline> sp, Eigen::Index off1, Eigen::Index off2, double eps,
-                  int samples)
-      : nlp::ConstraintSet("h_band", Eigen::VectorXd::Zero(2 * sp->spans() * (1 + samples)),
-                           Eigen::VectorXd::Constant(2 * sp->spans() * (1 + samples), INFINITY)),
-        spline_holder_(sp), spline_(*sp), off_{off1, off2}, eps_(eps), R_(1 + samples),
-        jets_(static_cast<std::size_t>(sp->spans())), values_(size()), tau_(size()),
-        curvature_(static_cast<std::size_t>(size())) {}
+  using LocalMatrix = Eigen::Matrix<double, kOrder + 1, Local>;
 
+  IntervalFormulationConstraints(std::string name, std::shared_ptr<const UniformCubicSpline> sp, int sides,
+                                 const constraints::FormulationSettings& fs)
+      : IntervalFormulationConstraints(name, sp, sides, constraints::makeFormulation(fs)) {}
+
+ protected:
+  /// Coefficients (K + 1) and Jacobian ((K + 1) x Local) of g~_side on interval s, and the
+  /// interval's local columns (global indices, ascending).
+  virtual void fill(int s, int side, std::array<double, kOrder + 1>& coef, LocalMatrix& dcoef) const = 0;
+  /// d^2 coef_j / (dx_a dx_b) for local columns a >= b, interval s, side: added into d2 (K + 1).
+  virtual void secondDerivative(int s, int side, int a, int b, JetK& d2) const = 0;
+  virtual Eigen::Index column(int s, int a) const = 0;
+  /// Called by setVariables before fill() (cache per-iterate expansions).
+  virtual void expand(Eigen::Ref<const Eigen::VectorXd> x) = 0;
+
+  const UniformCubicSpline& spline() const { return *spline_; }
+
+ public:
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
-    expandBothJoints(spline_, x, off_[0], off_[1], jets_);
-    const double h = spline_.halfWidth();
-    for (int s = 0; s < spline_.spans(); ++s) {
-      const IntervalJets& J = jets_[static_cast<std::size_t>(s)];
-      const Eigen::Matrix4d& M = spline_.spanMatrix(s);
-      for (int side = 0; side < 2; ++side) {
-        const double sign = sideSign(side);  // side 0: eps - h, side 1: eps + h
-        const int row = (2 * s + side) * R_;
-        std::array<double, kOrder + 1> c;
-        for (int j = 0; j <= kOrder; ++j) c[static_cast<std::size_t>(j)] = sign * J.h[j];
-        c[0] += eps_;
-        const poly::IntervalMinimum m = poly::intervalMinimum(c, -h, h);
-        values_[row] = m.value + (std::getenv("NOMIN") ? 1.0 : 0.0);
-        tau_[row] = m.argmin;
-        MinCurvature<8>& mc = curvature_[static_cast<std::size_t>(row)];
-        const double curvature = sign * derivative(derivative(J.h)).eval(m.argmin);
-        mc.interior = interiorMinimum(m.argmin, h, curvature);
-        if (mc.interior) {
-          mc.inv_curvature = 1.0 / curvature;
-          for (int joint = 0; joint < 2; ++joint)
-            for (int k = 0; k < 4; ++k)
-              mc.dslope[4 * joint + k] = sign * derivative(J.minus_sin[joint] * basisJet(M, k)).eval(m.argmin);
-        }
-        for (int r = 1; r < R_; ++r) {
-          const double tau = R_ == 2 ? 0.0 : -h + 2.0 * h * (r - 1) / (R_ - 2);
-          tau_[row + r] = tau;
-          values_[row + r] = eps_ + sign * J.h.eval(tau);
-        }
+    expand(x);
+    const double h = spline_->halfWidth();
+    std::array<double, kOrder + 1> coef;
+    LocalMatrix dcoef;
+    for (int s = 0; s < spline_->spans(); ++s)
+      for (int side = 0; side < sides_; ++side) {
+        fill(s, side, coef, dcoef);
+        const int block = s * sides_ + side;
+        constraints::IntervalWeights& w = weights_[static_cast<std::size_t>(block)];
+        formulation_->evaluate(-h, h, coef, dcoef, std::span<double>(values_.data() + block * R_, R_),
+                               std::span<double>(jacobian_.data() + block * R_ * Local, R_ * Local), w);
       }
-    }
   }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = values_; }
   void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
-    for (Eigen::Index row = 0; row < size(); ++row)
-      for (int a = 0; a < 8; ++a) p.add(row, column(intervalOf(row), a));
+    for (int s = 0; s < spline_->spans(); ++s)
+      for (int side = 0; side < sides_; ++side)
+        for (int r = 0; r < R_; ++r)
+          for (int a = 0; a < Local; ++a) p.add((s * sides_ + side) * R_ + r, column(s, a));
   }
-  // eq. (17): the gradient of g~(x, tau_min(x)) is d g~/dx at tau_min.
-  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
-    Eigen::Index e = 0;
-    for (Eigen::Index row = 0; row < size(); ++row) {
-      const int s = intervalOf(row);
-      const IntervalJets& J = jets_[static_cast<std::size_t>(s)];
-      const Eigen::Matrix4d& M = spline_.spanMatrix(s);
-      const double sign = sideSign(static_cast<int>(row / R_) % 2);
-      for (int joint = 0; joint < 2; ++joint)
-        for (int k = 0; k < 4; ++k) v[e++] = sign * (J.minus_sin[joint] * basisJet(M, k)).eval(tau_[row]);
-    }
-  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override { v = jacobian_; }
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
-    for (int s = 0; s < spline_.spans(); ++s)
-      for (int a = 0; a < 8; ++a)
+    for (int s = 0; s < spline_->spans(); ++s)
+      for (int a = 0; a < Local; ++a)
         for (int b = 0; b <= a; ++b) p.add(column(s, a), column(s, b));
   }
   void hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda, Eigen::Ref<Eigen::VectorXd> v) const override {
     Eigen::Index e = 0;
-    for (int s = 0; s < spline_.spans(); ++s) {
-      const IntervalJets& J = jets_[static_cast<std::size_t>(s)];
-      const Eigen::Matrix4d& M = spline_.spanMatrix(s);
-      for (int a = 0; a < 8; ++a)
+    for (int s = 0; s < spline_->spans(); ++s)
+      for (int a = 0; a < Local; ++a)
         for (int b = 0; b <= a; ++b) {
-          JetK d2jet;  // h is a sum of functions of one joint each: no cross-joint second derivative
-          if (a / 4 == b / 4) d2jet = J.minus_cos[a / 4] * basisJet(M, a % 4) * basisJet(M, b % 4);
           double sum = 0.0;
-          for (int side = 0; side < 2; ++side)
+          for (int side = 0; side < sides_; ++side) {
+            JetK d2;
+            secondDerivative(s, side, a, b, d2);
+            const int block = s * sides_ + side;
+            const Eigen::MatrixXd& W = weights_[static_cast<std::size_t>(block)].value;
             for (int r = 0; r < R_; ++r) {
-              const int row = (2 * s + side) * R_ + r;
-              double d2 = sideSign(side) * d2jet.eval(tau_[row]);
-              const MinCurvature<8>& mc = curvature_[static_cast<std::size_t>(row)];
-              if (r == 0 && mc.interior) d2 -= mc.dslope[a] * mc.dslope[b] * mc.inv_curvature;
-              sum += lambda[row] * d2;
+              double wr = 0.0;
+              for (int j = 0; j <= kOrder; ++j) wr += W(r, j) * d2[j];
+              sum += lambda[block * R_ + r] * wr;
             }
-          v[e++] = sum;
-        }
-    }
-  }
-
- private:
-  static double sideSign(int side) { return side == 0 ? -1.0 : 1.0; }
-  int intervalOf(Eigen::Index row) const { return static_cast<int>(row / (2 * R_)); }
-  Eigen::Index column(int s, int a) const { return off_[a / 4] + s + a % 4; }
-
-  std::shared_ptr<const UniformCubicSpline> spline_holder_;
-  const UniformCubicSpline& spline_;
-  Eigen::Index off_[2];
-  double eps_;
-  int R_;
-  std::vector<IntervalJets> jets_;
-  Eigen::VectorXd values_, tau_;
-  std::vector<MinCurvature<8>> curvature_;
-};
-
-/// Continuous-min of pi/2 - q1 >= 0 and q1 + pi/2 >= 0 on every interval (Eliminated variant:
-/// q2 = acos(1 - cos q1) exists and is smooth only there). q1 is cubic on an interval: exact.
-class Q1BoundConstraints final : public nlp::ConstraintSet {
- public:
-  Q1BoundConstraints(std::shared_ptr<const UniformCubicSpline> sp, Eigen::Index off1)
-      : nlp::ConstraintSet("q1_bounds", Eigen::VectorXd::Zero(2 * sp->spans()),
-                           Eigen::VectorXd::Constant(2 * sp->spans(), INFINITY)),
-        spline_holder_(sp), spline_(*sp), off_(off1), values_(2 * sp->spans()), tau_(2 * sp->spans()),
-        curvature_(static_cast<std::size_t>(2 * sp->spans())) {}
-
-  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
-    const double h = spline_.halfWidth();
-    for (int s = 0; s < spline_.spans(); ++s) {
-      const Eigen::Matrix4d& M = spline_.spanMatrix(s);
-      const Eigen::Vector4d c = M * x.segment<4>(off_ + s);
-      for (int side = 0; side < 2; ++side) {
-        const double sign = side == 0 ? -1.0 : 1.0;  // row 0: pi/2 - q1, row 1: q1 + pi/2
-        const int row = 2 * s + side;
-        std::array<double, 4> p{kHalfPi + sign * c[0], sign * c[1], sign * c[2], sign * c[3]};
-        const poly::IntervalMinimum m = poly::intervalMinimum(p, -h, h);
-        values_[row] = m.value;
-        tau_[row] = m.argmin;
-        const double t = m.argmin;
-        MinCurvature<4>& mc = curvature_[static_cast<std::size_t>(row)];
-        const double curvature = sign * (2.0 * c[2] + 6.0 * c[3] * t);
-        mc.interior = interiorMinimum(t, h, curvature);
-        if (mc.interior) {
-          mc.inv_curvature = 1.0 / curvature;
-          for (int k = 0; k < 4; ++k) mc.dslope[k] = sign * (M(1, k) + 2.0 * M(2, k) * t + 3.0 * M(3, k) * t * t);
-        }
-      }
-    }
-  }
-  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = values_; }
-  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
-    for (int s = 0; s < spline_.spans(); ++s)
-      for (int side = 0; side < 2; ++side)
-        for (int k = 0; k < 4; ++k) p.add(2 * s + side, off_ + s + k);
-  }
-  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
-    Eigen::Index e = 0;
-    for (int s = 0; s < spline_.spans(); ++s) {
-      const Eigen::Matrix4d& M = spline_.spanMatrix(s);
-      for (int side = 0; side < 2; ++side) {
-        const double sign = side == 0 ? -1.0 : 1.0;
-        const double tau = tau_[2 * s + side];
-        for (int k = 0; k < 4; ++k)
-          v[e++] = sign * (((M(3, k) * tau + M(2, k)) * tau + M(1, k)) * tau + M(0, k));
-      }
-    }
-  }
-  // g~ is linear in x: only the curvature correction of a moving interior minimizer remains.
-  void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
-    for (int s = 0; s < spline_.spans(); ++s)
-      for (int k = 0; k < 4; ++k)
-        for (int l = 0; l <= k; ++l) p.add(off_ + s + k, off_ + s + l);
-  }
-  void hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda, Eigen::Ref<Eigen::VectorXd> v) const override {
-    Eigen::Index e = 0;
-    for (int s = 0; s < spline_.spans(); ++s)
-      for (int k = 0; k < 4; ++k)
-        for (int l = 0; l <= k; ++l) {
-          double sum = 0.0;
-          for (int side = 0; side < 2; ++side) {
-            const MinCurvature<4>& mc = curvature_[static_cast<std::size_t>(2 * s + side)];
-            if (mc.interior) sum -= lambda[2 * s + side] * mc.dslope[k] * mc.dslope[l] * mc.inv_curvature;
           }
           v[e++] = sum;
         }
   }
 
  private:
-  std::shared_ptr<const UniformCubicSpline> spline_holder_;
-  const UniformCubicSpline& spline_;
+  IntervalFormulationConstraints(const std::string& name, std::shared_ptr<const UniformCubicSpline> sp, int sides,
+                                 std::unique_ptr<constraints::IntervalFormulation> f)
+      : nlp::ConstraintSet(name, Eigen::VectorXd::Zero(sp->spans() * sides * f->constraintsPerInterval()),
+                           Eigen::VectorXd::Constant(sp->spans() * sides * f->constraintsPerInterval(), INFINITY)),
+        spline_(std::move(sp)), sides_(sides), R_(f->constraintsPerInterval()), formulation_(std::move(f)),
+        values_(size()), jacobian_(size() * Local) {
+    for (int i = 0; i < spline_->spans() * sides_; ++i) weights_.push_back(formulation_->makeWeights());
+  }
+
+  std::shared_ptr<const UniformCubicSpline> spline_;
+  int sides_;
+  int R_;
+  std::unique_ptr<constraints::IntervalFormulation> formulation_;
+  std::vector<constraints::IntervalWeights> weights_;
+  Eigen::VectorXd values_, jacobian_;
+};
+
+/// eps - h~ >= 0 (side 0) and eps + h~ >= 0 (side 1) on every interval. Local columns of interval
+/// s: q1 control points s..s+3, then q2 control points s..s+3.
+class BandConstraints final : public IntervalFormulationConstraints<8> {
+ public:
+  BandConstraints(std::shared_ptr<const UniformCubicSpline> sp, Eigen::Index off1, Eigen::Index off2, double eps,
+                  const constraints::FormulationSettings& fs)
+      : IntervalFormulationConstraints<8>("h_band", sp, 2, fs), off_{off1, off2}, eps_(eps),
+        jets_(static_cast<std::size_t>(sp->spans())) {}
+
+ protected:
+  void expand(Eigen::Ref<const Eigen::VectorXd> x) override { expandBothJoints(spline(), x, off_[0], off_[1], jets_); }
+  void fill(int s, int side, std::array<double, kOrder + 1>& coef, LocalMatrix& dcoef) const override {
+    const IntervalJets& J = jets_[static_cast<std::size_t>(s)];
+    const Eigen::Matrix4d& M = spline().spanMatrix(s);
+    const double sign = side == 0 ? -1.0 : 1.0;
+    for (int j = 0; j <= kOrder; ++j) coef[static_cast<std::size_t>(j)] = sign * J.h[j];
+    coef[0] += eps_;
+    for (int a = 0; a < 8; ++a) {
+      const JetK d = J.minus_sin[a / 4] * basisJet(M, a % 4);
+      for (int j = 0; j <= kOrder; ++j) dcoef(j, a) = sign * d[j];
+    }
+  }
+  void secondDerivative(int s, int side, int a, int b, JetK& d2) const override {
+    // h is a sum of functions of one joint each: no cross-joint second derivative.
+    if (a / 4 != b / 4) return;
+    const Eigen::Matrix4d& M = spline().spanMatrix(s);
+    d2 = (side == 0 ? -1.0 : 1.0) * (jets_[static_cast<std::size_t>(s)].minus_cos[a / 4] * basisJet(M, a % 4) *
+                                     basisJet(M, b % 4));
+  }
+  Eigen::Index column(int s, int a) const override { return off_[a / 4] + s + a % 4; }
+
+ private:
+  Eigen::Index off_[2];
+  double eps_;
+  std::vector<IntervalJets> jets_;
+};
+
+/// pi/2 - q1 >= 0 (side 0) and q1 + pi/2 >= 0 (side 1) on every interval (Eliminated variant:
+/// q2 = acos(1 - cos q1) exists and is smooth only there). q1 is cubic on an interval: its Taylor
+/// polynomial is exact, and linear in the control points (no Hessian).
+class Q1BoundConstraints final : public IntervalFormulationConstraints<4> {
+ public:
+  Q1BoundConstraints(std::shared_ptr<const UniformCubicSpline> sp, Eigen::Index off1,
+                     const constraints::FormulationSettings& fs)
+      : IntervalFormulationConstraints<4>("q1_bounds", sp, 2, fs), off_(off1),
+        pieces_(static_cast<std::size_t>(sp->spans())) {}
+
+ protected:
+  void expand(Eigen::Ref<const Eigen::VectorXd> x) override {
+    for (int s = 0; s < spline().spans(); ++s)
+      pieces_[static_cast<std::size_t>(s)] = spline().spanMatrix(s) * x.segment<4>(off_ + s);
+  }
+  void fill(int s, int side, std::array<double, kOrder + 1>& coef, LocalMatrix& dcoef) const override {
+    const Eigen::Matrix4d& M = spline().spanMatrix(s);
+    const Eigen::Vector4d& c = pieces_[static_cast<std::size_t>(s)];
+    const double sign = side == 0 ? -1.0 : 1.0;
+    coef.fill(0.0);
+    for (int j = 0; j < 4; ++j) coef[static_cast<std::size_t>(j)] = sign * c[j];
+    coef[0] += kHalfPi;
+    dcoef.setZero();
+    dcoef.topRows<4>() = sign * M;
+  }
+  void secondDerivative(int, int, int, int, JetK&) const override {}
+  Eigen::Index column(int s, int a) const override { return off_ + s + a; }
+
+ private:
   Eigen::Index off_;
-  Eigen::VectorXd values_, tau_;
-  std::vector<MinCurvature<4>> curvature_;
+  std::vector<Eigen::Vector4d> pieces_;
 };
 
 // ---- cost ---------------------------------------------------------------------------------
@@ -522,7 +487,7 @@ void validate(const TwoLinkSettings& s) {
   if (!std::isfinite(s.rise)) throw InputError("two-link arm: rise must be finite");
   if (!(s.smoothing >= 0.0) || !std::isfinite(s.smoothing))
     throw InputError("two-link arm: smoothing must be a finite number >= 0");
-  if (s.band_samples < 0) throw InputError("two-link arm: band_samples must be >= 0");
+  if (s.samples < 1) throw InputError("two-link arm: samples must be >= 1");
   if (s.dense_samples < 2) throw InputError("two-link arm: dense_samples must be >= 2");
 }
 
@@ -535,6 +500,15 @@ const char* toString(TwoLinkVariant variant) {
     case TwoLinkVariant::Eliminated: return "eliminated";
   }
   return "?";
+}
+
+nlp::SolverSettings twoLinkSolverSettings() {
+  nlp::SolverSettings s;
+  s.max_iterations = 500;
+  s.extra_options["mu_init"] = "1e-6";
+  s.extra_options["slack_bound_push"] = "1e-8";
+  s.extra_options["slack_bound_frac"] = "1e-8";
+  return s;
 }
 
 double twoLinkTargetHeight(const TwoLinkSettings& s) {
@@ -559,6 +533,10 @@ TwoLinkProblemInfo buildTwoLinkProblem(const TwoLinkSettings& settings, nlp::Pro
   info.control_points = n;
   info.q1_offset = problem.addVariableSet(jointSet("q1", q1_0)).offset;
   if (!eliminated) info.q2_offset = problem.addVariableSet(jointSet("q2", q2_0)).offset;
+  constraints::FormulationSettings fs;
+  fs.kind = settings.formulation;
+  fs.order = kOrder;
+  fs.samples = settings.samples;
   switch (settings.variant) {
     case TwoLinkVariant::BothJointsTaylorEquality:
       problem.addConstraintSet(std::make_unique<TaylorEqualityConstraints>(spline, info.q1_offset, info.q2_offset));
@@ -566,12 +544,10 @@ TwoLinkProblemInfo buildTwoLinkProblem(const TwoLinkSettings& settings, nlp::Pro
       break;
     case TwoLinkVariant::BothJointsBand:
       problem.addConstraintSet(
-          std::make_unique<BandConstraints>(spline, info.q1_offset, info.q2_offset, settings.band, settings.band_samples));
-      info.inequalities = 2 * settings.intervals * (1 + settings.band_samples);
+          std::make_unique<BandConstraints>(spline, info.q1_offset, info.q2_offset, settings.band, fs));
       break;
     case TwoLinkVariant::Eliminated:
-      problem.addConstraintSet(std::make_unique<Q1BoundConstraints>(spline, info.q1_offset));
-      info.inequalities = 2 * settings.intervals;
+      problem.addConstraintSet(std::make_unique<Q1BoundConstraints>(spline, info.q1_offset, fs));
       break;
   }
   problem.addCostTerm(std::make_unique<EndHeightCost>(
@@ -581,6 +557,8 @@ TwoLinkProblemInfo buildTwoLinkProblem(const TwoLinkSettings& settings, nlp::Pro
   if (settings.smoothing > 0.0) problem.addCostTerm(std::make_unique<SmoothnessCost>(joints, n, settings.smoothing));
   info.free_variables = eliminated ? n - 1 : 2 * (n - 1);
   problem.finalize();
+  if (settings.variant != TwoLinkVariant::BothJointsTaylorEquality)
+    info.inequalities = static_cast<int>(problem.numConstraints());
   return info;
 }
 

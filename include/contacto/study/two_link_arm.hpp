@@ -12,11 +12,11 @@
 ///    every interval set to zero (IPOPT equalities). This states "h = 0 over the interval" but
 ///    gives N (K + 1) equalities for 2 (N + 3) - 2 free control points: IPOPT refuses the problem
 ///    (not enough degrees of freedom) as soon as N >= 2.
-///  - BothJointsBand: q1, q2 cubic B-splines, -eps <= h <= eps held continuously (continuous-min
-///    of Sec. IV on each interval, one constraint for each side). eps -> 0 is the equality held
-///    over the intervals: the paper's argument says only constant motions remain; for eps > 0 the
-///    admissible motion shrinks like eps^(1/4) (a cubic piece cannot follow q2 = acos(1 - cos q1)
-///    better than O(interval^4)). eps = 1e-4 is the paper's practical remedy.
+///  - BothJointsBand: q1, q2 cubic B-splines, -eps <= h <= eps held on every interval through a
+///    formulation of the constraints layer (one constraint polynomial per side). With the hull
+///    formulation and eps = 0 every Bernstein coefficient of h~ vanishes, i.e. h~ = 0 over each
+///    interval: the equality held over the intervals, as inequalities IPOPT accepts. The paper's
+///    argument says only constant motions remain. eps = 1e-4 is the paper's practical remedy.
 ///  - Eliminated: only q1 is a B-spline, q2 = acos(1 - cos q1) (the explicit solution), with the
 ///    bound -pi/2 <= q1 <= pi/2 held continuously. h = 0 holds by construction.
 ///
@@ -24,6 +24,7 @@
 /// B-splines with N + 3 control points, Taylor order K = 5 on each interval (tau = t - t_mid).
 #include <Eigen/Core>
 
+#include "contacto/constraints/formulation.hpp"
 #include "contacto/nlp/problem.hpp"
 #include "contacto/nlp/solver_settings.hpp"
 #include "contacto/nlp/solver_status.hpp"
@@ -35,21 +36,26 @@ enum class TwoLinkVariant { BothJointsTaylorEquality, BothJointsBand, Eliminated
 /// "taylor-equality", "band", "eliminated".
 const char* toString(TwoLinkVariant variant);
 
+/// IPOPT settings of the study: at most 500 iterations; mu_init = 1e-6 and slack pushes of 1e-8,
+/// because the band constraints start at a value eps (1e-4) far below IPOPT's default push of
+/// 1e-2 (which would make the constant start look infeasible).
+nlp::SolverSettings twoLinkSolverSettings();
+
 struct TwoLinkSettings {
   TwoLinkVariant variant = TwoLinkVariant::BothJointsBand;
   double band = 1e-4;        ///< eps of BothJointsBand (>= 0)
-  /// BothJointsBand: extra rows per side and interval at fixed uniform points (both ends
-  /// included; 1 = the midpoint) next to the continuous minimum. 0 = continuous-min alone.
-  int band_samples = 0;
+  /// How the band (BothJointsBand) and the bound on q1 (Eliminated) are held on each interval.
+  constraints::FormulationKind formulation = constraints::FormulationKind::Hull;
+  int samples = 3;  ///< points per interval for FormulationKind::Sampled
   double duration = 1.0;     ///< T, seconds
   int intervals = 5;         ///< N: spans of the splines = constraint intervals (>= 1)
   double q1_start = -0.5;    ///< rad, in (-pi/2, pi/2)
   double rise = 0.3;         ///< requested y(T) - y(0), m
   /// Weight of the smoothness term sum (P_{i+1} - 2 P_i + P_{i-1})^2 added to (y(T) - target)^2:
   /// makes the optimum unique (the smoothest motion); small enough not to matter for the target.
-  double smoothing = 1e-4;
+  double smoothing = 1e-2;
   int dense_samples = 4001;  ///< uniform samples of [0, T] for the dense check (>= 2)
-  nlp::SolverSettings solver;
+  nlp::SolverSettings solver = twoLinkSolverSettings();
 };
 
 struct TwoLinkResult {
