@@ -50,7 +50,9 @@ TEST(Bernstein, ReproducesThePolynomialAndBoundsItsMinimum) {
       const double t = a + (b - a) * s / 2000.0;
       const double v = powerSum(c, t);
       sampled = std::min(sampled, v);
-      if (s % 200 == 0) EXPECT_NEAR(bernsteinForm(beta, a, b, t), v, tol);
+      if (s % 200 == 0) {
+        EXPECT_NEAR(bernsteinForm(beta, a, b, t), v, tol);
+      }
     }
     EXPECT_LE(*std::min_element(beta.begin(), beta.end()), sampled + tol);
     // The precomputed linear map gives the same coefficients.

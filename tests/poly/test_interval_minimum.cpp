@@ -18,6 +18,9 @@
 namespace cp = contacto::poly;
 
 // Allocation counter for the "allocates nothing" check (counts every operator new in this binary).
+// GCC 12 flags malloc-backed replacements of operator new/delete as mismatched once inlined
+// (a false positive: both sides are replaced here together).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::size_t g_allocations = 0;
 }
@@ -179,8 +182,6 @@ TEST(IntervalMinimum, AllocatesNothing) {
     c[0] = 0.01 * i;
     const auto m = cp::intervalMinimum(c, -0.1, 0.1);
     sink = sink + m.value;
-    std::vector<double>* none = nullptr;  // keep the loop free of allocations
-    (void)none;
   }
   EXPECT_EQ(g_allocations, before);
   // Degree 7 (companion fallback) as well.
