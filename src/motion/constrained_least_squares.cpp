@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
@@ -195,8 +193,6 @@ LeastSquaresResult solveConstrainedLeastSquares(const LeastSquaresProblem& probl
       if (hardInf(cur) <= settings.hard_tolerance) return finish(IkStatus::Converged, it);
       return finish(stalled() ? IkStatus::Infeasible : IkStatus::NumericalFailure, it);
     }
-    if (std::getenv("CONTACTO_IK_TRACE"))
-      std::fprintf(stderr, "it %d theta %.3e soft %.3e step %.3e alpha %.3e rho %.3e\n", it, cur.theta, cur.soft, step_inf, alpha, rho);
     if (with_soft) soft_damping = alpha == 1.0 ? std::max(1e-8, soft_damping / 4) : std::min(1e4, soft_damping * 8);
     const double previous_theta = cur.theta;
     x = xt;

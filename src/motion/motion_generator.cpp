@@ -50,6 +50,12 @@ void validate(const Model& model, const MotionSpec& s) {
     throw InputError(where + "need degree >= 1 and control_points >= degree + 1");
   if (!(s.keyframe_step > 0.0) || s.keyframe_step > s.duration)
     throw InputError(where + "keyframe_step must be in (0, duration]");
+  for (const auto& [joint, factor] : s.joint_posture_weights) {
+    if (!model.hasJoint(joint)) throw InputError(where + "posture weight for unknown joint '" + joint + "'");
+    if (!(factor > 0.0) || !std::isfinite(factor))
+      throw InputError(where + "posture weight of '" + joint + "' must be > 0");
+  }
+  if (!(s.joint_limit_margin >= 0.0)) throw InputError(where + "joint_limit_margin must be >= 0");
   if (!(s.check_rate > 0.0)) throw InputError(where + "check_rate must be > 0");
   if (s.kind == MotionKind::SwayCom && (!(s.sway_frequency > 0.0) || !(s.sway_ramp > 0.0) || s.sway_ramp > 0.5 * s.duration))
     throw InputError(where + "sway needs sway_frequency > 0 and 0 < sway_ramp <= duration / 2");
@@ -126,6 +132,7 @@ GeneratedMotion generateMotion(const Model& model, const MotionSpec& spec, const
   const Eigen::Isometry3d root_pose = linkPoseFromUrdfRoot(model, spec.root_link, q_ref, spec.base_pose);
   const FixedRoot root(model, spec.root_link, root_pose);
   WholeBodyIk ik(model, root);
+  ik.setJointLimitMargin(spec.joint_limit_margin);
   Data<double> data(model);
   forwardKinematics(model, root, data, q_ref);
 
@@ -134,7 +141,11 @@ GeneratedMotion generateMotion(const Model& model, const MotionSpec& spec, const
   for (const auto& l : spec.held_links) held.emplace_back(l, poseOf(model, data, l));
   Eigen::VectorXd q_start = q_ref;
   int iterations = 0;
-  const IkTask posture = IkTask::posture(q_ref, spec.posture_weight);
+  IkTask posture = IkTask::posture(q_ref, spec.posture_weight);
+  if (!spec.joint_posture_weights.empty()) {
+    posture.posture_weights = Eigen::VectorXd::Ones(model.nq());
+    for (const auto& [joint, factor] : spec.joint_posture_weights) posture.posture_weights[model.jointIndex(joint)] = factor;
+  }
 
   if (spec.kind == MotionKind::SingleSupportLowerCom) {
     Eigen::Isometry3d lifted = poseOf(model, data, spec.lifted_link);
@@ -194,10 +205,9 @@ GeneratedMotion generateMotion(const Model& model, const MotionSpec& spec, const
       tasks.push_back(IkTask::pose(model, name, pose.linear(), pose.translation()));
   }
   const int K = std::max(2, static_cast<int>(std::lround(T / spec.keyframe_step)) + 1);
-  GeneratedMotion out{spec, JointMotion{model.jointNames(), fitJointSpline({0.0, T}, Eigen::MatrixXd::Zero(1, 2),
-                                                                          {1, 2, 0.2, 0.0}),
-                                        spec.root_link, root_pose},
-                      com, {}, Eigen::MatrixXd(model.nq(), K), 0, 0.0, held, {}};
+  std::vector<double> times;
+  Eigen::MatrixXd keyframes(model.nq(), K);
+  double max_keyframe_error = 0.0;
   Eigen::VectorXd q = q_start;
   for (int k = 0; k < K; ++k) {
     const double t = T * k / (K - 1);
@@ -209,17 +219,24 @@ GeneratedMotion generateMotion(const Model& model, const MotionSpec& spec, const
       throw NumericError(os.str());
     }
     q = r.q;
-    out.keyframe_times.push_back(t);
-    out.keyframes.col(k) = q;
+    times.push_back(t);
+    keyframes.col(k) = q;
     iterations += r.iterations;
-    out.max_keyframe_error = std::max({out.max_keyframe_error, r.max_position_error, r.max_orientation_error});
+    max_keyframe_error = std::max({max_keyframe_error, r.max_position_error, r.max_orientation_error});
   }
-  out.total_ik_iterations = iterations;
 
   JointSplineOptions fit;
   fit.degree = spec.degree;
   fit.control_points = spec.control_points;
-  out.motion.trajectory = fitJointSpline(out.keyframe_times, out.keyframes, fit);
+  GeneratedMotion out{spec,
+                      JointMotion{model.jointNames(), fitJointSpline(times, keyframes, fit), spec.root_link, root_pose},
+                      com,
+                      times,
+                      keyframes,
+                      iterations,
+                      max_keyframe_error,
+                      held,
+                      {}};
   out.check = checkMotion(model, out.motion, held, orientation_only, com, spec.check_rate);
   return out;
 }

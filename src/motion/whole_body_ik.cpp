@@ -50,6 +50,11 @@ WholeBodyIk::WholeBodyIk(const Model& model, const FixedRoot& root)
   if (root.nbodies() != model.nbodies()) throw InputError("WholeBodyIk: the FixedRoot was built for another model");
 }
 
+void WholeBodyIk::setJointLimitMargin(double margin) {
+  if (!(margin >= 0.0) || !std::isfinite(margin)) throw InputError("WholeBodyIk: joint limit margin must be >= 0");
+  margin_ = margin;
+}
+
 namespace {
 
 void checkTask(const Model& model, const IkTask& t, std::size_t index) {
@@ -123,6 +128,12 @@ IkResult WholeBodyIk::solve(const std::vector<IkTask>& tasks, const Eigen::Vecto
   problem.soft_rows = soft_rows;
   problem.lower = model_.lowerLimits();
   problem.upper = model_.upperLimits();
+  for (int j = 0; j < nq; ++j) {
+    // Shrink finite limits by the margin (never past the middle of the range).
+    const double m = std::min(margin_, 0.5 * (problem.upper[j] - problem.lower[j]));
+    if (std::isfinite(problem.lower[j])) problem.lower[j] += m;
+    if (std::isfinite(problem.upper[j])) problem.upper[j] -= m;
+  }
   Eigen::MatrixXd Jcom(3, nq);
   problem.evaluate = [&](const Eigen::VectorXd& q, Eigen::VectorXd& rh, Eigen::MatrixXd& Jh, Eigen::VectorXd& rs,
                          Eigen::MatrixXd& Js) {

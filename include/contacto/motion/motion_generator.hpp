@@ -51,6 +51,10 @@ struct MotionSpec {
   int degree = 5;
   double keyframe_step = 0.01;         ///< IK keyframe spacing [s]
   double posture_weight = 1e-2;        ///< weight of the posture regularization (soft)
+  /// Per-joint multipliers of the posture weight (joint name -> factor, others 1): e.g. a stiffer
+  /// torso so that the legs, not a chest joint running into its limit, lower the CoM.
+  std::vector<std::pair<std::string, double>> joint_posture_weights;
+  double joint_limit_margin = 0.01;    ///< keyframes stay this far inside joint limits [rad] (fit overshoot)
   double check_rate = 1000.0;          ///< dense check sampling rate [Hz] (>= 1 kHz)
 };
 

@@ -50,6 +50,12 @@ class WholeBodyIk {
   /// Residuals of the tasks at q (same definitions as inside the solver).
   std::vector<IkTaskResidual> residuals(const std::vector<IkTask>& tasks, const Eigen::VectorXd& q);
 
+  /// Keeps the solution at least `margin` inside every finite joint limit (0 by default). Motion
+  /// generation uses a small margin so that the spline fitted through keyframes that touch a
+  /// limit does not overshoot it.
+  void setJointLimitMargin(double margin);
+  double jointLimitMargin() const { return margin_; }
+
   const Model& model() const { return model_; }
   const FixedRoot& root() const { return root_; }
 
@@ -58,6 +64,7 @@ class WholeBodyIk {
   const FixedRoot& root_;
   Data<double> data_;
   Eigen::MatrixXd frame_jacobian_;  // 6 x nq
+  double margin_ = 0.0;
 };
 
 /// World-frame Jacobian (3 x nq) of the whole-body CoM, after forwardKinematics(model, root, data, q):
