@@ -51,6 +51,14 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+
+/// Numbers in messages: enough digits to read, not the 17 of the file format.
+std::string shortNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
 }  // namespace
 
 MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const std::string& source,
@@ -148,14 +156,14 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
         t = v;
         if (!times.empty() && !(t > times.back()))
           fail(source, line_no, col, "time " + cell + " is not greater than the previous time " +
-                                         formatNumber(times.back()) + " (times must increase strictly)");
+                                         shortNumber(times.back()) + " (times must increase strictly)");
         continue;
       }
       const int j = joint_of_column[c];
       if (j >= 0) {
         if (v < lo[j] - options.limit_tolerance || v > hi[j] + options.limit_tolerance)
           fail(source, line_no, col, "joint '" + header[c] + "' = " + cell + " is outside its limits [" +
-                                         formatNumber(lo[j]) + ", " + formatNumber(hi[j]) + "]");
+                                         shortNumber(lo[j]) + ", " + shortNumber(hi[j]) + "]");
         q[j] = v;
       } else {
         base[-2 - j] = v;
@@ -165,7 +173,7 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
       const Eigen::Quaterniond quat(base[3], base[4], base[5], base[6]);
       if (std::abs(quat.norm() - 1.0) > 1e-6)
         fail(source, line_no, base_column[3] + 1,
-             "base quaternion (qw, qx, qy, qz) has norm " + formatNumber(quat.norm()) + ", expected 1");
+             "base quaternion (qw, qx, qy, qz) has norm " + shortNumber(quat.norm()) + ", expected 1");
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.linear() = quat.normalized().toRotationMatrix();
       T.translation() = Eigen::Vector3d(base[0], base[1], base[2]);
@@ -215,7 +223,7 @@ JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, con
           const double da = rotationLog(pose.linear() * options.root_pose.linear().transpose()).norm();
           if (dp > options.root_position_tolerance || da > options.root_orientation_tolerance)
             throw InputError(data.source + ": first data row: the base columns put root link '" + options.root_link +
-                             "' " + formatNumber(dp) + " m / " + formatNumber(da) +
+                             "' " + shortNumber(dp) + " m / " + shortNumber(da) +
                              " rad away from the given root pose");
         }
         continue;
@@ -224,8 +232,8 @@ JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, con
       const double da = rotationLog(pose.linear() * root_pose.linear().transpose()).norm();
       if (dp > options.root_position_tolerance || da > options.root_orientation_tolerance)
         throw InputError(data.source + ": data row " + std::to_string(i + 1) + " (t = " +
-                         formatNumber(data.times[i] + data.time_offset) + "): root link '" + options.root_link +
-                         "' moved by " + formatNumber(dp) + " m / " + formatNumber(da) +
+                         shortNumber(data.times[i] + data.time_offset) + "): root link '" + options.root_link +
+                         "' moved by " + shortNumber(dp) + " m / " + shortNumber(da) +
                          " rad from the first row; the root must stay fixed");
     }
   } else if (!options.has_root_pose) {

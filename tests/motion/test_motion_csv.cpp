@@ -1,0 +1,229 @@
+// CSV motions: a round trip reproduces the motion; every malformed input names file, line, column.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "contacto/core/error.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/motion/motion_csv.hpp"
+#include "robot_fixture.hpp"
+
+using namespace contacto;
+using contacto::motion_testing::robot;
+using contacto::motion_testing::RobotSetup;
+using contacto::motion_testing::shippedMotion;
+
+namespace {
+
+std::filesystem::path tempPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("contacto_motion_" + std::to_string(::getpid()) + "_" + name);
+}
+
+/// Max joint difference of two motions over a dense grid (2 kHz).
+double maxDifference(const JointMotion& a, const JointMotion& b) {
+  double e = 0;
+  const double T = a.duration();
+  const int n = static_cast<int>(T * 2000);
+  for (int i = 0; i <= n; ++i) e = std::max(e, (a.position(T * i / n) - b.position(T * i / n)).cwiseAbs().maxCoeff());
+  return e;
+}
+
+MotionCsvLoadOptions optionsLike(const JointMotion& m) {
+  MotionCsvLoadOptions o;
+  o.root_link = m.root_link;
+  o.spline.degree = m.trajectory.degree();
+  o.spline.control_points = m.trajectory.numControlPoints();
+  return o;
+}
+
+/// A small valid CSV on HRP-2: every joint at half-sitting, three rows.
+std::string validCsv(const RobotSetup& r, int rows = 8) {
+  std::ostringstream os;
+  os << "t";
+  for (const auto& n : r.model.jointNames()) os << "," << n;
+  os << "\n";
+  for (int i = 0; i < rows; ++i) {
+    os << 0.1 * i;
+    for (int j = 0; j < r.model.nq(); ++j) os << "," << r.half_sitting[j];
+    os << "\n";
+  }
+  return os.str();
+}
+
+void expectCsvError(const RobotSetup& r, const std::string& text, const std::string& needle,
+                    const MotionCsvReadOptions& options = {}) {
+  try {
+    parseMotionCsv(r.model, text, "motion.csv", options);
+    FAIL() << "expected InputError containing '" << needle << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+std::string replaceCell(const std::string& text, int line, int column, const std::string& value) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string l;
+  for (int i = 1; std::getline(in, l); ++i) {
+    if (i == line) {
+      std::vector<std::string> cells;
+      std::stringstream ss(l);
+      std::string c;
+      while (std::getline(ss, c, ',')) cells.push_back(c);
+      cells[static_cast<std::size_t>(column - 1)] = value;
+      l.clear();
+      for (std::size_t k = 0; k < cells.size(); ++k) l += (k ? "," : "") + cells[k];
+    }
+    out << l << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+TEST(MotionCsv, RoundTripOfEveryShippedMotionReproducesIt) {
+  // Sampling every 10 ms and refitting on the same knots reproduces the spline: the samples
+  // determine it (least squares of a spline in the same space), up to the 17-digit rounding.
+  for (const auto& name : shippedMotionNames()) {
+    const GeneratedMotion& g = shippedMotion(name);
+    const RobotSetup& r = robot(name.substr(0, name.find('_')));
+    const auto path = tempPath(name + ".csv");
+    writeMotionCsv(path.string(), r.model, g.motion, 0.01);
+    const JointMotion back = loadMotionCsv(r.model, path.string(), optionsLike(g.motion));
+    std::filesystem::remove(path);
+    EXPECT_LT(maxDifference(g.motion, back), 1e-9) << name;
+    // The base columns placed the root where the motion has it.
+    EXPECT_LT((back.root_pose.matrix() - g.motion.root_pose.matrix()).cwiseAbs().maxCoeff(), 1e-12) << name;
+    EXPECT_EQ(back.trajectory.breakpoints().size(), g.motion.trajectory.breakpoints().size());
+  }
+}
+
+TEST(MotionCsv, ShippedCsvFilesMatchTheGenerator) {
+  for (const auto& name : shippedMotionNames()) {
+    const GeneratedMotion& g = shippedMotion(name);
+    const RobotSetup& r = robot(name.substr(0, name.find('_')));
+    const std::string path = contacto::testing::dataDir() + "/motions/" + name + ".csv";
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    const JointMotion m = loadMotionCsv(r.model, path, optionsLike(g.motion));
+    // The keyframe IK stops when its step is below 1e-8 rad, so another compiler or flag set may
+    // land a few 1e-9 rad elsewhere: 1e-6 rad still tells a stale file from a current one.
+    EXPECT_LT(maxDifference(g.motion, m), 1e-6) << name;
+  }
+}
+
+TEST(MotionCsv, WriterUsesSeventeenDigitsAndTheBaseOfTheUrdfRoot) {
+  const GeneratedMotion& g = shippedMotion("hrp2_lower_com");
+  const RobotSetup& r = robot("hrp2");
+  const std::string text = formatMotionCsv(r.model, g.motion, 0.5);
+  const MotionCsvData d = parseMotionCsv(r.model, text, "x.csv");
+  ASSERT_TRUE(d.has_base);
+  ASSERT_EQ(d.times.size(), 6u);  // 0, 0.5, ..., 2.0 and T = 2.2
+  EXPECT_DOUBLE_EQ(d.times.back(), 2.2);
+  // 17 significant digits: the parsed values are the written doubles, bit for bit.
+  Eigen::VectorXd q(r.model.nq());
+  for (std::size_t i = 0; i < d.times.size(); ++i) {
+    g.motion.trajectory.evaluate(d.times[i], 0, q);  // the evaluation the writer uses
+    EXPECT_EQ((d.q.col(static_cast<Eigen::Index>(i)) - q).cwiseAbs().maxCoeff(), 0.0);
+  }
+  // At t = 0 (half-sitting) the base is where halfsitting.yaml puts it: (0, 0, base_height), identity.
+  EXPECT_LT((d.base_poses[0].translation() - Eigen::Vector3d(0, 0, r.info.base_height)).norm(), 1e-6);
+  EXPECT_LT((d.base_poses[0].linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-6);
+  // Lowering the CoM by 0.10 m lowers the waist too.
+  EXPECT_LT(d.base_poses.back().translation().z(), r.info.base_height - 0.05);
+}
+
+TEST(MotionCsv, ErrorsNameFileLineAndColumn) {
+  const RobotSetup& r = robot("hrp2");
+  const std::string ok = validCsv(r);
+  ASSERT_NO_THROW(parseMotionCsv(r.model, ok, "motion.csv"));
+  const int nq = r.model.nq();
+  // Unknown joint in the header (column 3).
+  expectCsvError(r, replaceCell(ok, 1, 3, "KNEE_OF_ANOTHER_ROBOT"), "motion.csv:1:3: unknown joint 'KNEE_OF_ANOTHER_ROBOT'");
+  // Duplicate joint column.
+  expectCsvError(r, replaceCell(ok, 1, 3, r.model.jointNames()[0]), "motion.csv:1:3: duplicate column");
+  // Time column missing.
+  expectCsvError(r, replaceCell(ok, 1, 1, "time"), "motion.csv:1:1: first column must be `t`");
+  // Non-increasing time on line 5 (4th data row): equal to the previous.
+  expectCsvError(r, replaceCell(ok, 5, 1, "0.2"), "motion.csv:5:1: time 0.2 is not greater");
+  // Value outside the joint limits: RLEG_JOINT3 (knee, column 5) below its lower limit.
+  expectCsvError(r, replaceCell(ok, 4, 5, "-0.5"), "motion.csv:4:5: joint 'RLEG_JOINT3' = -0.5 is outside its limits");
+  // Non-numeric and non-finite cells.
+  expectCsvError(r, replaceCell(ok, 3, 7, "abc"), "motion.csv:3:7: column 'RLEG_JOINT5': not a number: 'abc'");
+  expectCsvError(r, replaceCell(ok, 3, 7, "0.1x"), "motion.csv:3:7:");
+  expectCsvError(r, replaceCell(ok, 6, 2, "nan"), "motion.csv:6:2: column 'RLEG_JOINT0': non-finite");
+  expectCsvError(r, replaceCell(ok, 6, 2, ""), "motion.csv:6:2: column 'RLEG_JOINT0': not a number");
+  // Wrong column count.
+  {
+    std::string bad = ok;
+    bad.insert(bad.find('\n', bad.find('\n') + 1), ",0.0");  // extra cell on line 2
+    expectCsvError(r, bad, "motion.csv:2: expected " + std::to_string(nq + 1) + " columns (as the header), got " +
+                               std::to_string(nq + 2));
+  }
+  // Too few samples.
+  expectCsvError(r, validCsv(r, 1), "too few samples: 1 data rows");
+  MotionCsvReadOptions need10;
+  need10.min_samples = 10;
+  expectCsvError(r, ok, "too few samples: 8 data rows, need at least 10", need10);
+  // Missing joint without a default posture; accepted with one.
+  {
+    std::string header_only_some = "t,RLEG_JOINT0\n0,0\n0.1,0\n";
+    expectCsvError(r, header_only_some, "motion.csv:1: no column for joint 'RLEG_JOINT1'");
+    MotionCsvReadOptions o;
+    o.default_posture = r.half_sitting;
+    const MotionCsvData d = parseMotionCsv(r.model, header_only_some, "m.csv", o);
+    EXPECT_EQ(d.missing_joints.size(), static_cast<std::size_t>(nq - 1));
+    EXPECT_EQ(d.q(3, 1), r.half_sitting[3]);
+  }
+  // Incomplete base columns.
+  expectCsvError(r, replaceCell(ok, 1, 2, "base.x"), "incomplete base columns: missing base.y");
+  expectCsvError(r, "", "empty file");
+}
+
+TEST(MotionCsv, BaseColumnsMustKeepTheRootFixedAndBeUnitQuaternions) {
+  const GeneratedMotion& g = shippedMotion("jvrc1_lower_com");
+  const RobotSetup& r = robot("jvrc1");
+  const std::string text = formatMotionCsv(r.model, g.motion, 0.1);
+  const int nq = r.model.nq();
+  // Move the base 1 cm on line 10 without changing the joints: the right sole would move.
+  std::istringstream in(text);
+  std::string l;
+  for (int i = 1; i <= 10; ++i) std::getline(in, l);
+  std::stringstream ss(l);
+  std::vector<std::string> cells;
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+  const double bx = std::stod(cells[static_cast<std::size_t>(nq + 1)]);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", bx + 0.01);
+  const std::string moved = replaceCell(text, 10, nq + 2, buf);
+  MotionCsvLoadOptions o = optionsLike(g.motion);
+  try {
+    motionFromCsvData(r.model, parseMotionCsv(r.model, moved, "sway.csv"), o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sway.csv: data row 9"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("root link 'R_ANKLE_P_S' moved by 0.01"), std::string::npos) << e.what();
+  }
+  // Non-unit quaternion (qw column).
+  expectCsvError(r, replaceCell(text, 3, nq + 5, "0.5"), ":3:" + std::to_string(nq + 5) + ": base quaternion");
+  // No base columns and no root pose: cannot place the root.
+  const std::string no_base = formatMotionCsv(r.model, g.motion, 0.1, false);
+  EXPECT_THROW(motionFromCsvData(r.model, parseMotionCsv(r.model, no_base, "nb.csv"), o), InputError);
+  o.has_root_pose = true;
+  o.root_pose = g.motion.root_pose;
+  EXPECT_LT(maxDifference(g.motion, motionFromCsvData(r.model, parseMotionCsv(r.model, no_base, "nb.csv"), o)), 1e-6);
+  // More control points than samples: the fit is ill-posed, the message names the file.
+  o.spline.control_points = 40;
+  try {
+    motionFromCsvData(r.model, parseMotionCsv(r.model, no_base, "nb.csv"), o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nb.csv: "), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readMotionCsv(r.model, "/nonexistent/motion.csv"), InputError);
+}
