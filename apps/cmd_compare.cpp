@@ -1,0 +1,61 @@
+// `contacto compare SCENARIO.yaml --out DIR [--rate HZ] [--mu MU] [--formulations LIST]`: solves the
+// scenario with every constraint formulation (continuous-min, continuous-critical, sampled with one
+// and with four samples per interval, hull), checks each solution densely, prints the table and
+// writes DIR/compare.{md,csv,json} (each atomically).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "command.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/study/formulation_comparison.hpp"
+#include "contacto/study/frontier.hpp"
+#include "contacto/study/scenario_input.hpp"
+
+namespace contacto::cli {
+namespace {
+
+struct CompareOptions {
+  std::string scenario, out, formulations;
+  double rate = 1000.0, mu = 0.0;
+  bool quiet = false;
+};
+
+int runCompare(const CompareOptions& o) {
+  const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
+  if (!o.quiet) std::fprintf(stderr, "contacto compare: %s: building the problem\n", o.scenario.c_str());
+  study::StudyProblem p = study::loadStudyProblem(o.scenario);
+  if (o.mu != 0.0) {
+    if (!(o.mu > 0.0)) throw InputError("--mu: expected a friction coefficient > 0, got " + std::to_string(o.mu));
+    p.input = study::withFriction(p.input, o.mu);
+  }
+  study::Comparison cmp;
+  cmp.scenario = p.name;
+  cmp.mu = p.input.contacts.root().mu;
+  cmp.contact_points = static_cast<int>(p.input.contacts.pointCount());
+  for (const study::FormulationCase& c : cases) {
+    if (!o.quiet) std::fprintf(stderr, "contacto compare: %s ...\n", c.label.c_str());
+    cmp.rows.push_back(study::runCase(p.input, c, o.rate));
+  }
+  study::writeComparison(cmp, o.out);
+  std::printf("%s", study::comparisonMarkdown(cmp).c_str());
+  std::printf("\noutputs: %s/compare.{md,csv,json}\n", o.out.c_str());
+  return kExitSolved;
+}
+
+const CommandRegistrar registrar{Command{
+    "compare", "Solve a scenario with every constraint formulation and tabulate the dense checks",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<CompareOptions>();
+      sub.add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
+      sub.add_option("--out,-o", o->out, "Output directory (compare.md, compare.csv, compare.json)")->required();
+      sub.add_option("--rate", o->rate, "Dense check rate [Hz] (plus the intervals' critical points)");
+      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      sub.add_option("--formulations", o->formulations,
+                     "Comma-separated subset of continuous-min, continuous-critical, sampled-x1, sampled-x4, hull");
+      sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      return [o] { return runCompare(*o); };
+    }}};
+
+}  // namespace
+}  // namespace contacto::cli

@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// One force problem solved with every constraint formulation (paper Sec. IV and its baselines),
+/// each solution checked densely with the exact functions (no Taylor series): the evidence for
+/// "continuous holds at every instant, sampled does not, the hull is conservative".
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "contacto/forces/force_optimization.hpp"
+
+namespace contacto::study {
+
+/// A formulation with its parameters, as one column of a comparison.
+struct FormulationCase {
+  std::string label;  ///< e.g. "sampled-x4"
+  ConstraintFormulation formulation = ConstraintFormulation::ContinuousMin;
+  int samples_per_interval = 1;  ///< Sampled only
+};
+
+/// continuous-min, continuous-critical, sampled-x1 (one sample per interval: as many constraints
+/// as continuous-min), sampled-x4 (four times as many), hull.
+std::vector<FormulationCase> standardCases();
+
+/// Dense check times: uniform at `rate` Hz on [t0, t1], both ends included.
+std::vector<double> denseTimes(double t0, double t1, double rate);
+
+/// A solution is called truly feasible when the dense check finds every cone margin and normal
+/// force >= -kFeasibilityTolerance (N) (IPOPT's own constraint tolerance is 1e-8 on the Taylor
+/// models; 1e-6 N leaves room for the truncation error the paper quotes).
+inline constexpr double kFeasibilityTolerance = 1e-6;
+
+/// Outcome of one formulation on one problem.
+struct CaseOutcome {
+  FormulationCase formulation;
+  SolverStatus status = SolverStatus::Error;
+  std::string message;
+  int iterations = 0;
+  double setup_time_s = 0.0, solve_time_s = 0.0;  ///< wall time
+  double objective = 0.0;                          ///< integral of |f|^2 (+ regularization)
+  int variables = 0, constraints = 0, intervals = 0;
+  DenseCheck dense;  ///< at denseTimes(rate) plus the intervals' critical points
+  /// Sampled: max(0, -min(cone margin, normal force)) over the dense check, i.e. the worst
+  /// violation between the samples (the samples themselves are constrained). NaN otherwise.
+  double violation_between_samples = 0.0;
+  bool solved() const;
+  /// solved() and the dense minima >= -kFeasibilityTolerance.
+  bool denselyFeasible() const;
+};
+
+/// input with the formulation of `c` (copy).
+ForceOptimizationInput withFormulation(const ForceOptimizationInput& input, const FormulationCase& c);
+
+/// Solve `input` with `c` and check densely at `rate` Hz (plus critical points). No solution
+/// (IPOPT failed) still gets a dense check of the point IPOPT returned.
+CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate = 1000.0);
+
+/// One scenario, every case.
+struct Comparison {
+  std::string scenario;
+  double mu = 0.0;  ///< friction coefficient of the root surface
+  int contact_points = 0;
+  std::vector<CaseOutcome> rows;
+};
+
+Comparison compareFormulations(const ForceOptimizationInput& input, const std::string& scenario,
+                               const std::vector<FormulationCase>& cases, double rate = 1000.0);
+
+/// Table as Markdown / CSV / JSON text.
+std::string comparisonMarkdown(const Comparison& comparison);
+std::string comparisonCsv(const Comparison& comparison);
+std::string comparisonJson(const Comparison& comparison);
+
+/// Writes compare.md, compare.csv and compare.json into dir (created if needed), each atomically.
+void writeComparison(const Comparison& comparison, const std::filesystem::path& dir);
+
+}  // namespace contacto::study
+
+namespace contacto::study {
+
+/// The standard cases whose labels are listed (comma-separated, e.g. "continuous-min,hull"); an
+/// empty list means all of them. InputError naming `field` and the accepted labels otherwise.
+std::vector<FormulationCase> selectCases(const std::string& labels, const std::string& field = "--formulations");
+
+}  // namespace contacto::study
