@@ -33,8 +33,6 @@ inline void checkSizes(const Model& model, const FixedRoot& root, std::size_t da
 /// Position pass on a raw array of nq joint values.
 template <class S, class QVec>
 void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, const QVec& q) {
-  using std::cos;
-  using std::sin;
   const auto& bodies = model.bodies();
   const std::size_t rb = root.rootBody();
   data.rotation[rb] = castMatrix<S>(root.rootBodyPose().linear());
@@ -57,7 +55,8 @@ void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, 
       RM = RJ;
       pM = pJ + scaled(axisW, theta);
     } else {
-      const S c = cos(theta), s = sin(theta);
+      S s, c;
+      sinCos(theta, s, c);
       RM = st.axisKind >= 0 ? mulAxisRotation(RJ, st.axisKind, c, s) : mul(RJ, axisRotation<S>(st.axis, c, s));
       pM = pJ;
     }
@@ -185,6 +184,12 @@ Vector3<Scalar> centerOfMass(const Model& model, const Data<Scalar>& data) {
   const double inv = 1.0 / model.totalMass();
   return Vector3<Scalar>(c[0] * inv, c[1] * inv, c[2] * inv);
 }
+
+/// World pose of `link` when the URDF root link is at `base_pose` and the joints at q (double).
+/// Setup helper (allocates a Data): gives a support foot the world pose it has at a posture, to
+/// build FixedRoot(model, foot, linkPoseFromBase(model, foot, base_pose, q_halfsitting)).
+Eigen::Isometry3d linkPoseFromBase(const Model& model, std::size_t link, const Eigen::Isometry3d& base_pose,
+                                   const Eigen::VectorXd& q);
 
 /// Geometric Jacobian (double) of a point attached to `link`, at `point_in_link`, with respect to q:
 /// J (6 x nq) maps qdot to [linear velocity of the point; angular velocity of the link], world
