@@ -1,0 +1,276 @@
+// The assembled force problem against independent references: interval construction vs. the
+// splines' knots, Jacobian / Hessian vs. central finite differences (nlp::checkDerivatives), the
+// exact cost integral vs. dense quadrature of the Taylor model, and the Taylor models of forces
+// and constraint functions vs. the exact functions (ForceEvaluator: no Taylor series).
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "contacto/contact/friction.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/forces/force_nlp.hpp"
+#include "contacto/forces/intervals.hpp"
+#include "contacto/forces/row_weights.hpp"
+#include "contacto/nlp/derivative_check.hpp"
+#include "contacto/poly/polynomial.hpp"
+#include "scenarios.hpp"
+
+using namespace contacto;
+using namespace contacto::testing;
+
+namespace {
+
+double polyAt(const Eigen::MatrixXd& coeffs, int row, double tau) {
+  double v = 0.0;
+  for (Eigen::Index m = coeffs.cols() - 1; m >= 0; --m) v = v * tau + coeffs(row, m);
+  return v;
+}
+
+}  // namespace
+
+TEST(ForceIntervals, MergeAndSubdivide) {
+  const auto b = mergeBreakpoints({{0.0, 1.0, 2.0}, {0.0, 0.5, 1.0 + 1e-16, 2.0}});
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_DOUBLE_EQ(b[1], 0.5);
+  const auto iv = subdivideIntervals(b, 0.4);
+  // [0, .5] -> 2 pieces, [.5, 1] -> 2, [1, 2] -> 3
+  ASSERT_EQ(iv.size(), 7u);
+  for (std::size_t i = 0; i < iv.size(); ++i) {
+    EXPECT_LE(iv[i].second - iv[i].first, 0.4 + 1e-15);
+    if (i > 0) {
+      EXPECT_EQ(iv[i].first, iv[i - 1].second);
+    }
+  }
+  EXPECT_EQ(iv.front().first, 0.0);
+  EXPECT_EQ(iv.back().second, 2.0);
+  // exactly max_length stays one piece
+  EXPECT_EQ(subdivideIntervals({0.0, 0.2, 0.4}, 0.2).size(), 2u);
+  EXPECT_THROW(subdivideIntervals(b, 0.0), InputError);
+  EXPECT_THROW(mergeBreakpoints({{0.0, 1.0}, {0.0, 2.0}}), InputError);
+  EXPECT_THROW(mergeBreakpoints({{0.0, 1.0, 0.5}}), InputError);
+}
+
+TEST(ForceIntervals, NeverStraddleAKnotOfMotionOrForceSpline) {
+  for (const int motionCps : {16, 22, 13}) {
+    TestMotionOptions o;
+    o.motion_control_points = motionCps;
+    ForceOptimizationInput in = makeInput(hrp2Spec(), o);
+    in.settings.max_interval_length = 0.15;
+    const ForceProblemSetup setup(in);
+    std::vector<double> knots = in.motion.breakpoints();
+    const BSpline f = setup.forceSpline(Eigen::VectorXd::Zero(setup.numVariables()));
+    knots.insert(knots.end(), f.breakpoints().begin(), f.breakpoints().end());
+    const double T = in.motion.t1() - in.motion.t0();
+    double covered = 0.0;
+    for (const auto& iv : setup.intervals()) {
+      EXPECT_LE(iv.t_b - iv.t_a, 0.15 * (1 + 1e-12));
+      covered += iv.t_b - iv.t_a;
+      for (const double k : knots) EXPECT_FALSE(k > iv.t_a + 1e-12 * T && k < iv.t_b - 1e-12 * T) << k;
+    }
+    EXPECT_NEAR(covered, T, 1e-12);
+    if (motionCps == 22) {
+      EXPECT_EQ(setup.intervals().size(), 17u);  // aligned uniform knots
+    }
+  }
+}
+
+TEST(ForceRowWeights, FormulationsAgreeWithDirectEvaluation) {
+  // g(tau) = (tau - 0.03)^2 - 0.001 on [-0.1, 0.1]: min at 0.03, value -0.001.
+  const double h = 0.1;
+  const double c[4] = {0.0009 - 0.001, -0.06, 1.0, 0.0};
+  double w[16], gw[16], tau[16];
+  RowWeights min(ConstraintFormulation::ContinuousMin, 3, h, 1);
+  min.compute(c, w, gw, tau);
+  EXPECT_NEAR(tau[0], 0.03, 1e-12);
+  double v = 0.0;
+  for (int m = 0; m < 4; ++m) v += w[m] * c[m];
+  EXPECT_NEAR(v, -0.001, 1e-14);
+  RowWeights hull(ConstraintFormulation::Hull, 3, h, 1);
+  hull.compute(c, w, gw, tau);
+  double bmin = 1e9;
+  for (int r = 0; r < 4; ++r) {
+    double b = 0.0;
+    for (int m = 0; m < 4; ++m) b += w[4 * r + m] * c[m];
+    bmin = std::min(bmin, b);
+  }
+  EXPECT_LE(bmin, -0.001 + 1e-15);  // hull bound <= true minimum
+  RowWeights crit(ConstraintFormulation::ContinuousCritical, 3, h, 1);
+  EXPECT_EQ(crit.rows(), 4);
+  crit.compute(c, w, gw, tau);
+  EXPECT_DOUBLE_EQ(tau[0], -h);
+  EXPECT_DOUBLE_EQ(tau[1], h);
+  EXPECT_NEAR(tau[2], 0.03, 1e-12);
+  RowWeights sampled(ConstraintFormulation::Sampled, 3, h, 4);
+  sampled.compute(c, w, gw, tau);
+  for (int r = 0; r < 4; ++r) {
+    double b = 0.0;
+    for (int m = 0; m < 4; ++m) b += w[4 * r + m] * c[m];
+    EXPECT_NEAR(b, (tau[r] - 0.03) * (tau[r] - 0.03) - 0.001, 1e-15);
+  }
+}
+
+TEST(ForceProblem, SizesMatchThePaperDoubleSupport) {
+  const ForceOptimizationInput in = makeInput(hrp2Spec());
+  ForceNlp nlp(in);
+  EXPECT_EQ(nlp.setup().reducedDimension(), 18);
+  EXPECT_EQ(nlp.problem().numVariables(), 360);  // paper: 360 variables
+  const auto ni = static_cast<Eigen::Index>(nlp.setup().intervals().size());
+  EXPECT_EQ(nlp.problem().numConstraints(), ni * 8 * 2);  // paper: 176 with N = 11
+}
+
+class ForceDerivatives
+    : public ::testing::TestWithParam<std::tuple<ConstraintFormulation, FrictionModel, bool, bool>> {};
+
+TEST_P(ForceDerivatives, JacobianAndHessianMatchFiniteDifferences) {
+  const auto [formulation, friction, single, envelope] = GetParam();
+  TestMotionOptions o;
+  o.single_support = single;
+  o.motion_control_points = 13;  // knots not aligned with the force spline's: more, shorter intervals
+  ForceOptimizationInput in = makeInput(hrp2Spec(), o);
+  in.settings.force_control_points = 8;
+  in.settings.formulation = formulation;
+  in.settings.friction = friction;
+  in.settings.samples_per_interval = 3;
+  in.settings.regularization = 1e-3;
+  in.settings.envelope_hessian = envelope;
+  ForceNlp nlp(in);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::VectorXd x = nlp.initialPoint();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += 5.0 * gauss(rng);  // N: off the smooth optimum
+  Eigen::VectorXd lambda(nlp.problem().numConstraints());
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda(i) = gauss(rng);
+  const bool exactHessian = formulation == ConstraintFormulation::Sampled || formulation == ConstraintFormulation::Hull ||
+                            (formulation == ConstraintFormulation::ContinuousMin && envelope);
+  if (exactHessian) {
+    // tau free: eq. (17) for the Jacobian of g_min; the Hessian includes the envelope term of
+    // rows at a moving interior minimum, so both are exact derivatives of the rows.
+    const auto r = nlp::checkDerivatives(nlp.problem(), x, lambda, 0.7, 1e-5);
+    EXPECT_LT(r.gradient.max_rel, 1e-6);
+    EXPECT_LT(r.jacobian.max_rel, 1e-6) << "row " << r.jacobian.worst_row << " col " << r.jacobian.worst_col;
+    ASSERT_TRUE(r.hessian_checked);
+    EXPECT_LT(r.hessian.max_rel, 1e-6) << "row " << r.hessian.worst_row << " col " << r.hessian.worst_col;
+  } else {
+    // Jacobian with tau free: the constraints layer's gradient weights include the motion of the
+    // real parts of complex roots of g~' (implicit differentiation).
+    const auto r = nlp::checkDerivatives(nlp.problem(), x, lambda, 0.7, 1e-5);
+    EXPECT_LT(r.jacobian.max_rel, 1e-6) << "row " << r.jacobian.worst_row << " col " << r.jacobian.worst_col;
+    // The Hessian omits the motion of those points (and, without the envelope term, of the
+    // minimizers): check it at fixed tau.
+    nlp.problem().setVariables(x);
+    nlp.constraints().freezeWeights(true);
+    const auto rf = nlp::checkDerivatives(nlp.problem(), x, lambda, 0.7, 1e-5);
+    EXPECT_LT(rf.hessian.max_rel, 1e-6) << "row " << rf.hessian.worst_row << " col " << rf.hessian.worst_col;
+    nlp.constraints().freezeWeights(false);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllFormulations, ForceDerivatives,
+    ::testing::Values(std::make_tuple(ConstraintFormulation::ContinuousMin, FrictionModel::ExactCone, false, false),
+                      std::make_tuple(ConstraintFormulation::ContinuousMin, FrictionModel::ExactCone, false, true),
+                      std::make_tuple(ConstraintFormulation::ContinuousCritical, FrictionModel::ExactCone, false, false),
+                      std::make_tuple(ConstraintFormulation::Sampled, FrictionModel::ExactCone, false, false),
+                      std::make_tuple(ConstraintFormulation::Hull, FrictionModel::ExactCone, false, false),
+                      std::make_tuple(ConstraintFormulation::ContinuousMin, FrictionModel::Pyramid, false, true),
+                      std::make_tuple(ConstraintFormulation::ContinuousMin, FrictionModel::ExactCone, true, true)));
+
+TEST(ForceCost, ExactIntegralMatchesDenseQuadratureOfTheTaylorModel) {
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  in.settings.regularization = 0.0;
+  const ForceProblemSetup setup(in);
+  const Eigen::VectorXd x = setup.unconstrainedMinimizer();
+  const int n = setup.order() + 1;
+  Eigen::MatrixXd f(3, n);
+  double quad = 0.0, exactQuad = 0.0;
+  ForceEvaluator ev(in, setup.forceSpline(x));
+  ForceSample s;
+  for (const auto& iv : setup.intervals()) {
+    // composite Simpson, 400 panels: error ~ h^5 f'''' / 400^4, far below the tolerance
+    const int panels = 400;
+    for (int i = 0; i <= panels; ++i) {
+      const double tau = -iv.h + 2.0 * iv.h * i / panels;
+      const double wgt = (i == 0 || i == panels) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      double sq = 0.0;
+      for (const auto& pm : iv.points) {
+        setup.worldForceCoefficients(iv, pm, x, f);
+        for (int a = 0; a < 3; ++a) sq += std::pow(polyAt(f, a, tau), 2);
+      }
+      quad += wgt * sq * (2.0 * iv.h / panels) / 3.0;
+      ev.evaluate(iv.t_mid + tau, s);
+      double ex = 0.0;
+      for (const auto& p : s.points) ex += p.force.squaredNorm();
+      exactQuad += wgt * ex * (2.0 * iv.h / panels) / 3.0;
+    }
+  }
+  const double c = setup.cost(x);
+  EXPECT_NEAR(c, quad, 1e-10 * quad);
+  // and the Taylor model's integral is close to the exact functions' integral
+  std::cout << "[ cost ] exact-integral-of-Taylor-model " << c << " quadrature-of-exact-f " << exactQuad
+            << " rel.diff " << std::abs(c - exactQuad) / exactQuad << "\n";
+  EXPECT_NEAR(c, exactQuad, 1e-6 * exactQuad);
+  // The unconstrained minimizer is a minimizer: the cost grows along random directions.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  for (int k = 0; k < 5; ++k) {
+    Eigen::VectorXd d(x.size());
+    for (Eigen::Index i = 0; i < d.size(); ++i) d(i) = g(rng);
+    EXPECT_GT(setup.cost(x + 1e-3 * d), c);
+    EXPECT_GT(setup.cost(x - 1e-3 * d), c);
+  }
+}
+
+class ForceTaylorAccuracy : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ForceTaylorAccuracy, TaylorModelsMatchExactFunctions) {
+  TestMotionOptions o;
+  o.single_support = GetParam();
+  o.motion_control_points = 16;  // 11 motion spans of 0.2 s
+  ForceOptimizationInput in = makeInput(hrp2Spec(), o);
+  in.settings.force_control_points = 14;  // 11 spans: aligned, intervals of 0.2 s as in the paper
+  const ForceProblemSetup setup(in);
+  ASSERT_EQ(setup.intervals().size(), 11u);
+  const Eigen::VectorXd x = setup.unconstrainedMinimizer();
+  ForceEvaluator ev(in, setup.forceSpline(x));
+  const int n = setup.order() + 1;
+  Eigen::MatrixXd f(3, n);
+  std::vector<double> cn(n), cc(n);
+  ForceSample s;
+  const double W = setup.referenceForce();
+  double maxForce = 0, maxNormal = 0, maxCone = 0, maxWrench = 0;
+  for (const auto& iv : setup.intervals()) {
+    for (int i = 0; i <= 40; ++i) {
+      const double tau = -iv.h + 2.0 * iv.h * i / 40;
+      ev.evaluate(iv.t_mid + tau, s);
+      for (int r = 0; r < 6; ++r) maxWrench = std::max(maxWrench, std::abs(polyAt(iv.wrench, r, tau) - s.wrench_df(r)));
+      for (const auto& pm : iv.points) {
+        // the sample's points are in set order; find this parametrization point by name/index
+        const int surf = setup.surfaceOfPoint(pm.point);
+        const std::string& name = in.contacts.surface(surf).name;
+        const PointSample* ps = nullptr;
+        for (const auto& p : s.points)
+          if (p.contact == name && p.index == setup.indexInSurface(pm.point)) ps = &p;
+        ASSERT_NE(ps, nullptr);
+        setup.worldForceCoefficients(iv, pm, x, f);
+        for (int a = 0; a < 3; ++a) maxForce = std::max(maxForce, std::abs(polyAt(f, a, tau) - ps->force(a)));
+        setup.functionCoefficients(iv, pm, PointFunction::Normal, x, cn.data());
+        setup.functionCoefficients(iv, pm, PointFunction::Cone, x, cc.data());
+        const double gn = ps->normal_inward.dot(ps->force);
+        const double gc = pm.mu * pm.mu * gn * gn - (ps->force - gn * ps->normal_inward).squaredNorm();
+        maxNormal = std::max(maxNormal, std::abs(poly::evaluate(cn, tau) - gn));
+        maxCone = std::max(maxCone, std::abs(poly::evaluate(cc, tau) - gc));
+      }
+    }
+  }
+  std::cout << "[ taylor ] K = " << setup.order() << ", intervals of " << 2 * setup.intervals()[0].h
+            << " s: max |d_f~ - d_f| = " << maxWrench << ", max |f~ - f| = " << maxForce
+            << " N, max |g~_n - g_n| = " << maxNormal << " N, max |g~_c - g_c| = " << maxCone
+            << " N^2 (relative to W = " << W << " N: " << maxForce / W << ", cone " << maxCone / (W * W) << ")\n";
+  EXPECT_LT(maxForce / W, 1e-5);
+  EXPECT_LT(maxCone / (W * W), 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(DoubleAndSingleSupport, ForceTaylorAccuracy, ::testing::Values(false, true));
