@@ -8,7 +8,10 @@
 /// rows sit at an interior critical point tau(x) of g~ (they move with x: their exact Hessian has
 /// the envelope term -a a^T / g~''(tau), a = d g~'(tau)/dx, see docs/forces.md).
 ///   continuous-min:      one row, tau* = argmin of g~ on the interval (eqs. 15, 17)
-///   continuous-critical: K + 1 rows: both ends, every critical point, unused slots repeat tau*
+///   continuous-critical: K + 1 rows: both ends, then clamp(Re z) for EVERY root z of g~' (K - 1
+///                        values, complex pairs twice), sorted: continuous in x, unlike slots
+///                        that change meaning when a critical point enters or leaves (this
+///                        variant is implemented here, not by the constraints layer)
 ///   sampled:             S rows at uniform points including both ends (S = 1: the middle)
 ///   hull:                K + 1 rows: the Bernstein coefficients of g~ on the interval (ref. [2])
 #include <memory>
@@ -48,6 +51,8 @@ class RowWeights {
   double h_ = 1.0;
   int rows_ = 1;
   bool adaptive_ = true;
+  bool critical_ = false;
+  void criticalSlots(const double* c, double* w, double* gw, double* tau, unsigned char* stationary) const;
   mutable constraints::IntervalWeights weights_;
   mutable std::vector<double> values_;
 };

@@ -1,0 +1,89 @@
+// Force optimization, HRP-2 double support (paper Sec. V): 8 points, f~ of dimension 18, 20
+// cubic control points per component (360 variables), 17 intervals, K = 5. Setup (Taylor
+// expansion, affine force models, cost, initial point) and solve (IPOPT) per formulation; the
+// motion is the test motion of tests/forces/scenarios.hpp (upper body moving in double support)
+// at two friction coefficients: mu = 0.7 (constraints inactive at the optimum) and mu = 1.5x the
+// smallest feasible one (constraints near active).
+#include <benchmark/benchmark.h>
+
+#include "../tests/forces/scenarios.hpp"
+#include "contacto/forces/force_nlp.hpp"
+
+namespace {
+
+using namespace contacto;
+
+const ForceOptimizationInput& baseInput(bool tight) {
+  static const ForceOptimizationInput loose = testing::makeInput(testing::hrp2Spec());
+  static const ForceOptimizationInput near = [] {
+    testing::TestMotionOptions o;
+    o.mu = 0.0151;  // 1.5 x max_t |F_xy| / F_z = 0.0101 for this motion
+    return testing::makeInput(testing::hrp2Spec(), o);
+  }();
+  return tight ? near : loose;
+}
+
+ForceOptimizationInput input(ConstraintFormulation f, bool tight) {
+  ForceOptimizationInput in = baseInput(tight);
+  in.settings.formulation = f;
+  in.settings.samples_per_interval = 3;
+  in.solver.max_iterations = 500;
+  return in;
+}
+
+void BM_ForceSetup(benchmark::State& state) {
+  const ForceOptimizationInput in = input(ConstraintFormulation::ContinuousMin, false);
+  for (auto _ : state) {
+    ForceNlp nlp(in);
+    benchmark::DoNotOptimize(nlp.initialPoint().data());
+  }
+}
+BENCHMARK(BM_ForceSetup)->Unit(benchmark::kMillisecond);
+
+void BM_ForceOptimize(benchmark::State& state) {
+  const auto f = static_cast<ConstraintFormulation>(state.range(0));
+  const bool tight = state.range(1) != 0;
+  const ForceOptimizationInput in = input(f, tight);
+  double setup = 0, solve = 0;
+  int iterations = 0, solved = 0, runs = 0;
+  for (auto _ : state) {
+    const ForceOptimizationResult r = optimizeForces(in);
+    setup += r.setup_time_s;
+    solve += r.solve_time_s;
+    iterations += r.solver.iterations;
+    solved += nlp::isSolved(r.solver.status) ? 1 : 0;
+    ++runs;
+  }
+  state.SetLabel(toString(f) + (tight ? " mu=0.0151" : " mu=0.7"));
+  state.counters["iterations"] = static_cast<double>(iterations) / runs;
+  state.counters["setup_ms"] = 1e3 * setup / runs;
+  state.counters["solve_ms"] = 1e3 * solve / runs;
+  state.counters["ms_per_iter"] = iterations > 0 ? 1e3 * solve / iterations : 0.0;
+  state.counters["solved"] = static_cast<double>(solved) / runs;
+}
+BENCHMARK(BM_ForceOptimize)
+    ->ArgsProduct({{static_cast<long>(ConstraintFormulation::ContinuousMin),
+                    static_cast<long>(ConstraintFormulation::ContinuousCritical),
+                    static_cast<long>(ConstraintFormulation::Sampled), static_cast<long>(ConstraintFormulation::Hull)},
+                   {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// One callback round at the initial point: constraints + Jacobian, and the Hessian of the Lagrangian.
+void BM_ForceCallbacks(benchmark::State& state) {
+  const ForceOptimizationInput in = input(ConstraintFormulation::ContinuousMin, false);
+  ForceNlp nlp(in);
+  nlp::Problem& p = nlp.problem();
+  const Eigen::VectorXd x = nlp.initialPoint();
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(p.numConstraints(), 0.1);
+  Eigen::VectorXd jac(p.jacobianNonZeros()), hess(p.hessianNonZeros());
+  for (auto _ : state) {
+    p.setVariables(x);
+    p.jacobianValues(jac);
+    if (state.range(0)) p.hessianValues(1.0, lambda, hess);
+    benchmark::DoNotOptimize(hess.data());
+  }
+  state.SetLabel(state.range(0) ? "setVariables + Jacobian + Hessian" : "setVariables + Jacobian");
+}
+BENCHMARK(BM_ForceCallbacks)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
