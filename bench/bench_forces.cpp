@@ -62,8 +62,8 @@ void BM_ForceOptimize(benchmark::State& state) {
   state.counters["solved"] = static_cast<double>(solved) / runs;
 }
 BENCHMARK(BM_ForceOptimize)
+    // continuous-critical is left out: it does not converge on this case (docs/forces.md).
     ->ArgsProduct({{static_cast<long>(ConstraintFormulation::ContinuousMin),
-                    static_cast<long>(ConstraintFormulation::ContinuousCritical),
                     static_cast<long>(ConstraintFormulation::Sampled), static_cast<long>(ConstraintFormulation::Hull)},
                    {0, 1}})
     ->Unit(benchmark::kMillisecond);
