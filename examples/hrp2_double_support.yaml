@@ -20,6 +20,7 @@ motion:
     kind: lower_com
     duration: 2.2
     com_offset: -0.10           # m, CoM height change
+    posture_weights: {CHEST_JOINT0: 20, CHEST_JOINT1: 20}  # keep the chest off its -5 deg pitch limit
 forces:
   degree: 3
   control_points: 20

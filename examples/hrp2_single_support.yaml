@@ -3,7 +3,7 @@
 # right wrist is held constant. The motion first reaches a single-support posture (CoM over the
 # right sole, left foot lifted), then lowers the CoM.
 name: hrp2_single_support
-description: HRP-2 on its right foot lowers its CoM by 5 cm, right wrist orientation held
+description: HRP-2 on its right foot lowers its CoM by 10 cm, right wrist orientation held
 robot:
   urdf: ../data/robots/hrp2/hrp2.urdf
   posture: ../data/robots/hrp2/halfsitting.yaml
@@ -19,10 +19,11 @@ motion:
   generated:
     kind: single_support_lower_com
     duration: 2.2
-    com_offset: -0.05
+    com_offset: -0.10
     wrist_link: RARM_LINK6
     lifted_link: LLEG_LINK5
     foot_lift: 0.05
+    posture_weights: {CHEST_JOINT0: 20, CHEST_JOINT1: 20}  # keep the chest off its -5 deg pitch limit
 forces:
   degree: 3
   control_points: 20

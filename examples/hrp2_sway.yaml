@@ -1,7 +1,7 @@
-# HRP-2 sways its CoM sideways in double support (3 cm amplitude, 1 Hz, smooth start and stop):
+# HRP-2 sways its CoM sideways in double support (2.5 cm amplitude, 1 Hz, smooth start and stop):
 # the horizontal CoM acceleration must come from friction, so the cones are really used.
 name: hrp2_sway
-description: HRP-2 sways its CoM by +-3 cm at 1 Hz in double support
+description: HRP-2 sways its CoM by +-2.5 cm at 1 Hz in double support
 robot:
   urdf: ../data/robots/hrp2/hrp2.urdf
   posture: ../data/robots/hrp2/halfsitting.yaml
@@ -17,10 +17,11 @@ motion:
   generated:
     kind: sway_com
     duration: 4.0
-    com_offset: 0.03            # m, lateral amplitude
+    com_offset: 0.025           # m, lateral amplitude (CoP peaks well inside the soles, docs/motion.md)
     sway_frequency: 1.0         # Hz
     sway_ramp: 1.0              # s, minimum-jerk on / off windows
-    control_points: 25
+    control_points: 45           # 40 spans of 0.1 s: ten per period
+    posture_weights: {CHEST_JOINT0: 20, CHEST_JOINT1: 20}  # keep the chest off its -5 deg pitch limit
 forces:
   degree: 3
   control_points: 30

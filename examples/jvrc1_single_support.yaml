@@ -1,6 +1,6 @@
 # The paper's single-support example on JVRC-1: right foot, CoM lowered, right wrist orientation held.
 name: jvrc1_single_support
-description: JVRC-1 on its right foot lowers its CoM by 5 cm, right wrist orientation held
+description: JVRC-1 on its right foot lowers its CoM by 10 cm, right wrist orientation held
 robot:
   urdf: ../data/robots/jvrc1/jvrc1.urdf
   posture: ../data/robots/jvrc1/halfsitting.yaml
@@ -16,8 +16,8 @@ motion:
   generated:
     kind: single_support_lower_com
     duration: 2.2
-    com_offset: -0.05
-    wrist_link: R_WRIST_Y_S
+    com_offset: -0.10
+    wrist_link: r_wrist
     lifted_link: L_ANKLE_P_S
     foot_lift: 0.05
 forces:

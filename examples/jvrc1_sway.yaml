@@ -1,6 +1,6 @@
-# JVRC-1 sways its CoM sideways in double support (3 cm, 1 Hz).
+# JVRC-1 sways its CoM sideways in double support (2 cm, 1 Hz).
 name: jvrc1_sway
-description: JVRC-1 sways its CoM by +-3 cm at 1 Hz in double support
+description: JVRC-1 sways its CoM by +-2 cm at 1 Hz in double support
 robot:
   urdf: ../data/robots/jvrc1/jvrc1.urdf
   posture: ../data/robots/jvrc1/halfsitting.yaml
@@ -16,10 +16,10 @@ motion:
   generated:
     kind: sway_com
     duration: 4.0
-    com_offset: 0.03
+    com_offset: 0.02
     sway_frequency: 1.0
     sway_ramp: 1.0
-    control_points: 25
+    control_points: 45
 forces:
   degree: 3
   control_points: 30

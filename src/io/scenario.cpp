@@ -101,7 +101,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     m.source = MotionSource::Generated;
     GeneratedMotionParams& p = m.generated;
     g.requireMap({"kind", "duration", "com_offset", "sway_frequency", "sway_ramp", "wrist_link", "lifted_link",
-                  "foot_lift", "support_point", "control_points", "degree", "keyframe_step", "posture_weight"});
+                  "foot_lift", "support_point", "control_points", "degree", "keyframe_step", "posture_weight",
+                  "posture_weights"});
     p.kind = g.required("kind").oneOf({"lower_com", "single_support_lower_com", "sway_com"});
     p.duration = g.required("duration").positive();
     p.com_offset = g.child("com_offset").number(p.com_offset);
@@ -121,6 +122,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     if (!(p.keyframe_step <= p.duration / 4))
       g.child("keyframe_step").fail("expected a step <= duration / 4");
     p.posture_weight = g.child("posture_weight").nonNegative(p.posture_weight);
+    if (const YamlField w = g.child("posture_weights"); w.present())
+      for (const auto& [joint, value] : w.entries()) p.posture_weights.emplace_back(joint, value.nonNegative());
   } else {
     m.source = MotionSource::Csv;
     CsvMotionParams& p = m.csv;

@@ -150,6 +150,10 @@ TEST(Scenario, WrongTypesAndRanges) {
               {"contacts.surfaces: expected a list"});
   expectError(replaced(flagshipText(), "rate: 1000", "rate: -5"), {"output.rate: expected a number > 0"});
   expectError(replaced(flagshipText(), "kind: lower_com", "kind: jump"), {"motion.generated.kind: expected one of"});
+  expectError(replaced(flagshipText(), "CHEST_JOINT0: 20", "CHEST_JOINT0: heavy"),
+              {"motion.generated.posture_weights.CHEST_JOINT0: expected a number, got heavy"});
+  expectError(replaced(flagshipText(), "CHEST_JOINT0: 20", "CHEST_JOINT0: -1"),
+              {"motion.generated.posture_weights.CHEST_JOINT0: expected a number >= 0, got -1"});
 }
 
 TEST(Scenario, MissingFieldsAndFiles) {

@@ -52,6 +52,7 @@ struct GeneratedMotionParams {
   int degree = 5;
   double keyframe_step = 0.01;
   double posture_weight = 1e-2;
+  std::vector<std::pair<std::string, double>> posture_weights;  ///< per-joint weights of the posture task
 };
 
 /// motion.csv: a joint trajectory file (trajectory.csv's format), fitted by a B-spline.

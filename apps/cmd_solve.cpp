@@ -1,0 +1,141 @@
+// `contacto solve SCENARIO.yaml --out DIR [--quiet|--verbose] [--formulation F] [--mu X]`:
+// loads and validates a scenario, builds its motion, optimizes the contact forces with IPOPT
+// (progress per iteration on stderr), runs the dense check and writes the output directory
+// atomically (docs/scenarios.md). Exit codes (command.hpp): 0 solved, 3 infeasible, 4 iteration /
+// time limit, 5 other solver failure, 2 bad input. Unsolved runs still write their outputs.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "command.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/io/scenario.hpp"
+#include "contacto/io/scenario_problem.hpp"
+#include "contacto/io/solve_outputs.hpp"
+
+namespace contacto::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SolveOptions {
+  std::string scenario, out, formulation;
+  double mu = 0.0;
+  bool quiet = false, verbose = false, no_figures = false;
+};
+
+fs::path plotScript() {
+  if (const char* d = std::getenv("CONTACTO_SCRIPTS_DIR"); d && *d) return fs::path(d) / "plot_forces.py";
+  return (fs::path(CONTACTO_SOURCE_DATA_DIR) / ".." / "scripts" / "plot_forces.py").lexically_normal();
+}
+
+int exitCodeFor(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::Solved:
+    case SolverStatus::SolvedToAcceptableLevel:
+      return kExitSolved;
+    case SolverStatus::Infeasible:
+      return kExitInfeasible;
+    case SolverStatus::IterationLimit:
+    case SolverStatus::TimeLimit:
+      return kExitIterationLimit;
+    default:
+      return kExitSolverFailure;
+  }
+}
+
+int runSolve(const SolveOptions& o) {
+  io::ScenarioOverrides overrides;
+  if (!o.formulation.empty()) overrides.formulation = o.formulation;
+  if (o.mu != 0.0) overrides.mu = o.mu;
+  io::Scenario scenario = io::applyOverrides(io::loadScenario(o.scenario), overrides);
+  if (o.no_figures) scenario.output.figures = false;
+  if (o.verbose && scenario.solver.print_level == 0) scenario.solver.print_level = 5;
+  if (!o.quiet)
+    std::fprintf(stderr, "contacto solve: %s: building the problem (robot, contacts, motion)\n", scenario.name.c_str());
+
+  std::optional<io::ScenarioProblem> problem;
+  try {
+    problem.emplace(io::buildScenarioProblem(scenario));
+  } catch (const NumericError& e) {  // e.g. a motion whose keyframe IK cannot converge: the scenario asks the impossible
+    throw InputError(scenario.path.string() + ": motion: " + e.what());
+  }
+  const ForceOptimizationInput& input = problem->input;
+  if (!o.quiet)
+    std::fprintf(stderr, "contacto solve: motion %.3f s (%.2f s to build), %ld contact points, f~ of dimension %ld, %s\n",
+                 input.motion.t1() - input.motion.t0(), problem->motion_time_s,
+                 static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
+                 toString(input.settings.formulation).c_str());
+
+  ProgressCallback progress;
+  if (!o.quiet && !o.verbose) {
+    std::fprintf(stderr, "%5s %16s %10s %10s   (objective as scaled by the force layer; inf_pr, inf_du: IPOPT)\n", "iter",
+                 "objective", "inf_pr", "inf_du");
+    progress = [](const IterationInfo& it) {
+      std::fprintf(stderr, "%5d %16.9e %10.3e %10.3e%s\n", it.iteration, it.objective, it.inf_pr, it.inf_du,
+                   it.restoration ? "  (restoration)" : "");
+      return true;
+    };
+  }
+  const ForceOptimizationResult result = optimizeForces(input, progress);
+
+  io::SolveRun run;
+  run.scenario = &scenario;
+  run.overrides = overrides;
+  run.problem = &*problem;
+  run.result = &result;
+  run.times = io::outputTimes(input.motion.t0(), input.motion.t1(), scenario.output.rate);
+  {
+    ForceEvaluator evaluator(input, result.force_spline);
+    run.dense = denseCheck(evaluator, input, result, run.times);
+  }
+  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript());
+
+  const int code = exitCodeFor(result.solver.status);
+  const double weight = input.model->totalMass() * 9.81;
+  std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
+  std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
+              result.solver.message.c_str(), code);
+  std::printf("problem       %d variables, %d constraints, %zu intervals, K = %d, %s\n", result.variables,
+              result.constraints, result.intervals.size(), input.settings.taylor_order,
+              toString(input.settings.formulation).c_str());
+  std::printf("solver        %d iterations, objective %.9g, setup %.4f s, solve %.4f s\n", result.solver.iterations,
+              result.solver.objective, result.setup_time_s, result.solve_time_s);
+  std::printf("dense check   %d samples: max FED residual %.3g (%.3g of the weight), min f_n %.6g N,\n",
+              run.dense.samples, run.dense.max_fed_residual, run.dense.max_fed_residual / weight,
+              run.dense.min_normal_force);
+  std::printf("              min cone margin %.6g N (t = %.4f s), max cone ratio %.6g: %s\n", run.dense.min_cone_margin,
+              run.dense.t_min_cone_margin, run.dense.max_cone_ratio,
+              io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
+  std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json}\n",
+              o.out.c_str());
+  if (figures.made) {
+    for (const auto& f : figures.files) std::printf("figure        %s/%s\n", o.out.c_str(), f.c_str());
+  } else {
+    std::printf("figures       not made: %s\n", figures.note.c_str());
+    if (scenario.output.figures) std::fprintf(stderr, "contacto solve: warning: %s\n", figures.note.c_str());
+  }
+  return code;
+}
+
+const CommandRegistrar registrar{Command{
+    "solve", "Optimize the contact forces of a scenario (YAML) and write report, CSVs and figures",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<SolveOptions>();
+      sub.add_option("scenario", o->scenario, "Scenario file (YAML, docs/scenarios.md)")->required();
+      sub.add_option("--out,-o", o->out, "Output directory (replaced atomically when the run completes)")->required();
+      auto* quiet = sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      sub.add_flag("--verbose,-v", o->verbose, "Show IPOPT's own output (print level 5)")->excludes(quiet);
+      sub.add_option("--formulation", o->formulation,
+                     "Override constraints.formulation: continuous-min, continuous-critical, sampled, hull");
+      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      sub.add_flag("--no-figures", o->no_figures, "Do not draw the figures");
+      return [o] { return runSolve(*o); };
+    }}};
+
+}  // namespace
+}  // namespace contacto::cli
