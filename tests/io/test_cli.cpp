@@ -280,3 +280,22 @@ TEST(Cli, InfeasibleExampleExitsThreeAndStillWritesOutputs) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, CsvMotionScenarioSolvesAndChecks) {
+  TempDir dir("cli_csvmotion");
+  const fs::path out = dir.path / "csv";
+  const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_double_support_csv.yaml").string()) + " --out " +
+                                 quote(out.string()) + " --quiet --no-figures",
+                             dir.path);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const nlohmann::json report = contacto::io::readJson(out / "report.json");
+  EXPECT_EQ(report["motion"]["source"], "csv");
+  EXPECT_EQ(report["figures"]["made"], false);
+  EXPECT_NE(report["figures"]["note"].get<std::string>().find("disabled"), std::string::npos);
+  const RunResult c = runCli("check " + quote(out.string()), dir.path);
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+}
+
+}  // namespace
