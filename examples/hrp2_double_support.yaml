@@ -19,6 +19,7 @@ motion:
   generated:
     kind: lower_com
     duration: 2.2
+    control_points: 22          # degree 5: 17 spans of 2.2/17 s, the same knots as f~ (17 intervals)
     com_offset: -0.10           # m, CoM height change
     posture_weights: {CHEST_JOINT0: 20, CHEST_JOINT1: 20}  # keep the chest off its -5 deg pitch limit
 forces:

@@ -1,6 +1,6 @@
 # The flagship problem with its motion read from CSV (data/motions/hrp2_lower_com.csv, sampled
 # every 10 ms from the generated motion, with base columns) instead of generated: the CSV path of
-# scenario files. The motion is fitted by a degree-5 B-spline with one knot span per 0.2 s; the
+# scenario files. The motion is fitted by a degree-5 B-spline with 17 knot spans (those of f~); the
 # base columns must keep the root sole fixed (checked on every row).
 name: hrp2_double_support_csv
 description: HRP-2 double-support CoM lowering, motion from CSV
@@ -19,7 +19,7 @@ motion:
   csv:
     file: ../data/motions/hrp2_lower_com.csv
     degree: 5
-    span_duration: 0.2
+    control_points: 22           # 17 spans: the same knots as f~ (17 intervals)
 forces:
   degree: 3
   control_points: 20

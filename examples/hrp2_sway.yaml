@@ -24,7 +24,7 @@ motion:
     posture_weights: {CHEST_JOINT0: 20, CHEST_JOINT1: 20}  # keep the chest off its -5 deg pitch limit
 forces:
   degree: 3
-  control_points: 30
+  control_points: 23           # 20 spans of 0.2 s, on every other motion knot (40 intervals)
 constraints:
   formulation: continuous-min
 intervals:

@@ -16,6 +16,7 @@ motion:
   generated:
     kind: single_support_lower_com
     duration: 2.2
+    control_points: 22          # degree 5: 17 spans of 2.2/17 s, the same knots as f~ (17 intervals)
     com_offset: -0.10
     wrist_link: r_wrist
     lifted_link: L_ANKLE_P_S

@@ -22,6 +22,6 @@ motion:
     control_points: 45
 forces:
   degree: 3
-  control_points: 30
+  control_points: 23           # 20 spans of 0.2 s, on every other motion knot (40 intervals)
 solver:
   max_iterations: 500
