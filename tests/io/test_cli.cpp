@@ -299,3 +299,34 @@ TEST(Cli, CsvMotionScenarioSolvesAndChecks) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, OverridesAreRecordedAndRecheckedAndBadRunsKeepAnOldOutput) {
+  TempDir dir("cli_overrides");
+  const fs::path out = dir.path / "hull";
+  const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_double_support.yaml").string()) + " --out " +
+                                 quote(out.string()) + " --quiet --no-figures --formulation hull --mu 0.5",
+                             dir.path);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const nlohmann::json report = contacto::io::readJson(out / "report.json");
+  EXPECT_EQ(report["method"], "hull");
+  EXPECT_EQ(report["overrides"]["formulation"], "hull");
+  EXPECT_EQ(report["overrides"]["mu"], 0.5);
+  for (const auto& c : report["contacts"]) EXPECT_EQ(c["mu"], 0.5);
+  // check rebuilds the same (overridden) problem: with the scenario's mu = 0.7 the cone margins
+  // recomputed from forces.csv would differ from report.json's.
+  const RunResult c = runCli("check " + quote(out.string()), dir.path);
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+
+  // A failing run (bad input) into the same directory leaves the previous, complete output alone.
+  const std::string before = readText(out / "forces.csv");
+  const RunResult bad = runCli("solve " + quote((examplesDir() / "hrp2_double_support.yaml").string()) + " --out " +
+                                   quote(out.string()) + " --quiet --mu -2",
+                               dir.path);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(readText(out / "forces.csv"), before);
+  EXPECT_EQ(runCli("check " + quote(out.string()), dir.path).code, 0);
+}
+
+}  // namespace
