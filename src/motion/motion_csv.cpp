@@ -181,6 +181,7 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
     }
     times.push_back(t);
     rows.push_back(std::move(q));
+    out.lines.push_back(line_no);
   }
   if (static_cast<int>(rows.size()) < std::max(2, options.min_samples))
     fail(source, line_no, 0, "too few samples: " + std::to_string(rows.size()) + " data rows, need at least " +
@@ -203,6 +204,14 @@ MotionCsvData readMotionCsv(const Model& model, const std::string& path, const M
   return parseMotionCsv(model, ss.str(), path, options);
 }
 
+namespace {
+/// "file:line: " of data row i (the line is unknown for data not parsed from text).
+std::string rowWhere(const MotionCsvData& data, std::size_t i) {
+  if (i < data.lines.size()) return data.source + ":" + std::to_string(data.lines[i]) + ": ";
+  return data.source + ": data row " + std::to_string(i + 1) + ": ";
+}
+}  // namespace
+
 JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options) {
   if (options.root_link.empty() || !model.hasLink(options.root_link))
     throw InputError(data.source + ": root link '" + options.root_link + "' is not a link of model '" + model.name() + "'");
@@ -222,7 +231,7 @@ JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, con
           const double dp = (pose.translation() - options.root_pose.translation()).norm();
           const double da = rotationLog(pose.linear() * options.root_pose.linear().transpose()).norm();
           if (dp > options.root_position_tolerance || da > options.root_orientation_tolerance)
-            throw InputError(data.source + ": first data row: the base columns put root link '" + options.root_link +
+            throw InputError(rowWhere(data, i) + "the base columns put root link '" + options.root_link +
                              "' " + shortNumber(dp) + " m / " + shortNumber(da) +
                              " rad away from the given root pose");
         }
@@ -231,8 +240,8 @@ JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, con
       const double dp = (pose.translation() - root_pose.translation()).norm();
       const double da = rotationLog(pose.linear() * root_pose.linear().transpose()).norm();
       if (dp > options.root_position_tolerance || da > options.root_orientation_tolerance)
-        throw InputError(data.source + ": data row " + std::to_string(i + 1) + " (t = " +
-                         shortNumber(data.times[i] + data.time_offset) + "): root link '" + options.root_link +
+        throw InputError(rowWhere(data, i) + "(t = " + shortNumber(data.times[i] + data.time_offset) +
+                         ", data row " + std::to_string(i + 1) + "): root link '" + options.root_link +
                          "' moved by " + shortNumber(dp) + " m / " + shortNumber(da) +
                          " rad from the first row; the root must stay fixed");
     }

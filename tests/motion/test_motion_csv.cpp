@@ -114,6 +114,15 @@ TEST(MotionCsv, ShippedCsvFilesMatchTheGenerator) {
     // The keyframe IK stops when its step is below 1e-8 rad, so another compiler or flag set may
     // land a few 1e-9 rad elsewhere: 1e-6 rad still tells a stale file from a current one.
     EXPECT_LT(maxDifference(g.motion, m), 1e-6) << name;
+    // What a scenario loading the file gets still meets the paper's band at 1 kHz (the same
+    // held targets and CoM profile as the generator; the wrist is held in orientation only).
+    std::vector<std::string> orientation_only;
+    if (!g.spec.wrist_link.empty()) orientation_only.push_back(g.spec.wrist_link);
+    const MotionCheck c = checkMotion(r.model, m, g.held_targets, orientation_only, g.com, 1000.0);
+    EXPECT_LE(c.max_position_drift, 1e-4) << name;
+    EXPECT_LE(c.max_orientation_drift, 1e-3) << name;
+    EXPECT_LE(c.max_com_error, 5e-5) << name;
+    EXPECT_LE(c.max_joint_limit_violation, 0.0) << name;
   }
 }
 
@@ -206,7 +215,9 @@ TEST(MotionCsv, BaseColumnsMustKeepTheRootFixedAndBeUnitQuaternions) {
     motionFromCsvData(r.model, parseMotionCsv(r.model, moved, "sway.csv"), o);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sway.csv: data row 9"), std::string::npos) << e.what();
+    // Line 10 of the file (header = line 1): the 9th data row.
+    EXPECT_NE(std::string(e.what()).find("sway.csv:10: (t = "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("data row 9"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("root link 'R_ANKLE_P_S' moved by 0.01"), std::string::npos) << e.what();
   }
   // Non-unit quaternion (qw column).

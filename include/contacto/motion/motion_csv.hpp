@@ -35,6 +35,7 @@ struct MotionCsvData {
   std::vector<std::string> missing_joints;  ///< joints filled from default_posture
   bool has_base = false;
   std::vector<Eigen::Isometry3d> base_poses;  ///< one per row when has_base
+  std::vector<int> lines;               ///< file line (1-based) of each row, for messages
 };
 
 /// Parses CSV text (source = name used in messages). InputError "source:line:column: what" for:
