@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages contacto needs (only those missing). Uses sudo when not root.
+# libopenblas0-serial replaces the reference BLAS/LAPACK behind IPOPT's MUMPS through Debian's
+# alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS").
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev liburdfdom-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-          python3-matplotlib)
+          python3-matplotlib libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
