@@ -5,6 +5,7 @@
 
 #include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
+#include "critical_point_term.hpp"
 
 namespace contacto::constraints {
 namespace {
@@ -27,7 +28,10 @@ void ContinuousCritical::computeWeights(double a, double b, std::span<const doub
   const int K = order();
   std::array<poly::Root, poly::kMaxDegree> roots;
   const int k = poly::criticalRoots(coef, a, b, roots, poly::CriticalSet::RealAndComplexParts);
+  // Ends and complex real parts get no critical-point Hessian term (tau = a is outside (a, b));
+  // real critical slots get theirs after setPoint.
   auto setPoint = [&](int slot, double tau) {
+    detail::setCriticalPointTerm(a, b, coef, a, slot, w);
     w.points[slot] = tau;
     double power = 1.0;
     for (int j = 0; j <= K; ++j) {
@@ -44,6 +48,7 @@ void ContinuousCritical::computeWeights(double a, double b, std::span<const doub
   for (int i = 0; i < k; ++i, ++slot) {
     if (roots[i].im == 0.0) {
       setPoint(slot, roots[i].re);  // interior critical point: eq. (17) applies
+      detail::setCriticalPointTerm(a, b, coef, roots[i].re, slot, w);
       const double v = poly::evaluate(coef, roots[i].re);
       if (v < bestValue) {
         bestValue = v;
@@ -76,6 +81,8 @@ void ContinuousCritical::computeWeights(double a, double b, std::span<const doub
     w.points[slot] = w.points[best];
     w.value.row(slot) = w.value.row(best);
     w.gradient.row(slot) = w.gradient.row(best);
+    w.slope.row(slot) = w.slope.row(best);
+    w.curvature[slot] = w.curvature[best];
   }
 }
 

@@ -1,6 +1,7 @@
 #include "contacto/constraints/continuous_min.hpp"
 
 #include "contacto/poly/interval_minimum.hpp"
+#include "critical_point_term.hpp"
 
 namespace contacto::constraints {
 
@@ -13,6 +14,8 @@ void ContinuousMin::computeWeights(double a, double b, std::span<const double> c
     w.gradient(0, j) = power;  // eq. (17): the d tau_min / dx term vanishes
     power *= m.argmin;
   }
+  // Hessian term of an interior minimizer (formulation.hpp): g~'(tau_min) = 0 there.
+  detail::setCriticalPointTerm(a, b, coef, m.argmin, 0, w);
 }
 
 }  // namespace contacto::constraints

@@ -45,10 +45,21 @@ IntervalWeights IntervalFormulation::makeWeights() const {
   w.value = Eigen::MatrixXd::Zero(nc, order_ + 1);
   w.gradient = Eigen::MatrixXd::Zero(nc, order_ + 1);
   w.points = Eigen::VectorXd::Constant(nc, std::numeric_limits<double>::quiet_NaN());
+  w.slope = Eigen::MatrixXd::Zero(nc, order_ + 1);
+  w.curvature = Eigen::VectorXd::Zero(nc);
   return w;
 }
 
-void IntervalFormulation::check(double a, double b, std::span<const double> coef, std::size_t values) const {
+void IntervalFormulation::check(double a, double b, std::span<const double> coef, std::size_t values,
+                                const IntervalWeights& w) const {
+  const int nc = constraintsPerInterval();
+  if (w.value.rows() != nc || w.value.cols() != order_ + 1 || w.gradient.rows() != nc ||
+      w.gradient.cols() != order_ + 1 || w.points.size() != nc || w.slope.rows() != nc ||
+      w.slope.cols() != order_ + 1 || w.curvature.size() != nc)
+    throw NumericError("constraints::" + std::string(toString(kind())) + ": weights workspace is " +
+                       std::to_string(w.value.rows()) + " x " + std::to_string(w.value.cols()) + ", expected " +
+                       std::to_string(nc) + " x " + std::to_string(order_ + 1) +
+                       " (create it with this formulation's makeWeights())");
   if (coef.size() != static_cast<std::size_t>(order_ + 1))
     throw NumericError("constraints::" + std::string(toString(kind())) + ": " + std::to_string(coef.size()) +
                        " Taylor coefficients given, expected K + 1 = " + std::to_string(order_ + 1));
@@ -61,7 +72,7 @@ void IntervalFormulation::check(double a, double b, std::span<const double> coef
 
 void IntervalFormulation::evaluateValues(double a, double b, std::span<const double> coef, std::span<double> values,
                                          IntervalWeights& w) const {
-  check(a, b, coef, values.size());
+  check(a, b, coef, values.size(), w);
   computeWeights(a, b, coef, w);
   const Eigen::Map<const Eigen::VectorXd> c(coef.data(), order_ + 1);
   for (int r = 0; r < constraintsPerInterval(); ++r) values[r] = w.value.row(r).dot(c);
@@ -70,7 +81,7 @@ void IntervalFormulation::evaluateValues(double a, double b, std::span<const dou
 void IntervalFormulation::evaluate(double a, double b, std::span<const double> coef,
                                    const Eigen::Ref<const Eigen::MatrixXd>& dcoef, std::span<double> values,
                                    std::span<double> jacobian, IntervalWeights& w) const {
-  check(a, b, coef, values.size());
+  check(a, b, coef, values.size(), w);
   const int nc = constraintsPerInterval();
   const Eigen::Index m = dcoef.cols();
   if (dcoef.rows() != order_ + 1)
@@ -121,6 +132,26 @@ void IntervalFormulation::jacobianStructure(int rowOffset, std::span<const int> 
       rows[r * m + k] = rowOffset + static_cast<int>(r);
       cols[r * m + k] = columns[k];
     }
+}
+
+void addCriticalPointHessianTerm(const IntervalWeights& w, int r, const Eigen::Ref<const Eigen::MatrixXd>& dcoef,
+                                 double scale, Eigen::Ref<Eigen::MatrixXd> hessian,
+                                 Eigen::Ref<Eigen::VectorXd> scratch) {
+  const Eigen::Index m = dcoef.cols();
+  if (r < 0 || r >= w.curvature.size() || dcoef.rows() != w.slope.cols() || hessian.rows() != m ||
+      hessian.cols() != m || scratch.size() < m)
+    throw NumericError("constraints::addCriticalPointHessianTerm: constraint " + std::to_string(r) + " of " +
+                       std::to_string(w.curvature.size()) + ", dcoef " + std::to_string(dcoef.rows()) + " x " +
+                       std::to_string(m) + " (expected " + std::to_string(w.slope.cols()) +
+                       " rows), hessian " + std::to_string(hessian.rows()) + " x " +
+                       std::to_string(hessian.cols()) + ", scratch " + std::to_string(scratch.size()) +
+                       " (expected m x m and >= m with m = dcoef's columns)");
+  const double curvature = w.curvature[r];
+  if (curvature == 0.0) return;
+  // v = d g~'(tau_r)/dx = sum_j j tau_r^(j-1) d coef_j/dx; the term is -v v^T / g~''(tau_r).
+  auto v = scratch.head(m);
+  v.noalias() = dcoef.transpose() * w.slope.row(r).transpose();
+  hessian.noalias() -= (scale / curvature) * v * v.transpose();
 }
 
 std::unique_ptr<IntervalFormulation> makeFormulation(const FormulationSettings& settings) {

@@ -19,6 +19,7 @@
 #include "contacto/poly/bernstein.hpp"
 #include "contacto/poly/interval_minimum.hpp"
 #include "testing/finite_difference.hpp"
+#include "allocation_counter.hpp"
 
 namespace cc = contacto::constraints;
 using Eigen::MatrixXd;
@@ -300,4 +301,149 @@ TEST(Formulations, BadInputThrowsWithClearMessages) {
   expectMessage([] { cc::formulationKindFromString("minimum"); }, "'minimum' is unknown");
   EXPECT_EQ(cc::formulationKindFromString("continuous-critical"), cc::FormulationKind::ContinuousCritical);
   EXPECT_THROW(cc::Sampled(5, std::vector<double>{0.0, 1.5}), contacto::InputError);
+}
+
+// Hessian at interior critical points (formulation.hpp, Hessian caveat): sum_j W(r, j) d^2coef_j
+// plus addCriticalPointHessianTerm() must equal central differences of the Jacobian row, for
+// continuous-min's interior argmin and continuous-critical's real critical slots (minima and
+// maxima); end-point rows get no term and W alone must match. W alone must visibly miss at
+// interior points (else the test would not show that the term is needed).
+TEST(Formulations, CriticalPointTermCompletesTheHessian) {
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> H(0.05, 0.5), U(-1.0, 1.0);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int m = 4;
+  int interior = 0, ends = 0, skipped = 0, missedWithoutTerm = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int K = 3 + 2 * (trial % 3);
+    const double h = H(rng);
+    const double a = (trial % 2) ? -h : U(rng), b = a + 2.0 * h;
+    const CoefMap map(K, m, h, rng);
+    VectorXd x(m);
+    for (auto& v : x) v = N(rng);
+    cc::ContinuousMin fmin(K);
+    cc::ContinuousCritical fcrit(K);
+    for (const cc::IntervalFormulation* f : {static_cast<const cc::IntervalFormulation*>(&fmin),
+                                             static_cast<const cc::IntervalFormulation*>(&fcrit)}) {
+      auto w = f->makeWeights();
+      const Eval e = run(*f, w, map, x, a, b);
+      const cc::IntervalWeights w0 = w;  // weights at x (run() below overwrites w)
+      const auto c = map.coef(x);
+      const MatrixXd dc = map.jac(x);
+      const double step = 1e-5;
+      double scale = 0.0;
+      for (int j = 0; j <= K; ++j) scale += std::abs(c[j]) * std::pow(h, j);
+      for (int r = 0; r < f->constraintsPerInterval(); ++r) {
+        const bool atEnd = e.points[r] == a || e.points[r] == b;
+        const bool term = w0.curvature[r] != 0.0;
+        if (!atEnd && !term) continue;  // complex real-part slot of continuous-critical: not covered
+        EXPECT_EQ(term, !atEnd) << "interior critical rows carry the term, end rows do not";
+        // A switch of the point inside the stencil, or a nearly degenerate critical point
+        // (FD of a near-singular tau*(x)), is no test of the formula: skip and count.
+        bool jumped = false;
+        for (int k = 0; k < m && !jumped; ++k)
+          for (double sgn : {-1.0, 1.0}) {
+            VectorXd xs = x;
+            xs[k] += sgn * step;
+            run(*f, w, map, xs, a, b);
+            if (std::abs(w.points[r] - e.points[r]) > 1e-3 * (b - a) || (w.curvature[r] != 0.0) != term) jumped = true;
+          }
+        if (jumped || (term && std::abs(w0.curvature[r]) * h * h < 1e-2 * scale)) {
+          ++skipped;
+          continue;
+        }
+        MatrixXd Hw = MatrixXd::Zero(m, m);
+        for (int j = 0; j <= K; ++j) Hw += w0.value(r, j) * (map.C[j] + map.C[j].transpose());
+        MatrixXd Hfull = Hw;
+        VectorXd scratch(m);
+        cc::addCriticalPointHessianTerm(w0, r, dc, 1.0, Hfull, scratch);
+        const MatrixXd fd = contacto::testing::centralJacobian(
+            [&](const VectorXd& xx) -> VectorXd { return run(*f, w, map, xx, a, b).jac.row(r).transpose(); }, x, step);
+        const double tol = 1e-5 * (1.0 + fd.cwiseAbs().maxCoeff());
+        EXPECT_LE((Hfull - fd).cwiseAbs().maxCoeff(), tol)
+            << cc::toString(f->kind()) << " K=" << K << " trial " << trial << " row " << r << " tau " << e.points[r]
+            << "\nW + term\n" << Hfull << "\nfd\n" << fd;
+        if (term) {
+          ++interior;
+          missedWithoutTerm += (Hw - fd).cwiseAbs().maxCoeff() > 100.0 * tol;
+          // A multiplier scales the term linearly.
+          MatrixXd H2 = MatrixXd::Zero(m, m), H3 = MatrixXd::Zero(m, m);
+          cc::addCriticalPointHessianTerm(w0, r, dc, 1.0, H2, scratch);
+          cc::addCriticalPointHessianTerm(w0, r, dc, -2.5, H3, scratch);
+          EXPECT_LE((H3 + 2.5 * H2).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + H2.cwiseAbs().maxCoeff()));
+        } else {
+          ++ends;
+        }
+      }
+    }
+  }
+  EXPECT_GT(interior, 200);
+  EXPECT_GT(ends, 50);
+  EXPECT_GE(missedWithoutTerm, interior * 9 / 10) << "W alone should miss the Hessian at interior points";
+  EXPECT_LE(skipped, (interior + ends) / 5);
+  RecordProperty("interior", interior);
+  RecordProperty("ends", ends);
+  RecordProperty("skipped", skipped);
+}
+
+// A workspace belongs to the formulation that made it: a wrong-sized one is rejected (instead of
+// writing out of bounds), and an equally sized one made by another formulation does not serve
+// that formulation's cached weights.
+TEST(Formulations, WeightsWorkspaceIsCheckedAndItsCacheIsPerFormulation) {
+  const int K = 5;
+  cc::ContinuousMin fmin(K);
+  cc::Sampled fs(K, 6);  // 6 rows, like the hull
+  cc::Hull fh(K);
+  std::vector<double> c{0.3, -1.0, 2.0, 0.5, -4.0, 1.5}, values(6), jac(6 * 2);
+  const MatrixXd dc = MatrixXd::Ones(K + 1, 2);
+  auto wmin = fmin.makeWeights();
+  try {
+    fs.evaluate(-0.1, 0.1, c, dc, values, jac, wmin);
+    FAIL() << "a continuous-min workspace was accepted by the sampled formulation";
+  } catch (const contacto::NumericError& e) {
+    EXPECT_NE(std::string(e.what()).find("weights workspace is 1 x 6, expected 6 x 6"), std::string::npos) << e.what();
+  }
+  auto shared = fs.makeWeights();
+  fs.evaluateValues(-0.1, 0.1, c, values, shared);
+  fh.evaluateValues(-0.1, 0.1, c, values, shared);
+  std::vector<double> beta(K + 1);
+  contacto::poly::bernsteinCoefficients(c, -0.1, 0.1, beta);
+  for (int k = 0; k <= K; ++k) EXPECT_NEAR(values[k], beta[k], 1e-13) << k;
+  // Bad sizes in the Hessian helper.
+  auto w = fmin.makeWeights();
+  fmin.evaluate(-0.1, 0.1, c, dc, std::span<double>(values.data(), 1), jac, w);
+  MatrixXd Hm = MatrixXd::Zero(2, 2);
+  VectorXd scratch(2), tiny(1);
+  EXPECT_NO_THROW(cc::addCriticalPointHessianTerm(w, 0, dc, 1.0, Hm, scratch));
+  EXPECT_THROW(cc::addCriticalPointHessianTerm(w, 1, dc, 1.0, Hm, scratch), contacto::NumericError);
+  EXPECT_THROW(cc::addCriticalPointHessianTerm(w, 0, dc, 1.0, Hm, tiny), contacto::NumericError);
+  MatrixXd H3 = MatrixXd::Zero(3, 3);
+  EXPECT_THROW(cc::addCriticalPointHessianTerm(w, 0, dc, 1.0, H3, scratch), contacto::NumericError);
+}
+
+// Hot path: evaluate() (IPOPT callbacks) and the Hessian helper allocate nothing once the
+// workspace exists, for every formulation, on changing intervals and coefficients.
+TEST(Formulations, EvaluationAllocatesNothing) {
+  std::mt19937 rng(26);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int K = 5, m = 20;
+  std::vector<std::vector<double>> coefs(50, std::vector<double>(K + 1));
+  for (auto& c : coefs)
+    for (int j = 0; j <= K; ++j) c[j] = N(rng) * std::pow(3.0, j);
+  const MatrixXd dc = MatrixXd::Random(K + 1, m);
+  MatrixXd H = MatrixXd::Zero(m, m);
+  VectorXd scratch(m);
+  for (const auto& f : allFormulations(K)) {
+    auto w = f->makeWeights();
+    const int nc = f->constraintsPerInterval();
+    std::vector<double> values(nc), jac(nc * m);
+    const std::size_t before = contacto::testing::allocationCount();
+    for (std::size_t i = 0; i < coefs.size(); ++i) {
+      const double h = 0.1 + 0.01 * static_cast<double>(i % 3);
+      f->evaluate(-h, h, coefs[i], dc, values, jac, w);
+      f->evaluateValues(-h, h, coefs[i], values, w);
+      for (int r = 0; r < nc; ++r) cc::addCriticalPointHessianTerm(w, r, dc, 0.5, H, scratch);
+    }
+    EXPECT_EQ(contacto::testing::allocationCount(), before) << cc::toString(f->kind());
+  }
 }

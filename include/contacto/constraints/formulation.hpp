@@ -13,9 +13,13 @@
 // Hessian of the Lagrangian needs: H += lambda_r sum_j W(r, j) d^2 coef_j / dx^2. The Jacobian row
 // is sum_j G(r, j) d coef_j / dx with gradient weights G, equal to W except for constraints at a
 // point that moves with x off a critical point (real parts of complex roots, continuous-critical).
-// Hessian caveat: at an interior critical point tau*(x) the exact Hessian of g~(x, tau*(x)) has
-// the extra term -(d g~'/dx)(d g~'/dx)^T / g~''(tau*); sum_j W d^2 coef_j omits it (exact for
-// sampled, hull and end-point constraints).
+// Hessian caveat: at an interior critical point tau*(x) (g~'(tau*) = 0, so tau* moves with x by
+// d tau*/dx = -(d g~'/dx) / g~''(tau*), implicit function theorem) the exact Hessian of
+// g~(x, tau*(x)) has the extra term -(d g~'/dx)(d g~'/dx)^T / g~''(tau*), with
+// d g~'/dx = sum_j j tau*^(j-1) d coef_j / dx; sum_j W d^2 coef_j omits it (it is exact for
+// sampled, hull and end-point constraints). IntervalWeights::slope and ::curvature hold what that
+// term needs, and addCriticalPointHessianTerm() adds it. Not covered: the continuous-critical
+// slots at real parts of complex roots (their Hessian is approximated by W alone).
 #include <memory>
 #include <span>
 #include <string>
@@ -45,10 +49,29 @@ struct IntervalWeights {
   Eigen::MatrixXd value;     ///< W: constraints x (K + 1), constraint r = W.row(r) . coef
   Eigen::MatrixXd gradient;  ///< G: constraints x (K + 1), Jacobian row r = G.row(r) * dcoef
   Eigen::VectorXd points;    ///< tau of each constraint (NaN for hull: no single point)
-  // Cache of interval-only weights (sampled, hull): valid while [a, b] is unchanged.
+  /// S: constraints x (K + 1). For a constraint r at an interior real critical point tau_r of g~
+  /// (continuous-min's interior argmin, continuous-critical's real critical slots), row r holds
+  /// j tau_r^(j-1), so that d g~'(tau_r)/dx = S.row(r) * dcoef; zero rows otherwise.
+  Eigen::MatrixXd slope;
+  /// g~''(tau_r) where row r of slope is set, 0 otherwise (also 0 at a degenerate critical point,
+  /// g~'' = 0 exactly, where tau*(x) is not differentiable and no finite correction exists).
+  Eigen::VectorXd curvature;
+  // Cache of interval-only weights (sampled, hull): valid while [a, b] is unchanged and the
+  // same formulation computed them.
   double cachedA = 0.0, cachedB = 0.0;
   bool cacheValid = false;
+  const void* cacheOwner = nullptr;
 };
+
+/// Adds scale * (-(d g~'/dx)(d g~'/dx)^T / g~''(tau_r)) to hessian (m x m, both triangles), the
+/// part of constraint r's exact Hessian that sum_j W(r, j) d^2 coef_j / dx^2 misses at an interior
+/// critical point (file comment). Call it after evaluate() with the same dcoef ((K + 1) x m) and
+/// the same w; scale is typically the constraint's multiplier. Does nothing for constraints
+/// without the term (curvature 0). scratch needs m entries (no allocation). Throws NumericError on
+/// mismatched sizes.
+void addCriticalPointHessianTerm(const IntervalWeights& w, int r, const Eigen::Ref<const Eigen::MatrixXd>& dcoef,
+                                 double scale, Eigen::Ref<Eigen::MatrixXd> hessian,
+                                 Eigen::Ref<Eigen::VectorXd> scratch);
 
 /// Common interface; see the file comment.
 class IntervalFormulation {
@@ -67,7 +90,8 @@ class IntervalFormulation {
   /// Values (constraintsPerInterval() entries) and Jacobian rows, row-major: jacobian[r * m + k]
   /// is d constraint_r / d x_{columns[k]} (same column order as dcoef). coef has K + 1 entries,
   /// dcoef is (K + 1) x m. Weights are left in w. Throws NumericError on NaN/Inf coefficients or
-  /// Jacobian entries, a non-finite, empty or reversed interval, or wrong sizes.
+  /// Jacobian entries, a non-finite, empty or reversed interval, or wrong sizes (including a w
+  /// made by a formulation with another constraint count or order).
   void evaluate(double a, double b, std::span<const double> coef, const Eigen::Ref<const Eigen::MatrixXd>& dcoef,
                 std::span<double> values, std::span<double> jacobian, IntervalWeights& w) const;
 
@@ -86,7 +110,7 @@ class IntervalFormulation {
   virtual void computeWeights(double a, double b, std::span<const double> coef, IntervalWeights& w) const = 0;
 
  private:
-  void check(double a, double b, std::span<const double> coef, std::size_t values) const;
+  void check(double a, double b, std::span<const double> coef, std::size_t values, const IntervalWeights& w) const;
   int order_;
 };
 
