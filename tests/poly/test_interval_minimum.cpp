@@ -3,34 +3,20 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "contacto/core/error.hpp"
 #include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
+#include "allocation_counter.hpp"
 
 namespace cp = contacto::poly;
-
-// Allocation counter for the "allocates nothing" check (counts every operator new in this binary).
-// GCC 12 flags malloc-backed replacements of operator new/delete as mismatched once inlined
-// (a false positive: both sides are replaced here together).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::size_t g_allocations = 0;
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -177,18 +163,33 @@ TEST(IntervalMinimum, ConstructedMinimaAndEnds) {
 TEST(IntervalMinimum, AllocatesNothing) {
   std::vector<double> c{0.3, -1.0, 2.0, 0.5, -4.0, 1.5};
   volatile double sink = 0.0;
-  const std::size_t before = g_allocations;
+  const std::size_t before = contacto::testing::allocationCount();
   for (int i = 0; i < 100; ++i) {
     c[0] = 0.01 * i;
     const auto m = cp::intervalMinimum(c, -0.1, 0.1);
     sink = sink + m.value;
   }
-  EXPECT_EQ(g_allocations, before);
+  EXPECT_EQ(contacto::testing::allocationCount(), before);
   // Degree 7 (companion fallback) as well.
   std::vector<double> c7{0.3, -1.0, 2.0, 0.5, -4.0, 1.5, 0.7, -0.2};
-  const std::size_t before7 = g_allocations;
+  const std::size_t before7 = contacto::testing::allocationCount();
   sink = sink + cp::intervalMinimum(c7, -1.0, 1.0).value;
-  EXPECT_EQ(g_allocations, before7);
+  EXPECT_EQ(contacto::testing::allocationCount(), before7);
+  // Roots (closed forms and the fixed-capacity companion matrix) and critical points.
+  std::vector<cp::Root> roots(8);
+  std::vector<double> crit(8);
+  const std::size_t beforeRoots = contacto::testing::allocationCount();
+  sink = sink + cp::roots(c7, roots) + cp::roots(c, roots);
+  sink = sink + cp::criticalPoints(c7, -1.0, 1.0, crit, cp::CriticalSet::RealAndComplexParts);
+  EXPECT_EQ(contacto::testing::allocationCount(), beforeRoots);
+  // The counter does see heap allocations (operator new and Eigen's malloc).
+  const std::size_t beforeHeap = contacto::testing::allocationCount();
+  {
+    std::vector<double> v(100);
+    Eigen::VectorXd e(100);
+    sink = sink + v[0] + static_cast<double>(e.size());
+  }
+  EXPECT_GE(contacto::testing::allocationCount(), beforeHeap + 2);
 }
 
 TEST(IntervalMinimum, BadInputThrowsWithMessage) {
