@@ -3,6 +3,7 @@
 #include "contacto/model/model.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -70,6 +71,45 @@ void documentOrder(const std::string& xml, const std::string& source, std::vecto
     if (const char* n = e->Attribute("name")) joints.emplace_back(n);
 }
 
+/// urdfdom silently drops an <inertial> whose numbers do not parse ("nan", "inf", "1,5": the link
+/// then has no mass) or reads them as 0, so the raw attributes are checked here first.
+void checkInertialNumbers(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return;  // reported with the XML parser's message by documentOrder()
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    const TiXmlElement* inertial = link->FirstChildElement("inertial");
+    if (!inertial) continue;
+    const char* name = link->Attribute("name");
+    const std::string where = source + ": link '" + (name ? name : "?") + "': <inertial>";
+    auto requireNumbers = [&](const TiXmlElement* e, const char* element, const char* attribute, int count) {
+      if (!e) return;
+      const char* text = e->Attribute(attribute);
+      if (!text) return;  // a missing attribute is urdfdom's to report
+      const char* p = text;
+      for (int i = 0; i < count; ++i) {
+        char* end = nullptr;
+        const double v = std::strtod(p, &end);
+        if (end == p || !std::isfinite(v))
+          throw InputError(where + " <" + element + " " + attribute + "=\"" + text + "\">: expected " +
+                           (count == 1 ? "a finite number" : std::to_string(count) + " finite numbers"));
+        p = end;
+      }
+      while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+      if (*p != '\0')
+        throw InputError(where + " <" + element + " " + attribute + "=\"" + text + "\">: expected " +
+                         (count == 1 ? "a finite number" : std::to_string(count) + " finite numbers"));
+    };
+    requireNumbers(inertial->FirstChildElement("mass"), "mass", "value", 1);
+    for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+      requireNumbers(inertial->FirstChildElement("inertia"), "inertia", a, 1);
+    requireNumbers(inertial->FirstChildElement("origin"), "origin", "xyz", 3);
+    requireNumbers(inertial->FirstChildElement("origin"), "origin", "rpy", 3);
+  }
+}
+
 bool finiteAll(std::initializer_list<double> v) {
   for (double x : v)
     if (!std::isfinite(x)) return false;
@@ -90,6 +130,7 @@ struct ModelBuilder {
 };
 
 Model ModelBuilder::build(const std::string& xml, const std::string& source) {
+  checkInertialNumbers(xml, source);
   CapturingHandler handler;
   urdf::ModelInterfaceSharedPtr urdf;
   {

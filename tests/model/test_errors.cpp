@@ -67,6 +67,43 @@ TEST(Errors, GoodSmallRobotLoads) {
   const Model m = Model::fromUrdfFile(dir.write("good.urdf", robot(kGoodInertial)));
   EXPECT_EQ(m.nq(), 1);
   EXPECT_DOUBLE_EQ(m.totalMass(), 1.0);
+  // "base" has no <inertial>: it has no mass.
+  EXPECT_EQ(m.links()[m.linkIndex("base")].mass, 0.0);
+  EXPECT_EQ(m.links()[m.linkIndex("arm")].mass, 1.0);
+}
+
+TEST(Errors, NonFiniteInertial) {
+  TempDir dir;
+  const std::string p = dir.write(
+      "nan_mass.urdf",
+      robot(R"(<inertial><mass value="nan"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
+  expectInputError([&] { Model::fromUrdfFile(p); }, {p, "'arm'", "mass value=\"nan\"", "finite number"});
+  const std::string q = dir.write(
+      "inf_inertia.urdf",
+      robot(R"(<inertial><mass value="1"/><inertia ixx="inf" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
+  expectInputError([&] { Model::fromUrdfFile(q); }, {q, "'arm'", "ixx=\"inf\""});
+  const std::string r = dir.write(
+      "bad_origin.urdf",
+      robot(R"(<inertial><origin xyz="0 nan 0"/><mass value="1"/>)"
+            R"(<inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
+  expectInputError([&] { Model::fromUrdfFile(r); }, {r, "'arm'", "xyz=\"0 nan 0\"", "3 finite numbers"});
+  const std::string s = dir.write(
+      "comma.urdf",
+      robot(R"(<inertial><mass value="1,5"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
+  expectInputError([&] { Model::fromUrdfFile(s); }, {s, "'arm'", "1,5"});
+  // Exponents and surrounding spaces are numbers.
+  EXPECT_NO_THROW(Model::fromUrdfFile(dir.write(
+      "ok.urdf",
+      robot(R"(<inertial><origin xyz=" 0 1e-3  0 "/><mass value=" 2.5e0 "/>)"
+            R"(<inertia ixx="1e-1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"))));
+}
+
+TEST(Errors, MasslessLinkWithIndefiniteInertia) {
+  TempDir dir;
+  const std::string p = dir.write(
+      "massless_bad_inertia.urdf",
+      robot(R"(<inertial><mass value="0"/><inertia ixx="-0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
+  expectInputError([&] { Model::fromUrdfFile(p); }, {p, "arm", "positive semi-definite"});
 }
 
 TEST(Errors, MissingFile) {
