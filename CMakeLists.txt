@@ -66,6 +66,12 @@ option(CONTACTO_BUILD_EXAMPLES "Build the example programs (examples/)" ON)
 if(CONTACTO_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+# tests/model/test_cli_info.cpp runs the built CLI.
+if(CONTACTO_BUILD_TESTS AND TARGET contacto_cli AND TARGET contacto_model_tests)
+  add_dependencies(contacto_model_tests contacto_cli)
+  set_source_files_properties(tests/model/test_cli_info.cpp PROPERTIES
+    COMPILE_DEFINITIONS "CONTACTO_CLI_PATH=\"$<TARGET_FILE:contacto_cli>\"")
+endif()
 if(CONTACTO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
