@@ -17,6 +17,8 @@
 // root z of g~' moves with x and g~'(tau) != 0: by implicit differentiation
 // dz/dcoef_j = -j z^(j-1) / g~''(z), so the gradient weight is
 // tau^j - g~'(tau) Re(j z^(j-1) / g~''(z)) (the value weight stays tau^j).
+// Hessian: real critical slots carry IntervalWeights::slope / ::curvature for
+// addCriticalPointHessianTerm(); complex real-part slots do not (W alone approximates them).
 #include "contacto/constraints/formulation.hpp"
 
 namespace contacto::constraints {

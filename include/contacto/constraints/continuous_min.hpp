@@ -4,6 +4,8 @@
 // critical points). Its gradient is d g~/dx at tau_min: sum_j tau_min^j d coef_j / dx; the term
 // g~'(tau_min) d tau_min/dx vanishes (interior: g~' = 0; end: tau_min fixed), eq. (17).
 // g_min is only piecewise C^1: tau_min jumps when another local minimum becomes the global one.
+// Hessian: at an interior tau_min, add addCriticalPointHessianTerm() to sum_j W d^2 coef_j
+// (formulation.hpp); at an end point W alone is exact.
 #include "contacto/constraints/formulation.hpp"
 
 namespace contacto::constraints {
