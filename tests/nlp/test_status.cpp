@@ -1,4 +1,6 @@
 // Outcomes other than "solved": each IPOPT outcome reaches its SolverStatus, never reported solved.
+#include <ctime>
+
 #include <gtest/gtest.h>
 
 #include "contacto/nlp/solve.hpp"
@@ -28,8 +30,16 @@ TEST(SolverOutcome, CpuTimeLimit) {
   Problem p;
   buildHs071(p);
   SolverSettings s;
-  s.max_cpu_time = 1e-9;
-  const SolverResults r = solve(p, s);
+  s.max_cpu_time = 1e-3;
+  // The process CPU clock ticks coarsely (often 1-10 ms): HS071 can converge before a tick is
+  // recorded, so each iteration burns 5 ms of CPU to make the limit certain to be crossed.
+  const auto burn = [](const IterationInfo&) {
+    const std::clock_t start = std::clock();
+    while (std::clock() - start < CLOCKS_PER_SEC / 200) {
+    }
+    return true;
+  };
+  const SolverResults r = solve(p, s, nullptr, burn);
   EXPECT_EQ(r.status, SolverStatus::TimeLimit) << r.message;
   EXPECT_FALSE(isSolved(r.status));
 }
