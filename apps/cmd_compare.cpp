@@ -7,6 +7,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/formulation_comparison.hpp"
 #include "contacto/study/frontier.hpp"
@@ -19,6 +20,7 @@ struct CompareOptions {
   std::string scenario, out, formulations;
   double rate = 1000.0, mu = 0.0;
   bool quiet = false;
+  StudyLimitOptions limits;
 };
 
 int runCompare(const CompareOptions& o) {
@@ -33,9 +35,10 @@ int runCompare(const CompareOptions& o) {
   cmp.scenario = p.name;
   cmp.mu = p.input.contacts.root().mu;
   cmp.contact_points = static_cast<int>(p.input.contacts.pointCount());
+  const study::SolveLimits limits = o.limits.limits();
   for (const study::FormulationCase& c : cases) {
-    if (!o.quiet) std::fprintf(stderr, "contacto compare: %s ...\n", c.label.c_str());
-    cmp.rows.push_back(study::runCase(p.input, c, o.rate));
+    cmp.rows.push_back(study::runCase(p.input, c, o.rate, limits));
+    if (!o.quiet) reportSolve("compare", p.name + " " + c.label, cmp.rows.back());
   }
   study::writeComparison(cmp, o.out);
   std::printf("%s", study::comparisonMarkdown(cmp).c_str());
@@ -54,6 +57,7 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--formulations", o->formulations,
                      "Comma-separated subset of continuous-min, continuous-critical, sampled-x1, sampled-x4, hull");
       sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      o->limits.add(sub, 0, 0.0);
       return [o] { return runCompare(*o); };
     }}};
 

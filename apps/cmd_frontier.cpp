@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/scenario_input.hpp"
 #include "contacto/study/study_tables.hpp"
@@ -19,7 +20,10 @@ struct FrontierOptions {
   std::vector<std::string> scenarios;
   std::string out, formulations, parameter = "mu";
   double lower = 0.02, upper = 1.5, tolerance = 0.005, rate = 1000.0;
+  double relative_tolerance = 0.0;
+  int retries = 2;
   bool quiet = false;
+  StudyLimitOptions limits;
 };
 
 int runFrontier(const FrontierOptions& o) {
@@ -34,13 +38,23 @@ int runFrontier(const FrontierOptions& o) {
   fs.upper = o.upper;
   fs.tolerance = o.tolerance;
   fs.rate = o.rate;
+  fs.limits = o.limits.limits();
+  fs.retries_below_upper = o.retries;
+  fs.relative_tolerance = o.relative_tolerance;
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   std::vector<study::FrontierRow> rows;
   for (const std::string& file : o.scenarios) {
     if (!o.quiet) std::fprintf(stderr, "contacto frontier: %s: building the problem\n", file.c_str());
     const study::StudyProblem p = study::loadStudyProblem(file);
     for (const study::FormulationCase& c : cases) {
-      study::FrontierRow row{p.name, study::findFrontier(p.input, c, fs)};
+      study::FrontierObserver observer;
+      if (!o.quiet)
+        observer = [&](double v, const study::CaseOutcome& outcome) {
+          char what[64];
+          std::snprintf(what, sizeof what, " %s = %.4g", o.parameter.c_str(), v);
+          reportSolve("frontier", p.name + " " + c.label + what, outcome);
+        };
+      study::FrontierRow row{p.name, study::findFrontier(p.input, c, fs, observer)};
       if (!o.quiet)
         std::fprintf(stderr, "contacto frontier: %s %s: %s = %.4g (%d solves, %.1f s)\n", p.name.c_str(),
                      c.label.c_str(), o.parameter.c_str(), row.result.value, row.result.solves, row.result.time_s);
@@ -63,10 +77,16 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--lower", o->lower, "Lower end of the bisection bracket");
       sub.add_option("--upper", o->upper, "Upper end of the bisection bracket");
       sub.add_option("--tolerance", o->tolerance, "Stop when the bracket is this narrow");
+      sub.add_option("--relative-tolerance", o->relative_tolerance,
+                     "> 0: bisect geometrically and also stop when upper / lower - 1 is below this");
       sub.add_option("--rate", o->rate, "Dense check rate [Hz]");
+      sub.add_option("--retries", o->retries,
+                     "If the upper end is not solved, try this many values halfway down before giving up")
+          ->capture_default_str();
       sub.add_option("--formulations", o->formulations,
                      "Comma-separated subset of continuous-min, continuous-critical, sampled-x1, sampled-x4, hull");
       sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      o->limits.add(sub, 300, 30.0);
       return [o] { return runFrontier(*o); };
     }}};
 

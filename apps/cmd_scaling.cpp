@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/scenario_input.hpp"
 #include "contacto/study/study_tables.hpp"
@@ -23,6 +24,7 @@ struct ScalingOptions {
   std::vector<std::string> points_scenarios;
   int spans = 5, points_intervals = 20, repeats = 1;
   bool quiet = false;
+  StudyLimitOptions limits;
 };
 
 std::vector<int> parseCounts(const std::string& text) {
@@ -47,14 +49,16 @@ int runScaling(const ScalingOptions& o) {
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   const std::vector<int> counts = parseCounts(o.intervals);
   std::vector<study::ScalingPoint> points;
+  const study::SolveLimits limits = o.limits.limits();
   auto measure = [&](const study::StudyProblem& p, int n) {
     const ForceOptimizationInput in = study::withUniformIntervals(p.input, o.spans, n);
     for (const study::FormulationCase& c : cases) {
-      points.push_back(study::measureScaling(in, p.name, c, o.repeats));
+      points.push_back(study::measureScaling(in, p.name, c, o.repeats, limits));
       if (!o.quiet)
-        std::fprintf(stderr, "contacto scaling: %s, %d points, %d intervals, %s: %s, %.3f s\n", p.name.c_str(),
-                     points.back().contact_points, points.back().intervals, c.label.c_str(),
-                     std::string(nlp::toString(points.back().status)).c_str(), points.back().solve_time_s);
+        std::fprintf(stderr, "contacto scaling: %s, %d points, %d intervals, %s: %s, %d it, %.3f s\n",
+                     p.name.c_str(), points.back().contact_points, points.back().intervals, c.label.c_str(),
+                     std::string(nlp::toString(points.back().status)).c_str(), points.back().iterations,
+                     points.back().solve_time_s);
     }
   };
   if (!o.intervals_scenario.empty()) {
@@ -91,6 +95,7 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--formulations", o->formulations,
                      "Comma-separated subset of continuous-min, continuous-critical, sampled-x1, sampled-x4, hull");
       sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      o->limits.add(sub, 300, 30.0);
       return [o] { return runScaling(*o); };
     }}};
 

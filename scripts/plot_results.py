@@ -34,6 +34,50 @@ def solved(row):
     return row["status"] in ("solved", "solved_to_acceptable_level")
 
 
+def fit_exponent(xs, ys):
+    """Least-squares slope of log y against log x (the study's fitPowerLaw)."""
+    import math
+    lx = [math.log(x) for x in xs]
+    ly = [math.log(max(y, 1e-9)) for y in ys]
+    n = len(lx)
+    mx, my = sum(lx) / n, sum(ly) / n
+    sxx = sum((a - mx) ** 2 for a in lx)
+    if sxx == 0:
+        return None, None
+    p = sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx
+    return p, my - p * mx
+
+
+def scaling_panel(rows, key, select, xlabel, title, path):
+    import math
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2))
+    for ax, (col, ylabel) in zip(axes, (("solve_time_s", "IPOPT solve time [s]"),
+                                        ("time_per_iteration_s", "time per iteration [s]"))):
+        for label in ORDER:
+            pts = sorted((int(r[key]), float(r[col]), solved(r)) for r in rows if select(r) and r["formulation"] == label)
+            if not pts:
+                continue
+            ok = [p for p in pts if p[2]]
+            line, = ax.loglog([p[0] for p in pts], [max(p[1], 1e-6) for p in pts], MARK[label], label=label)
+            bad = [p for p in pts if not p[2]]
+            if bad:
+                ax.loglog([p[0] for p in bad], [max(p[1], 1e-6) for p in bad], "kx", ms=9)
+            if len(set(p[0] for p in ok)) >= 2:
+                e, c = fit_exponent([p[0] for p in ok], [p[1] for p in ok])
+                line.set_label("%s (p = %.2f)" % (label, e))
+        ref = sorted(set(int(r[key]) for r in rows if select(r)))
+        if len(ref) >= 2:
+            ys = [float(r[col]) for r in rows if select(r) and int(r[key]) == ref[0]]
+            y0 = min(ys) if ys else 1e-3
+            ax.loglog(ref, [max(y0, 1e-6) * x / ref[0] for x in ref], "k:", lw=1, label="linear reference")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(title + " (log-log; x: not solved; p: fitted exponent of solved runs)", fontsize=10)
+    save(fig, path)
+
+
 def scaling(results, figures):
     path = os.path.join(results, "scaling", "scaling.csv")
     if not os.path.exists(path):
@@ -43,39 +87,15 @@ def scaling(results, figures):
     for r in rows:
         counts.setdefault(r["problem"], set()).add(int(r["intervals"]))
     problem = max(counts, key=lambda p: len(counts[p]))
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for label in ORDER:
-        pts = sorted((int(r["intervals"]), float(r["solve_time_s"]), solved(r)) for r in rows
-                     if r["problem"] == problem and r["formulation"] == label)
-        if not pts:
-            continue
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], MARK[label], label=label)
-        bad = [p for p in pts if not p[2]]
-        if bad:
-            ax.plot([p[0] for p in bad], [p[1] for p in bad], "kx", ms=9)
-    ax.set_xlabel("constraint intervals N")
-    ax.set_ylabel("IPOPT solve time [s]")
-    ax.set_title("%s: solve time vs intervals (x: not solved)" % problem, fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, os.path.join(figures, "scaling_intervals.png"))
-
-    freq = {}
+    scaling_panel(rows, "intervals", lambda r: r["problem"] == problem, "constraint intervals N",
+                  "%s: time vs intervals" % problem, os.path.join(figures, "scaling_intervals.png"))
+    at = {}
     for r in rows:
-        freq[int(r["intervals"])] = freq.get(int(r["intervals"]), 0) + 1
-    n_common = max(freq, key=freq.get)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for label in ORDER:
-        pts = sorted((int(r["contact_points"]), float(r["solve_time_s"])) for r in rows
-                     if int(r["intervals"]) == n_common and r["formulation"] == label)
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], MARK[label], label=label)
-    ax.set_xlabel("contact points k (f~ has 3k - 6 components)")
-    ax.set_ylabel("IPOPT solve time [s]")
-    ax.set_title("solve time vs contact points (%d intervals)" % n_common, fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, os.path.join(figures, "scaling_points.png"))
+        at.setdefault(int(r["intervals"]), set()).add(r["problem"])
+    n_common = max(at, key=lambda n: len(at[n]))
+    scaling_panel(rows, "contact_points", lambda r: int(r["intervals"]) == n_common,
+                  "contact points k (f~ has 3k - 6 components)", "time vs contact points (%d intervals)" % n_common,
+                  os.path.join(figures, "scaling_points.png"))
 
 
 def frontier(results, figures, parameter):
@@ -105,9 +125,16 @@ def frontier(results, figures, parameter):
                 b.set_edgecolor("k")
     ax.set_xticks(range(len(problems)))
     ax.set_xticklabels(problems, rotation=20, fontsize=8)
+    if parameter == "mu":
+        ax.set_yscale("log")
     ax.set_ylabel("smallest %s solved" % ("friction coefficient mu" if parameter == "mu" else "sole scale"))
-    ax.set_title("feasibility frontier (hatched: the solution found violates the cone when checked densely)",
+    missing = ["%s/%s" % (p, l) for p in problems for l in labels
+               if not any(r["problem"] == p and r["formulation"] == l and r["found"] == "true" for r in rows)]
+    ax.set_title("feasibility frontier (hatched: violates the cone when checked densely; no bar: none solved)",
                  fontsize=9)
+    if missing:
+        ax.text(0.01, 0.98, "none solved: " + ", ".join(missing), transform=ax.transAxes, fontsize=6, va="top",
+                wrap=True)
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(fontsize=8)
     save(fig, os.path.join(figures, "frontier_%s.png" % parameter))

@@ -4,51 +4,79 @@
 # scaling study, then the figures (docs/figures/*.png) and docs/results.md itself.
 #
 #   ./scripts/results.sh [BUILD_DIR]      (default: build; configured Release if missing)
+#   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
 #
-# Raw tables go to docs/results/ (Markdown, CSV, JSON per study). Runtime: about 15-30 minutes on
-# the 2-core machine (the frontier bisections dominate). Set QUICK=1 for coarse tolerances.
+# Raw tables go to docs/results/ (Markdown, CSV, JSON per study). Every solve is bounded by an
+# iteration cap and a CPU / wall-clock limit (a solve reaching one is "not solved", with its
+# status). Measured on the 2-core shared machine: QUICK about 10 min, full about 30-40 min
+# (docs/results/run.json records the run's own stage times).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
+export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1  # one core per solve: the machine is shared
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
 fi
 cmake --build "$BUILD" -j2 --target contacto_cli example_sec2_two_link
 CLI="$BUILD/apps/contacto"
 OUT="$ROOT/docs/results"
+rm -rf "$OUT"
 mkdir -p "$OUT" "$ROOT/docs/figures"
 
-MU_TOL=0.005; SCALE_TOL=0.01; REPEATS=3
-if [ "${QUICK:-0}" = 1 ]; then MU_TOL=0.05; SCALE_TOL=0.05; REPEATS=1; fi
+# Bisection: geometric, relative tolerance REL (mu in [0.0005, 0.7], the shipped scenarios' mu
+# being the top; sole scale in [0.02, 1], 1 being the shipped soles). Caps per solve: ITER
+# iterations, LIMIT seconds (CPU and wall clock). compare keeps the scenarios' own caps (500).
+MODE=full; REL=0.05; ITER=300; LIMIT=60; REPEATS=3
+if [ "${QUICK:-0}" = 1 ]; then MODE=quick; REL=0.2; ITER=120; LIMIT=20; REPEATS=1; fi
+LIMITS=(--max-iterations "$ITER" --time-limit "$LIMIT")
 
 SCENARIOS=(hrp2_double_support hrp2_single_support hrp2_sway jvrc1_double_support jvrc1_single_support jvrc1_sway)
 FILES=()
 for s in "${SCENARIOS[@]}"; do FILES+=("$ROOT/examples/$s.yaml"); done
 
+STAGES=()
+T0=$SECONDS
+stage() {  # stage NAME: records the time since the previous stage
+  STAGES+=("\"$1\": $((SECONDS - T0))")
+  T0=$SECONDS
+}
+
 echo "== Sec. II two-link arm"
 "$BUILD/examples/example_sec2_two_link" > "$OUT/sec2_two_link.txt"
+stage sec2
 
 echo "== formulation comparison"
 for s in "${SCENARIOS[@]}"; do
-  "$CLI" compare "$ROOT/examples/$s.yaml" --out "$OUT/compare/$s" --quiet > /dev/null
+  "$CLI" compare "$ROOT/examples/$s.yaml" --out "$OUT/compare/$s" --time-limit "$LIMIT" > /dev/null
 done
+stage compare
 
 echo "== feasibility frontier: mu"
-"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter mu --lower 0.02 --upper 1.5 \
-  --tolerance "$MU_TOL" --quiet > /dev/null
+"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter mu --lower 0.0005 --upper 0.7 \
+  --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
+stage frontier_mu
 echo "== feasibility frontier: sole scale"
-"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter scale --lower 0.02 --upper 1.5 \
-  --tolerance "$SCALE_TOL" --quiet > /dev/null
+"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter scale --lower 0.02 --upper 1.0 \
+  --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
+stage frontier_scale
 
 echo "== scaling"
 "$CLI" scaling --out "$OUT/scaling" --intervals-scenario "$ROOT/examples/hrp2_double_support.yaml" \
   --points-scenarios "$ROOT/examples/hrp2_single_support.yaml" "$ROOT/examples/hrp2_double_support.yaml" \
   "$ROOT/data/study/hrp2_double_support_hand.yaml" --spans 5 --intervals 5,10,20,40,80 --points-intervals 20 \
-  --repeats "$REPEATS" --quiet > /dev/null
+  --repeats "$REPEATS" "${LIMITS[@]}" > /dev/null
+stage scaling
+
+IFS=,
+cat > "$OUT/run.json" <<JSON
+{"mode": "$MODE", "relative_tolerance": $REL, "max_iterations": $ITER, "time_limit_s": $LIMIT,
+ "repeats": $REPEATS, "cores": $(nproc), "stage_time_s": {${STAGES[*]}}}
+JSON
+unset IFS
 
 echo "== figures and docs/results.md"
 "$PY" "$ROOT/scripts/plot_results.py" "$OUT" "$ROOT/docs/figures"
 "$PY" "$ROOT/scripts/make_results_md.py" "$OUT" "$ROOT/docs/results.md"
-echo "done: docs/results.md, docs/figures/, docs/results/"
+echo "done: docs/results.md, docs/figures/, docs/results/ (${SECONDS} s)"

@@ -49,13 +49,46 @@ ForceOptimizationInput withFormulation(const ForceOptimizationInput& input, cons
   return out;
 }
 
+ForceOptimizationInput withLimits(const ForceOptimizationInput& input, const SolveLimits& limits) {
+  if (limits.max_iterations < 0 || !(limits.cpu_time_s >= 0.0) || !(limits.wall_time_s >= 0.0))
+    throw InputError("solve limits: expected max_iterations >= 0 and time limits >= 0 s (0: keep), got " +
+                     std::to_string(limits.max_iterations) + ", " + std::to_string(limits.cpu_time_s) + " s, " +
+                     std::to_string(limits.wall_time_s) + " s");
+  ForceOptimizationInput out = input;
+  if (limits.max_iterations > 0) out.solver.max_iterations = limits.max_iterations;
+  if (limits.cpu_time_s > 0.0) out.solver.max_cpu_time = limits.cpu_time_s;
+  for (const auto& [name, value] : limits.ipopt_options) out.solver.extra_options[name] = value;
+  return out;
+}
+
 CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate) {
-  const ForceOptimizationInput in = withFormulation(input, c);
-  const ForceOptimizationResult r = optimizeForces(in);
+  return runCase(input, c, rate, SolveLimits{});
+}
+
+CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate,
+                    const SolveLimits& limits) {
+  const ForceOptimizationInput in = withFormulation(withLimits(input, limits), c);
+  // The wall-clock limit: IPOPT 3.11 has no max_wall_time, so the per-iteration callback stops it.
+  const auto start = std::chrono::steady_clock::now();
+  bool wall_limit_hit = false;
+  ProgressCallback progress;
+  if (limits.wall_time_s > 0.0)
+    progress = [&](const IterationInfo&) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      wall_limit_hit = elapsed > limits.wall_time_s;
+      return !wall_limit_hit;
+    };
+  const ForceOptimizationResult r = optimizeForces(in, progress);
   CaseOutcome o;
   o.formulation = c;
   o.status = r.solver.status;
   o.message = r.solver.message;
+  if (wall_limit_hit && r.solver.status == SolverStatus::UserStop) {
+    o.status = SolverStatus::TimeLimit;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "wall-clock limit of %g s reached (study limit)", limits.wall_time_s);
+    o.message = buf;
+  }
   o.iterations = r.solver.iterations;
   o.setup_time_s = r.setup_time_s;
   o.solve_time_s = r.solve_time_s;
@@ -73,12 +106,12 @@ CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& 
 }
 
 Comparison compareFormulations(const ForceOptimizationInput& input, const std::string& scenario,
-                               const std::vector<FormulationCase>& cases, double rate) {
+                               const std::vector<FormulationCase>& cases, double rate, const SolveLimits& limits) {
   Comparison cmp;
   cmp.scenario = scenario;
   cmp.mu = input.contacts.root().mu;
   cmp.contact_points = static_cast<int>(input.contacts.pointCount());
-  for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(input, c, rate));
+  for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(input, c, rate, limits));
   return cmp;
 }
 

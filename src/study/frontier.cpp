@@ -28,12 +28,13 @@ ForceOptimizationInput withSurfaceScale(const ForceOptimizationInput& input, dou
 }
 
 FrontierResult findFrontier(const ForceOptimizationInput& input, const FormulationCase& formulation,
-                            const FrontierSettings& settings) {
+                            const FrontierSettings& settings, const FrontierObserver& observer) {
   if (!(settings.lower > 0.0) || !(settings.upper > settings.lower) || !std::isfinite(settings.upper))
     throw InputError(std::string("frontier: expected a bracket 0 < lower < upper for ") +
                      toString(settings.parameter) + ", got [" + std::to_string(settings.lower) + ", " +
                      std::to_string(settings.upper) + "]");
   if (!(settings.tolerance > 0.0)) throw InputError("frontier: tolerance must be > 0");
+  if (!(settings.relative_tolerance >= 0.0)) throw InputError("frontier: relative tolerance must be >= 0");
   const auto start = std::chrono::steady_clock::now();
   FrontierResult res;
   res.formulation = formulation;
@@ -44,10 +45,20 @@ FrontierResult findFrontier(const ForceOptimizationInput& input, const Formulati
     const ForceOptimizationInput in = settings.parameter == FrontierParameter::FrictionCoefficient
                                           ? withFriction(input, v)
                                           : withSurfaceScale(input, v);
-    return runCase(in, formulation, settings.rate);
+    CaseOutcome o = runCase(in, formulation, settings.rate, settings.limits);
+    res.steps.push_back(
+        {v, o.status, o.iterations, o.setup_time_s + o.solve_time_s, o.dense.min_cone_margin, o.dense.min_normal_force});
+    if (observer) observer(v, o);
+    return o;
   };
+  if (settings.retries_below_upper < 0) throw InputError("frontier: retries_below_upper must be >= 0");
   double lo = settings.lower, hi = settings.upper;
   CaseOutcome at_hi = solveAt(hi);
+  for (int retry = 0; retry < settings.retries_below_upper && !at_hi.solved(); ++retry) {
+    hi = 0.5 * (hi + lo);  // arithmetic even when bisecting geometrically: "a little lower"
+    if (hi - lo <= settings.tolerance) break;
+    at_hi = solveAt(hi);
+  }
   if (at_hi.solved()) {
     res.found = true;
     CaseOutcome at_lo = solveAt(lo);
@@ -56,8 +67,9 @@ FrontierResult findFrontier(const ForceOptimizationInput& input, const Formulati
       at_hi = at_lo;
     } else {
       res.infeasible_below = lo;
-      while (hi - lo > settings.tolerance) {
-        const double mid = 0.5 * (lo + hi);
+      const bool geometric = settings.relative_tolerance > 0.0;
+      while (hi - lo > settings.tolerance && !(geometric && hi / lo - 1.0 <= settings.relative_tolerance)) {
+        const double mid = geometric ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
         CaseOutcome at_mid = solveAt(mid);
         if (at_mid.solved()) {
           hi = mid;
@@ -69,10 +81,12 @@ FrontierResult findFrontier(const ForceOptimizationInput& input, const Formulati
       }
     }
   } else {
-    res.infeasible_below = hi;
+    res.infeasible_below = settings.upper;
   }
-  res.value = hi;
+  res.value = res.found ? hi : settings.upper;
   res.at_value = std::move(at_hi);
+  for (const FrontierStep& step : res.steps)
+    if (res.found && step.value > res.value && !nlp::isSolved(step.status)) res.non_monotone = true;
   res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -2,6 +2,7 @@
 #include "contacto/study/scaling.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "contacto/core/error.hpp"
@@ -32,14 +33,23 @@ ForceOptimizationInput withUniformIntervals(const ForceOptimizationInput& input,
 }
 
 ScalingPoint measureScaling(const ForceOptimizationInput& input, const std::string& problem,
-                            const FormulationCase& c, int repeats) {
+                            const FormulationCase& c, int repeats, const SolveLimits& limits) {
   ScalingPoint p;
   p.problem = problem;
   p.contact_points = static_cast<int>(input.contacts.pointCount());
   p.formulation = c;
-  const ForceOptimizationInput in = withFormulation(input, c);
+  const ForceOptimizationInput in = withFormulation(withLimits(input, limits), c);
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    const ForceOptimizationResult res = optimizeForces(in);
+    const auto start = std::chrono::steady_clock::now();
+    bool wall_limit_hit = false;
+    ProgressCallback progress;
+    if (limits.wall_time_s > 0.0)
+      progress = [&](const IterationInfo&) {
+        wall_limit_hit =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limits.wall_time_s;
+        return !wall_limit_hit;
+      };
+    const ForceOptimizationResult res = optimizeForces(in, progress);
     if (r == 0 || res.solve_time_s < p.solve_time_s) {
       p.status = res.solver.status;
       p.iterations = res.solver.iterations;
@@ -48,7 +58,9 @@ ScalingPoint measureScaling(const ForceOptimizationInput& input, const std::stri
       p.intervals = static_cast<int>(res.intervals.size());
       p.setup_time_s = res.setup_time_s;
       p.solve_time_s = res.solve_time_s;
+      if (wall_limit_hit && p.status == SolverStatus::UserStop) p.status = SolverStatus::TimeLimit;
     }
+    if (!nlp::isSolved(res.solver.status)) break;
   }
   p.time_per_iteration_s = p.solve_time_s / std::max(p.iterations, 1);
   return p;
@@ -78,6 +90,19 @@ LinearFit fitLine(const std::vector<double>& x, const std::vector<double>& y) {
   }
   f.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
   return f;
+}
+
+LinearFit fitPowerLaw(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size()) throw InputError("fitPowerLaw: expected two equally long series");
+  std::vector<double> lx, ly;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] > 0.0) || !(y[i] > 0.0) || !std::isfinite(x[i]) || !std::isfinite(y[i]))
+      throw InputError("fitPowerLaw: every value must be finite and > 0, got (" + std::to_string(x[i]) + ", " +
+                       std::to_string(y[i]) + ")");
+    lx.push_back(std::log(x[i]));
+    ly.push_back(std::log(y[i]));
+  }
+  return fitLine(lx, ly);
 }
 
 }  // namespace contacto::study

@@ -4,6 +4,8 @@
 /// each solution checked densely with the exact functions (no Taylor series): the evidence for
 /// "continuous holds at every instant, sampled does not, the hull is conservative".
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,9 +53,29 @@ struct CaseOutcome {
 /// input with the formulation of `c` (copy).
 ForceOptimizationInput withFormulation(const ForceOptimizationInput& input, const FormulationCase& c);
 
+/// Bounds on every solve of a study, so that a study's run time is bounded: a solve that reaches
+/// one ends "not solved" with the status saying which (iteration_limit, time_limit). The studies
+/// make hundreds of solves, many at infeasible parameters where IPOPT may wander for thousands of
+/// iterations before it declares local infeasibility; a bounded "not solved" is the honest outcome.
+struct SolveLimits {
+  int max_iterations = 0;       ///< IPOPT max_iter; 0 keeps the scenario's solver.max_iterations
+  double cpu_time_s = 0.0;      ///< IPOPT max_cpu_time [s]; 0 keeps the scenario's
+  /// Wall-clock limit [s], checked after every IPOPT iteration (the machine is shared, so CPU
+  /// and wall time differ); reaching it reports time_limit. 0: none.
+  double wall_time_s = 0.0;
+  /// Extra IPOPT options (name -> value), applied on top of the scenario's solver settings.
+  std::map<std::string, std::string> ipopt_options;
+};
+
+/// input with the limits applied to its solver settings (copy). InputError on negative limits.
+ForceOptimizationInput withLimits(const ForceOptimizationInput& input, const SolveLimits& limits);
+
 /// Solve `input` with `c` and check densely at `rate` Hz (plus critical points). No solution
 /// (IPOPT failed) still gets a dense check of the point IPOPT returned.
 CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate = 1000.0);
+/// Same within `limits`.
+CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate,
+                    const SolveLimits& limits);
 
 /// One scenario, every case.
 struct Comparison {
@@ -64,7 +86,8 @@ struct Comparison {
 };
 
 Comparison compareFormulations(const ForceOptimizationInput& input, const std::string& scenario,
-                               const std::vector<FormulationCase>& cases, double rate = 1000.0);
+                               const std::vector<FormulationCase>& cases, double rate = 1000.0,
+                               const SolveLimits& limits = {});
 
 /// Table as Markdown / CSV / JSON text.
 std::string comparisonMarkdown(const Comparison& comparison);

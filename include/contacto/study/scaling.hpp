@@ -27,14 +27,19 @@ struct ScalingPoint {
   double time_per_iteration_s = 0.0;  ///< solve_time_s / max(iterations, 1)
 };
 
-/// Solves `input` (already resized) with `c`; `repeats` solves, the minimum time kept.
+/// Solves `input` (already resized) with `c` within `limits`; `repeats` solves, the minimum time
+/// kept. A solve that ends unsolved is not repeated (its time measures the limit, not the problem).
 ScalingPoint measureScaling(const ForceOptimizationInput& input, const std::string& problem,
-                            const FormulationCase& c, int repeats = 1);
+                            const FormulationCase& c, int repeats = 1, const SolveLimits& limits = {});
 
 /// Least-squares slope and intercept of y against x.
 struct LinearFit {
   double slope = 0.0, intercept = 0.0, r2 = 0.0;
 };
 LinearFit fitLine(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Power law y = c x^p fitted by least squares on log y against log x: slope = exponent p
+/// (1: linear growth), intercept = log c. InputError unless every x and y is > 0.
+LinearFit fitPowerLaw(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace contacto::study

@@ -19,15 +19,20 @@ struct FrontierRow {
 std::string frontierMarkdown(const std::vector<FrontierRow>& rows);
 std::string frontierCsv(const std::vector<FrontierRow>& rows);
 std::string frontierJson(const std::vector<FrontierRow>& rows);
-/// frontier_<parameter>.md / .csv / .json in dir (created if needed), atomically.
+/// Every bisection solve: problem, formulation, parameter, step, value, status, iterations, time.
+std::string frontierStepsCsv(const std::vector<FrontierRow>& rows);
+/// frontier_<parameter>.md / .csv / .json and frontier_<parameter>_steps.csv in dir (created if
+/// needed), atomically.
 void writeFrontier(const std::vector<FrontierRow>& rows, FrontierParameter parameter, const std::filesystem::path& dir);
 
 std::string scalingMarkdown(const std::vector<ScalingPoint>& points);
 std::string scalingCsv(const std::vector<ScalingPoint>& points);
 std::string scalingJson(const std::vector<ScalingPoint>& points);
 /// scaling.md / .csv / .json in dir (created if needed), atomically. The Markdown and JSON carry,
-/// per formulation, the least-squares slope of solve time against intervals (for the problem with
-/// the most interval counts) and against contact points.
+/// per formulation and for solved runs, fits of solve time against intervals (for the problem with
+/// the most interval counts) and against contact points (at the interval count measured on the
+/// most problems): the power-law exponent (log-log slope; 1 = linear growth), the exponent of the
+/// time per iteration, and a straight line.
 void writeScaling(const std::vector<ScalingPoint>& points, const std::filesystem::path& dir);
 
 }  // namespace contacto::study
