@@ -143,16 +143,25 @@ def main():
             both_at_lower = cm["infeasible_below"] is None and hull["infeasible_below"] is None
             text = "%s (hull %s, continuous-min %s%s)" % (problem, g(h), g(c),
                                                          ", both at the bracket's lower end" if both_at_lower else "")
-            (holds if h >= c * (1 - rel) else fails).append(text)
+            if h >= c * (1 - rel):
+                holds.append(text)
+            else:
+                # What continuous-min did where the hull solved and it did not.
+                between = ["%s at %s" % (st["status"], g(st["value"])) for st in cm["steps"]
+                           if h * (1 - 1e-12) <= st["value"] < c and not solved(st["status"])]
+                fails.append("%s; continuous-min between the two: %s; hull's solution there %s" % (
+                    text[:-1] + ")", ", ".join(between) if between else "no solve tried",
+                    "densely feasible (margin %s N)" % g(hull["min_cone_margin"], "%.3g") if hull["densely_feasible"]
+                    else "NOT densely feasible (margin %s N)" % g(min(hull["min_cone_margin"],
+                                                                      hull["min_normal_force"]), "%.3g")))
         if holds:
             F.append("Hull at least as demanding as continuous-min in %s (to the bisection's %g %%): %s." % (
                 par, 100 * rel, "; ".join(holds)))
         if fails:
-            F.append("**Hull LESS demanding than continuous-min in %s** on: %s. Where this happens "
-                     "continuous-min's solves just below its value end unsolved (status in "
-                     "`docs/results/frontier/frontier_%s_steps.csv`), i.e. IPOPT fails to converge "
-                     "with continuous-min near the frontier (docs/forces.md, known problems); it is "
-                     "not evidence that the hull is less conservative." % (par, "; ".join(fails), par))
+            F.append("**Hull LESS demanding than continuous-min in %s, contrary to the paper's claim,** on: %s. "
+                     "An iteration_limit / time_limit there means IPOPT did not converge with continuous-min near "
+                     "its frontier (docs/forces.md, known problems), not that the problem is infeasible; every "
+                     "solve is in `docs/results/frontier/frontier_%s_steps.csv`." % (par, " | ".join(fails), par))
         if undecided:
             F.append("No %s frontier to compare (a formulation solved at no value tried) on: %s." % (
                 par, "; ".join(undecided)))

@@ -133,10 +133,10 @@ def frontier(results, figures, parameter):
     ax.set_title("feasibility frontier (hatched: violates the cone when checked densely; no bar: none solved)",
                  fontsize=9)
     if missing:
-        ax.text(0.01, 0.98, "none solved: " + ", ".join(missing), transform=ax.transAxes, fontsize=6, va="top",
-                wrap=True)
+        import textwrap
+        fig.text(0.01, -0.08, textwrap.fill("none solved: " + ", ".join(missing), 150), fontsize=7, va="top")
     ax.grid(True, axis="y", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     save(fig, os.path.join(figures, "frontier_%s.png" % parameter))
 
 

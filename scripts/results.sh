@@ -15,6 +15,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
+CORES=$(getconf _NPROCESSORS_ONLN)
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1  # one core per solve: the machine is shared
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
@@ -72,7 +73,7 @@ stage scaling
 IFS=,
 cat > "$OUT/run.json" <<JSON
 {"mode": "$MODE", "relative_tolerance": $REL, "max_iterations": $ITER, "time_limit_s": $LIMIT,
- "repeats": $REPEATS, "cores": $(nproc), "stage_time_s": {${STAGES[*]}}}
+ "repeats": $REPEATS, "cores": $CORES, "stage_time_s": {${STAGES[*]}}}
 JSON
 unset IFS
 
