@@ -3,6 +3,7 @@
 // (progress per iteration on stderr), runs the dense check and writes the output directory
 // atomically (docs/scenarios.md). Exit codes (command.hpp): 0 solved, 3 infeasible, 4 iteration /
 // time limit, 5 other solver failure, 2 bad input. Unsolved runs still write their outputs.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -100,9 +101,15 @@ int runSolve(const SolveOptions& o) {
   std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
   std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
               result.solver.message.c_str(), code);
-  std::printf("problem       %d variables, %d constraints, %zu intervals, K = %d, %s\n", result.variables,
+  std::printf("problem       %d variables, %d constraints, %zu intervals, K = %d, %s", result.variables,
               result.constraints, result.intervals.size(), input.settings.taylor_order,
               toString(input.settings.formulation).c_str());
+  if (!result.exchange_points.empty()) {
+    std::printf(" (exchange: %d IPOPT solves", result.exchange_rounds);
+    if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
+    std::printf(")");
+  }
+  std::printf("\n");
   std::printf("solver        %d iterations, objective %.9g, setup %.4f s, solve %.4f s\n", result.solver.iterations,
               result.solver.objective, result.setup_time_s, result.solve_time_s);
   std::printf("dense check   %d samples: max FED residual %.3g (%.3g of the weight), min f_n %.6g N,\n",

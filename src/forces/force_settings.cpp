@@ -25,6 +25,16 @@ ConstraintFormulation parseFormulation(const std::string& name) {
                    "': expected one of continuous-min, continuous-critical, sampled, hull");
 }
 
+std::string toString(ContinuousStrategy strategy) {
+  return strategy == ContinuousStrategy::Exchange ? "exchange" : "direct";
+}
+
+ContinuousStrategy parseStrategy(const std::string& name) {
+  if (name == "exchange") return ContinuousStrategy::Exchange;
+  if (name == "direct") return ContinuousStrategy::Direct;
+  throw InputError("continuous strategy '" + name + "': expected one of exchange, direct");
+}
+
 std::string toString(FrictionModel model) {
   return model == FrictionModel::ExactCone ? "exact-cone" : "pyramid";
 }
@@ -53,6 +63,22 @@ void validate(const ForceProblemSettings& s) {
   if (!(s.regularization >= 0.0) || !std::isfinite(s.regularization))
     throw InputError("settings.regularization = " + std::to_string(s.regularization) +
                      ": expected a finite value >= 0");
+  if (!(s.exchange_tolerance > 0.0) || !std::isfinite(s.exchange_tolerance))
+    throw InputError("settings.exchange_tolerance = " + std::to_string(s.exchange_tolerance) +
+                     ": expected a finite value > 0 [N]");
+  if (s.max_exchange_rounds < 1 || s.max_exchange_rounds > 10000)
+    throw InputError("settings.max_exchange_rounds = " + std::to_string(s.max_exchange_rounds) + ": expected 1..10000");
+  if (!(s.constraint_margin >= 0.0) || !std::isfinite(s.constraint_margin))
+    throw InputError("settings.constraint_margin = " + std::to_string(s.constraint_margin) +
+                     ": expected a finite value >= 0 [N]");
+  for (std::size_t i = 0; i < s.interval_boundaries.size(); ++i) {
+    const double t = s.interval_boundaries[i];
+    if (!std::isfinite(t) || (i > 0 && !(t > s.interval_boundaries[i - 1])))
+      throw InputError("settings.interval_boundaries[" + std::to_string(i) + "] = " + std::to_string(t) +
+                       ": expected finite, strictly increasing times");
+  }
+  if (s.interval_boundaries.size() == 1)
+    throw InputError("settings.interval_boundaries: expected at least 2 times (or none for automatic intervals)");
 }
 
 }  // namespace contacto

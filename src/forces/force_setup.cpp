@@ -39,6 +39,11 @@ const ForceOptimizationInput& validated(const ForceOptimizationInput& in) {
   return in;
 }
 
+std::vector<PointFunction> functionsOf(FrictionModel friction) {
+  if (friction == FrictionModel::ExactCone) return {PointFunction::Normal, PointFunction::Cone};
+  return {PointFunction::FacePlusT1, PointFunction::FaceMinusT1, PointFunction::FacePlusT2, PointFunction::FaceMinusT2};
+}
+
 // Integral of tau^n over [-h, h].
 double moment(int n, double h) { return n % 2 == 1 ? 0.0 : 2.0 * std::pow(h, n + 1) / (n + 1); }
 
@@ -66,16 +71,14 @@ ForceProblemSetup::ForceProblemSetup(const ForceOptimizationInput& input)
       mu_.push_back(surf.mu);
     }
   }
-  if (input_.settings.friction == FrictionModel::ExactCone)
-    functions_ = {PointFunction::Normal, PointFunction::Cone};
-  else
-    functions_ = {PointFunction::FacePlusT1, PointFunction::FaceMinusT1, PointFunction::FacePlusT2,
-                  PointFunction::FaceMinusT2};
+  functions_ = functionsOf(input_.settings.friction);
   reference_force_ = model.totalMass() * 9.81 / static_cast<double>(cs.pointCount());
   if (!(reference_force_ > 0.0)) reference_force_ = 1.0;
 
   const std::vector<double> breaks = mergeBreakpoints({input_.motion.breakpoints(), force_.breakpoints()});
-  const auto bounds = subdivideIntervals(breaks, input_.settings.max_interval_length);
+  const std::vector<double>& fixed = input_.settings.interval_boundaries;
+  const auto bounds = fixed.empty() ? subdivideIntervals(breaks, input_.settings.max_interval_length)
+                                    : fixedIntervals(fixed, breaks);
   intervals_.resize(bounds.size());
   const int p = force_.degree();
   for (std::size_t i = 0; i < bounds.size(); ++i) {
@@ -315,6 +318,12 @@ void ForceProblemSetup::localForceCoefficients(const IntervalTaylorModel& iv, co
   }
 }
 
+void ForceProblemSetup::constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
+                                                    const Eigen::VectorXd& x, Eigen::Ref<Eigen::MatrixXd> u) const {
+  localForceCoefficients(iv, pm, x, u);
+  u(2, 0) -= input_.settings.constraint_margin / pm.mu;
+}
+
 void ForceProblemSetup::worldForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
                                                const Eigen::VectorXd& x, Eigen::Ref<Eigen::MatrixXd> f) const {
   const int n = order_ + 1;
@@ -333,7 +342,7 @@ void ForceProblemSetup::functionCoefficients(const IntervalTaylorModel& iv, cons
                                              PointFunction fn, const Eigen::VectorXd& x, double* c) const {
   const int n = order_ + 1;
   Eigen::Matrix<double, 3, 8> u;  // K <= 7
-  localForceCoefficients(iv, pm, x, u.leftCols(n));
+  constraintForceCoefficients(iv, pm, x, u.leftCols(n));
   const double mu = pm.mu;
   const double mp = mu / std::sqrt(2.0);  // inscribed pyramid
   switch (fn) {

@@ -2,14 +2,45 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+
+#include "contacto/core/error.hpp"
 
 namespace contacto {
 namespace {
 
-Eigen::Index countRows(const ForceProblemSetup& s) {
+std::size_t functionSlots(const ForceProblemSetup& s) {
+  std::size_t n = 0;
+  for (const auto& iv : s.intervals()) n += iv.points.size() * s.functions().size();
+  return n;
+}
+
+std::vector<RowWeights> checkedWeights(const ForceProblemSetup& s, std::vector<RowWeights> weights) {
+  if (!weights.empty() && weights.size() != s.intervals().size() && weights.size() != functionSlots(s))
+    throw InputError("FrictionConstraints: " + std::to_string(weights.size()) + " weights, expected one per interval (" +
+                     std::to_string(s.intervals().size()) + ") or one per interval, point and function (" +
+                     std::to_string(functionSlots(s)) + ")");
+  return weights;
+}
+
+// The weights of every (interval, point, function) slot, in row order.
+std::vector<const RowWeights*> slotWeights(const ForceProblemSetup& s, const std::vector<RowWeights>& weights) {
+  std::vector<const RowWeights*> out;
+  const std::size_t nf = s.functions().size();
+  const bool perSlot = weights.size() == functionSlots(s) && weights.size() != s.intervals().size();
+  for (std::size_t i = 0; i < s.intervals().size(); ++i) {
+    const auto& iv = s.intervals()[i];
+    for (std::size_t p = 0; p < iv.points.size(); ++p)
+      for (std::size_t f = 0; f < nf; ++f)
+        out.push_back(weights.empty() ? &iv.weights : perSlot ? &weights[out.size()] : &weights[i]);
+  }
+  return out;
+}
+
+Eigen::Index countRows(const std::vector<const RowWeights*>& slots) {
   Eigen::Index r = 0;
-  for (const auto& iv : s.intervals())
-    r += static_cast<Eigen::Index>(iv.points.size() * s.functions().size()) * iv.weights.rows();
+  for (const RowWeights* w : slots) r += w->rows();
   return r;
 }
 
@@ -29,16 +60,32 @@ void linearCombination(PointFunction fn, double mu, double* comb) {
 
 }  // namespace
 
-FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup)
-    : nlp::ConstraintSet("friction", Eigen::VectorXd::Zero(countRows(setup)),
-                         Eigen::VectorXd::Constant(countRows(setup), std::numeric_limits<double>::infinity())),
-      setup_(setup) {
+FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights> weights,
+                                         std::vector<std::vector<double>> cone_faces)
+    : FrictionConstraints(setup, checkedWeights(setup, std::move(weights)), std::move(cone_faces), 0) {}
+
+FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights>&& weights,
+                                         std::vector<std::vector<double>>&& cone_faces, int)
+    // The slots point into the vector's buffer, which its move into weights_ keeps.
+    : FrictionConstraints(setup, std::move(weights), std::move(cone_faces), slotWeights(setup, weights)) {}
+
+FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights>&& weights,
+                                         std::vector<std::vector<double>>&& cone_faces,
+                                         std::vector<const RowWeights*>&& slots)
+    : nlp::ConstraintSet("friction", Eigen::VectorXd::Zero(countRows(slots)),
+                         Eigen::VectorXd::Constant(countRows(slots), std::numeric_limits<double>::infinity())),
+      setup_(setup),
+      weights_(std::move(weights)),
+      slots_(std::move(slots)) {
+  if (!cone_faces.empty() && cone_faces.size() != slots_.size())
+    throw InputError("FrictionConstraints: " + std::to_string(cone_faces.size()) + " face lists, expected one per slot (" +
+                     std::to_string(slots_.size()) + ")");
   n_ = setup.order() + 1;
   for (const PointFunction fn : setup.functions())
     if (fn == PointFunction::Cone) hasCone_ = true;
   const auto& ivs = setup.intervals();
-  rowsPerFunction_ = ivs.empty() ? 0 : ivs.front().weights.rows();
   Eigen::Index nnz = 0;
+  std::size_t slot = 0;
   std::size_t maxCols = 0;
   for (int i = 0; i < static_cast<int>(ivs.size()); ++i) {
     const auto& iv = ivs[static_cast<std::size_t>(i)];
@@ -46,7 +93,7 @@ FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup)
       const auto& pm = iv.points[static_cast<std::size_t>(p)];
       maxCols = std::max(maxCols, pm.columns.size());
       for (int f = 0; f < static_cast<int>(setup.functions().size()); ++f)
-        for (int s = 0; s < iv.weights.rows(); ++s) {
+        for (int s = 0, R = slots_[slot++]->rows(); s < R; ++s) {
           rows_.push_back({i, p, f, s});
           jacOffset_.push_back(nnz);
           nnz += static_cast<Eigen::Index>(pm.columns.size());
@@ -55,6 +102,27 @@ FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup)
   }
   jacCount_ = nnz;
   const std::size_t nrows = rows_.size();
+  face_.assign(nrows, std::numeric_limits<double>::quiet_NaN());
+  faceSlot_.assign(slots_.size(), 0);
+  bool quadraticCone = false;
+  {
+    std::size_t row = 0;
+    const std::size_t nf = setup.functions().size();
+    for (std::size_t k = 0; k < slots_.size(); ++k) {
+      const int R = slots_[k]->rows();
+      const bool cone = setup.functions()[k % nf] == PointFunction::Cone;
+      if (cone && !cone_faces.empty() && !cone_faces[k].empty()) {
+        if (static_cast<int>(cone_faces[k].size()) != R)
+          throw InputError("FrictionConstraints: slot " + std::to_string(k) + " has " + std::to_string(cone_faces[k].size()) +
+                           " face angles for " + std::to_string(R) + " rows");
+        faceSlot_[k] = 1;
+        for (int r = 0; r < R; ++r) face_[row + static_cast<std::size_t>(r)] = cone_faces[k][static_cast<std::size_t>(r)];
+      } else if (cone) {
+        quadraticCone = true;
+      }
+      row += static_cast<std::size_t>(R);
+    }
+  }
   g_.setZero(static_cast<Eigen::Index>(nrows));
   jac_.setZero(nnz);
   w_.assign(nrows * static_cast<std::size_t>(n_), 0.0);
@@ -64,7 +132,7 @@ FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup)
   envCoef_.assign(nrows, 0.0);
   env_.setZero(static_cast<Eigen::Index>(maxCols), static_cast<Eigen::Index>(nrows));
   envelope_ = setup.input().settings.envelope_hessian;
-  needsHessian_ = hasCone_ || (envelope_ && !ivs.empty() && ivs.front().weights.adaptive());
+  needsHessian_ = quadraticCone || (envelope_ && !slots_.empty() && slots_.front()->adaptive());
   std::size_t nfun = 0;
   for (const auto& iv : ivs) nfun += iv.points.size() * setup.functions().size();
   coeffs_.assign(nfun * static_cast<std::size_t>(n_), 0.0);
@@ -95,12 +163,18 @@ void FrictionConstraints::jacobianRow(const PointTaylorModel& pm, PointFunction 
   } else {
     double comb[3];
     linearCombination(fn, pm.mu, comb);
-    for (int a = 0; a < 3; ++a) {
-      if (comb[a] == 0.0) continue;
-      const Eigen::MatrixXd& L = pm.local_linear[static_cast<std::size_t>(a)];
-      for (int m = 0; m < n; ++m)
-        if (wr[m] != 0.0) J.noalias() += (comb[a] * wr[m] * inv) * L.row(m).transpose();
-    }
+    linearJacobianRow(pm, comb, wr, inv, J);
+  }
+}
+
+void FrictionConstraints::linearJacobianRow(const PointTaylorModel& pm, const double* comb, const double* wr,
+                                            double inv, Eigen::Ref<Eigen::VectorXd> J) const {
+  J.setZero();
+  for (int a = 0; a < 3; ++a) {
+    if (comb[a] == 0.0) continue;
+    const Eigen::MatrixXd& L = pm.local_linear[static_cast<std::size_t>(a)];
+    for (int m = 0; m < n_; ++m)
+      if (wr[m] != 0.0) J.noalias() += (comb[a] * wr[m] * inv) * L.row(m).transpose();
   }
 }
 
@@ -112,19 +186,37 @@ void FrictionConstraints::setVariables(Eigen::Ref<const Eigen::VectorXd> x) {
   std::size_t row = 0, fun = 0;
   const bool recompute = !(frozen_ && initialized_);
   double wd[16];
-  for (const auto& iv : ivs) {
-    const int R = iv.weights.rows();
+  for (std::size_t i = 0; i < ivs.size(); ++i) {
+    const auto& iv = ivs[i];
     for (const auto& pm : iv.points) {
-      setup_.localForceCoefficients(iv, pm, x_, u_);
+      setup_.constraintForceCoefficients(iv, pm, x_, u_);
       const Eigen::Index nc = static_cast<Eigen::Index>(pm.columns.size());
       for (const PointFunction fn : fns) {
+        const RowWeights& weights = *slots_[fun];
+        const int R = weights.rows();
         double* c = coeffs_.data() + fun * static_cast<std::size_t>(n);
         setup_.functionCoefficients(iv, pm, fn, x_, c);
         ++fun;
         double* w = w_.data() + row * static_cast<std::size_t>(n);
         double* gw = gw_.data() + row * static_cast<std::size_t>(n);
-        if (recompute) iv.weights.compute(c, w, gw, tau_.data() + row, stationary_.data() + row);
+        if (recompute) weights.compute(c, w, gw, tau_.data() + row, stationary_.data() + row);
         const double inv = 1.0 / setup_.functionScale(fn);
+        if (faceSlot_[fun - 1]) {
+          // Tangent planes of the cone: mu u_n - cos(theta) u_1 - sin(theta) u_2 >= 0 (linear).
+          const double invf = 1.0 / setup_.functionScale(PointFunction::Normal);
+          for (int r = 0; r < R; ++r) {
+            const std::size_t rr = row + static_cast<std::size_t>(r);
+            const double* wr = w + r * n;
+            const double comb[3] = {-std::cos(face_[rr]), -std::sin(face_[rr]), pm.mu};
+            double v = 0.0;
+            for (int m = 0; m < n; ++m) v += wr[m] * (comb[0] * u_(0, m) + comb[1] * u_(1, m) + comb[2] * u_(2, m));
+            g_(static_cast<Eigen::Index>(rr)) = v * invf;
+            linearJacobianRow(pm, comb, wr, invf, jac_.segment(jacOffset_[rr], nc));
+            envCoef_[rr] = 0.0;
+          }
+          row += static_cast<std::size_t>(R);
+          continue;
+        }
         for (int r = 0; r < R; ++r) {
           const std::size_t rr = row + static_cast<std::size_t>(r);
           const double* wr = w + r * n;
@@ -194,16 +286,18 @@ void FrictionConstraints::hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda
   std::size_t row = 0;
   Eigen::Index out = 0;
   double wt[16];
-  for (const auto& iv : ivs) {
+  std::size_t fun = 0;
+  for (std::size_t i = 0; i < ivs.size(); ++i) {
+    const auto& iv = ivs[i];
     const Eigen::Index nl = iv.local_variables;
     auto H = Hloc_.topLeftCorner(nl, nl);
     H.setZero();
-    const int R = iv.weights.rows();
     for (const auto& pm : iv.points) {
       const Eigen::Index nc = static_cast<Eigen::Index>(pm.columns.size());
       auto Hp = Hp_.topLeftCorner(nc, nc);
       bool touched = false;
       for (const PointFunction fn : fns) {
+        const int R = slots_[fun++]->rows();
         const double inv = 1.0 / setup_.functionScale(fn);
         // Envelope terms (rank one per stationary row).
         for (int r = 0; r < R; ++r) {
@@ -217,7 +311,7 @@ void FrictionConstraints::hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda
           Hp.template selfadjointView<Eigen::Lower>().rankUpdate(env_.col(static_cast<Eigen::Index>(rr)).head(nc),
                                                                  l * inv * envCoef_[rr]);
         }
-        if (fn != PointFunction::Cone) {
+        if (fn != PointFunction::Cone || faceSlot_[fun - 1]) {
           row += static_cast<std::size_t>(R);
           continue;
         }

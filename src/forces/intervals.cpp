@@ -58,4 +58,30 @@ std::vector<std::pair<double, double>> subdivideIntervals(const std::vector<doub
   return out;
 }
 
+std::vector<std::pair<double, double>> fixedIntervals(const std::vector<double>& b, const std::vector<double>& knots) {
+  const std::string field = "settings.interval_boundaries";
+  if (knots.size() < 2) throw InputError("fixedIntervals: expected at least 2 knots");
+  if (b.size() < 2) throw InputError(field + ": expected at least 2 boundaries, got " + std::to_string(b.size()));
+  const double t0 = knots.front(), t1 = knots.back();
+  const double tol = 1e-9 * (t1 - t0);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!std::isfinite(b[i]) || (i > 0 && !(b[i] > b[i - 1])))
+      throw InputError(field + "[" + std::to_string(i) + "] = " + std::to_string(b[i]) +
+                       ": expected finite, strictly increasing times");
+  if (std::abs(b.front() - t0) > tol || std::abs(b.back() - t1) > tol)
+    throw InputError(field + ": span [" + std::to_string(b.front()) + ", " + std::to_string(b.back()) +
+                     "], expected the motion's [" + std::to_string(t0) + ", " + std::to_string(t1) + "]");
+  std::size_t j = 0;
+  for (const double k : knots) {
+    while (j < b.size() && b[j] < k - tol) ++j;
+    if (j == b.size() || std::abs(b[j] - k) > tol)
+      throw InputError(field + ": the knot t = " + std::to_string(k) +
+                       " is not a boundary: an interval would straddle it (every knot of q and f~ must be a boundary)");
+  }
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i + 1 < b.size(); ++i)
+    out.emplace_back(i == 0 ? t0 : b[i], i + 2 == b.size() ? t1 : b[i + 1]);
+  return out;
+}
+
 }  // namespace contacto

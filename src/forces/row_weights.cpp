@@ -43,6 +43,18 @@ RowWeights::RowWeights(ConstraintFormulation formulation, int order, double h, i
   values_.assign(static_cast<std::size_t>(rows_), 0.0);
 }
 
+RowWeights RowWeights::atPoints(int order, double h, const std::vector<double>& taus) {
+  RowWeights w(ConstraintFormulation::Sampled, order, h, 1);
+  if (taus.empty()) throw InputError("RowWeights::atPoints: expected at least one point");
+  for (const double t : taus)
+    if (!(std::abs(t) <= h * (1.0 + 1e-12)))
+      throw InputError("RowWeights::atPoints: point " + std::to_string(t) + " outside [-h, h], h = " + std::to_string(h));
+  w.fixedPoints_ = taus;
+  w.rows_ = static_cast<int>(taus.size());
+  w.adaptive_ = false;
+  return w;
+}
+
 void RowWeights::criticalSlots(const double* c, double* w, double* gw, double* tau, unsigned char* stationary) const {
   // Continuous slots: both ends, then clamp(Re z) of EVERY root z of g~' (K - 1 of them, a complex
   // pair counted twice), sorted. Roots move continuously with the coefficients, and so do
@@ -127,6 +139,19 @@ void RowWeights::criticalSlots(const double* c, double* w, double* gw, double* t
 
 void RowWeights::compute(const double* c, double* w, double* gw, double* tau, unsigned char* stationary) const {
   const int n = order_ + 1;
+  if (!fixedPoints_.empty()) {
+    for (int r = 0; r < rows_; ++r) {
+      const double t = fixedPoints_[static_cast<std::size_t>(r)];
+      double p = 1.0;
+      for (int m = 0; m < n; ++m) {
+        w[r * n + m] = gw[r * n + m] = p;
+        p *= t;
+      }
+      tau[r] = t;
+      if (stationary) stationary[r] = 0;
+    }
+    return;
+  }
   if (critical_) {
     criticalSlots(c, w, gw, tau, stationary);
     return;

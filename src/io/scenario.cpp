@@ -160,13 +160,15 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
     s.forces.regularization = f.child("regularization").nonNegative(s.forces.regularization);
   }
   if (const YamlField f = root.child("constraints"); f.present()) {
-    f.requireMap({"formulation", "samples_per_interval", "friction", "taylor_order"});
+    f.requireMap({"formulation", "samples_per_interval", "friction", "taylor_order", "strategy", "margin"});
     if (f.child("formulation").present())
       s.constraints.formulation =
           f.child("formulation").oneOf({"continuous-min", "continuous-critical", "sampled", "hull"});
     s.constraints.samples_per_interval = f.child("samples_per_interval").integer(1, 1000, 1);
     if (f.child("friction").present()) s.constraints.friction = f.child("friction").oneOf({"cone", "pyramid"});
     s.constraints.taylor_order = f.child("taylor_order").integer(3, 7, s.constraints.taylor_order);
+    if (f.child("strategy").present()) s.constraints.strategy = f.child("strategy").oneOf({"exchange", "direct"});
+    s.constraints.margin = f.child("margin").nonNegative(s.constraints.margin);
   }
   if (const YamlField f = root.child("intervals"); f.present()) {
     f.requireMap({"max_length", "boundaries"});

@@ -104,6 +104,8 @@ ScenarioSetup buildScenarioSetup(const Scenario& s) {
   fs.formulation = underField(s, "constraints.formulation", [&] { return parseFormulation(s.constraints.formulation); });
   fs.samples_per_interval = s.constraints.samples_per_interval;
   fs.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
+  fs.strategy = s.constraints.strategy == "direct" ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
+  fs.constraint_margin = s.constraints.margin;
   underField(s, "forces", [&] { validate(fs); });
 
   SolverSettings solver;
@@ -151,6 +153,11 @@ ForceOptimizationInput assembleInput(const Scenario& s, ScenarioSetup setup, BSp
     fail(s, "contacts.root", "the motion's fixed root link is '" + root_link + "' but the root surface '" +
                                  setup.contacts.root().name + "' is on '" + setup.contacts.root().link + "'");
   checkFixedIntervals(s, motion, setup.settings);
+  setup.settings.interval_boundaries = s.intervals.boundaries;
+  if (!s.intervals.boundaries.empty()) {  // exact end points (the file's T may differ by an ulp)
+    setup.settings.interval_boundaries.front() = motion.t0();
+    setup.settings.interval_boundaries.back() = motion.t1();
+  }
   return ForceOptimizationInput{std::move(setup.model), root_link,      root_pose,   std::move(setup.contacts),
                                 std::move(motion),      setup.settings, setup.solver};
 }

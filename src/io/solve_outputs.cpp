@@ -193,6 +193,11 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   j["intervals"] = static_cast<int>(r.intervals.size());
   j["taylor_order"] = in.settings.taylor_order;
   j["objective"] = number(r.solver.objective);
+  const bool exchange = !r.exchange_points.empty();
+  j["strategy"] = exchange ? "exchange" : "direct";
+  j["exchange_rounds"] = r.exchange_rounds;
+  j["constraint_margin"] = in.settings.constraint_margin;
+  j["taylor_min_margin"] = number(r.taylor_min_margin);
 
   // Contacts in the order of the CSV columns (the evaluator's point order).
   nlohmann::json contacts = nlohmann::json::array();

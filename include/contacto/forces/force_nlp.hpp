@@ -4,6 +4,7 @@
 /// component d of control point c, unbounded, initial value the unconstrained minimizer of the
 /// cost), the friction constraints and the cost.
 #include <memory>
+#include <vector>
 
 #include "contacto/forces/force_cost.hpp"
 #include "contacto/forces/force_setup.hpp"
@@ -16,6 +17,11 @@ class ForceNlp {
  public:
   /// Builds the setup (InputError on bad input) and the finalized problem.
   explicit ForceNlp(const ForceOptimizationInput& input);
+  /// The finalized problem on an existing setup; weights and cone_faces as FrictionConstraints
+  /// takes them (the exchange strategy's rows; empty: the setup's formulation); x0: the initial
+  /// point (default: the unconstrained minimizer of the cost).
+  explicit ForceNlp(std::shared_ptr<const ForceProblemSetup> setup, std::vector<RowWeights> weights = {},
+                    std::vector<std::vector<double>> cone_faces = {}, const Eigen::VectorXd* x0 = nullptr);
 
   const ForceProblemSetup& setup() const { return *setup_; }
   nlp::Problem& problem() { return problem_; }
@@ -25,7 +31,7 @@ class ForceNlp {
   const Eigen::VectorXd& initialPoint() const { return x0_; }
 
  private:
-  std::unique_ptr<ForceProblemSetup> setup_;
+  std::shared_ptr<const ForceProblemSetup> setup_;
   nlp::Problem problem_;
   FrictionConstraints* constraints_ = nullptr;
   ForceCost* cost_ = nullptr;

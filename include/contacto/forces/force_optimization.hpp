@@ -9,6 +9,7 @@
 ///
 /// This header is the API the io layer and the CLI code against (FORCES_CONTRACT.md). The maths
 /// as implemented is documented in docs/forces.md.
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -53,6 +54,18 @@ struct ForceOptimizationResult {
   std::vector<std::pair<double, double>> intervals;  ///< [t_a, t_b], in time order
   int variables = 0, constraints = 0;
   double setup_time_s = 0, solve_time_s = 0;
+  /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all).
+  int exchange_rounds = 1;
+  /// Exchange strategy: the fixed points (tau = t - t_mid) of every (interval, point, function)
+  /// slot, in row order (intervals, points in parametrization order, functions); empty otherwise.
+  std::vector<std::vector<double>> exchange_points;
+  /// Exchange strategy, exact cone: the tangent-plane angle of every row of the cone slots (same
+  /// layout as exchange_points; empty lists for the other slots).
+  std::vector<std::vector<double>> exchange_faces;
+  /// Worst Taylor-model margin at the solution [N] (min over intervals, points and functions of
+  /// the analytic minimum, in N: normal force, pyramid face or mu u_n - |u_t| at the cone's
+  /// minimizer, all after the constraint_margin shift). NaN when not computed.
+  double taylor_min_margin = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Builds the problem (validating the input: InputError naming the field) and solves it with IPOPT.

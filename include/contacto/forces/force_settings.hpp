@@ -3,6 +3,7 @@
 /// Settings of the contact-force optimization (paper Sec. V): force splines, intervals, Taylor
 /// order, constraint formulation, friction model, cost regularization.
 #include <string>
+#include <vector>
 
 namespace contacto {
 
@@ -20,10 +21,26 @@ enum class FrictionModel {
   Pyramid     ///< the 4-face pyramid INSCRIBED in the cone (mu / sqrt 2): conservative
 };
 
+/// How the continuous formulations are handed to IPOPT (docs/forces.md, "Exchange").
+enum class ContinuousStrategy {
+  /// Semi-infinite exchange: each IPOPT solve has rows at FIXED tau (smooth in x); after each
+  /// solve the analytic minimum of every Taylor model (eq. 15) is computed and, where it is below
+  /// -exchange_tolerance, its minimizer (continuous-min) or every violated local minimum
+  /// (continuous-critical) joins the interval's points; stops when none is violated.
+  Exchange,
+  /// The paper's rows as such: g~(tau*(x)) with tau* recomputed at every iterate (eq. 17). Fast
+  /// when few constraints are active; nonsmooth when tau* jumps between two local minima.
+  Direct
+};
+
 /// "continuous-min", "continuous-critical", "sampled", "hull".
 std::string toString(ConstraintFormulation formulation);
 /// Inverse of toString; InputError naming the accepted values otherwise.
 ConstraintFormulation parseFormulation(const std::string& name);
+/// "exchange", "direct".
+std::string toString(ContinuousStrategy strategy);
+/// Inverse of toString; InputError naming the accepted values otherwise.
+ContinuousStrategy parseStrategy(const std::string& name);
 /// "exact-cone", "pyramid".
 std::string toString(FrictionModel model);
 /// Inverse of toString; InputError naming the accepted values otherwise.
@@ -46,6 +63,23 @@ struct ForceProblemSettings {
   /// sum_m w_m d^2 g_m / dx^2 at fixed tau (the constraints layer's convention), which IPOPT
   /// handles better near flat minima where 1 / g~'' blows up (docs/forces.md).
   bool envelope_hessian = false;
+  /// Continuous formulations only: exchange loop (default) or the direct rows (see the enum).
+  ContinuousStrategy strategy = ContinuousStrategy::Exchange;
+  /// Exchange: a point joins an interval where the Taylor model's cone margin mu u_n - |u_t| (or
+  /// normal force, or pyramid face) is below -exchange_tolerance [N].
+  double exchange_tolerance = 1e-4;
+  /// Exchange: start each round from the previous primal-dual point (IPOPT warm start).
+  bool exchange_warm_start = true;
+  /// Exchange: at most this many IPOPT solves (then status IterationLimit).
+  int max_exchange_rounds = 40;
+  /// Safety margin delta [N]: the constraints ask mu f_n - |f_t| >= delta (and f_n >= delta / mu)
+  /// instead of >= 0, by shifting u_n by delta / mu in every constraint function. It absorbs
+  /// the Taylor model's error (order h^(K+1)) and IPOPT's feasibility tolerance, so that the
+  /// EXACT dense margin stays >= 0. 0 reproduces the paper's constraints.
+  double constraint_margin = 1e-3;
+  /// Fixed interval boundaries t_0 = motion start < ... < t_N = motion end (every knot of q and f~
+  /// must be one); empty: automatic (all knots, subdivided to max_interval_length).
+  std::vector<double> interval_boundaries;
 };
 
 /// Throws InputError naming the field ("settings.<field>") and what is expected.

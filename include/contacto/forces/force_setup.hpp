@@ -96,6 +96,10 @@ class ForceProblemSetup {
   /// Allocation-free (u: 3 x (K+1) workspace of surface-frame force coefficients).
   void functionCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, PointFunction fn,
                             const Eigen::VectorXd& x, double* c) const;
+  /// The surface-frame coefficients the constraint functions see: localForceCoefficients with
+  /// u_n shifted by -constraint_margin / mu (settings.constraint_margin).
+  void constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, const Eigen::VectorXd& x,
+                                   Eigen::Ref<Eigen::MatrixXd> u) const;
   /// Surface-frame (rows) force coefficients (columns m) of pm at x.
   void localForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, const Eigen::VectorXd& x,
                               Eigen::Ref<Eigen::MatrixXd> u) const;

@@ -12,7 +12,10 @@
 /// (first term: 2 sum_a c_a L_a^T H(w) L_a, H(w)_ij = w_{i+j}; second, the envelope term, only for
 /// rows at an interior critical point tau(x) of g~, which moves with x: dtau/dx = -a / g~''; only
 /// with settings.envelope_hessian).
-/// Rows are ordered interval, point (parametrization order), function, row slot.
+/// Rows are ordered interval, point (parametrization order), function, row slot. With a
+/// constraint margin delta (settings.constraint_margin) every function sees u_n - delta / mu
+/// instead of u_n (ForceProblemSetup::constraintForceCoefficients): a constant shift, so the
+/// Jacobian and Hessian formulas are unchanged.
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,8 +27,16 @@ namespace contacto {
 
 class FrictionConstraints : public nlp::ConstraintSet {
  public:
-  /// `setup` must outlive this object.
-  explicit FrictionConstraints(const ForceProblemSetup& setup);
+  /// `setup` must outlive this object. weights: one per interval, or one per (interval, point,
+  /// function) in row order (the exchange strategy's fixed points); empty: the setup's
+  /// formulation (IntervalTaylorModel::weights).
+  /// cone_faces (exact cone only, one list per slot, empty lists for other slots): the cone
+  /// slot's rows become the tangent planes mu u_n - cos(theta) u_1 - sin(theta) u_2 >= 0 at the
+  /// given angles theta (one per row of its weights), linear in x: the exchange strategy's outer
+  /// approximation of the cone, exact in the limit and without the squared cone's vanishing
+  /// gradient at f = 0.
+  explicit FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights> weights = {},
+                               std::vector<std::vector<double>> cone_faces = {});
 
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override;
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override;
@@ -48,9 +59,18 @@ class FrictionConstraints : public nlp::ConstraintSet {
   double rowTau(Eigen::Index row) const { return tau_[static_cast<std::size_t>(row)]; }
 
  private:
+  FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights>&& checked,
+                      std::vector<std::vector<double>>&& cone_faces, int);
+  FrictionConstraints(const ForceProblemSetup& setup, std::vector<RowWeights>&& checked,
+                      std::vector<std::vector<double>>&& cone_faces, std::vector<const RowWeights*>&& slots);
+  void linearJacobianRow(const PointTaylorModel& pm, const double* comb, const double* w, double scale,
+                         Eigen::Ref<Eigen::VectorXd> J) const;
   const ForceProblemSetup& setup_;
   int n_ = 0;                // K + 1
-  int rowsPerFunction_ = 0;  // per interval (fixed for all intervals)
+  std::vector<RowWeights> weights_;         // owned weights (may be empty)
+  std::vector<const RowWeights*> slots_;    // per (interval, point, function): into weights_ or the setup
+  std::vector<double> face_;                // per row: tangent-plane angle, NaN if not a face row
+  std::vector<unsigned char> faceSlot_;     // per slot: its rows are tangent planes
   bool hasCone_ = false;
   bool frozen_ = false;
   bool initialized_ = false;

@@ -18,4 +18,10 @@ std::vector<double> mergeBreakpoints(const std::vector<std::vector<double>>& bre
 /// pieces. InputError if max_length is not finite and > 0 or there are fewer than 2 breakpoints.
 std::vector<std::pair<double, double>> subdivideIntervals(const std::vector<double>& breakpoints, double max_length);
 
+/// Intervals between user-given boundaries (settings.interval_boundaries). InputError naming the
+/// field unless the boundaries start and end with the knots' end points and every knot is a
+/// boundary (within 1e-9 (t1 - t0)), so that no interval straddles a knot.
+std::vector<std::pair<double, double>> fixedIntervals(const std::vector<double>& boundaries,
+                                                      const std::vector<double>& knots);
+
 }  // namespace contacto

@@ -32,6 +32,9 @@ class RowWeights {
   RowWeights() : RowWeights(ConstraintFormulation::ContinuousMin, 1, 1.0, 1) {}
   /// InputError for K < 1, h <= 0 or samples < 1 (Sampled).
   RowWeights(ConstraintFormulation formulation, int order, double h, int samples);
+  /// Rows at the given fixed points tau in [-h, h] (the exchange strategy's rows: smooth in x).
+  /// InputError for no point, or a point outside [-h, h].
+  static RowWeights atPoints(int order, double h, const std::vector<double>& taus);
 
   int order() const { return order_; }
   double halfWidth() const { return h_; }
@@ -52,6 +55,7 @@ class RowWeights {
   int rows_ = 1;
   bool adaptive_ = true;
   bool critical_ = false;
+  std::vector<double> fixedPoints_;  // atPoints(): the rows' tau
   void criticalSlots(const double* c, double* w, double* gw, double* tau, unsigned char* stationary) const;
   mutable constraints::IntervalWeights weights_;
   mutable std::vector<double> values_;

@@ -82,6 +82,8 @@ struct ScenarioConstraints {
   int samples_per_interval = 1;                ///< sampled only
   std::string friction = "cone";               ///< cone, pyramid
   int taylor_order = 5;                        ///< K in [3, 7]
+  std::string strategy = "exchange";           ///< continuous formulations: exchange, direct
+  double margin = 1e-3;                        ///< N: mu f_n - |f_t| >= margin (ForceProblemSettings::constraint_margin)
 };
 
 /// intervals: automatic (knots, subdivided to max_length) or fixed boundaries.
