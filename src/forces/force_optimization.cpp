@@ -314,9 +314,9 @@ ForceOptimizationResult exchange(std::shared_ptr<const ForceProblemSetup> setup,
     out.solver = std::move(res);
     if (!nlp::isSolved(out.solver.status)) break;  // infeasible, limits, errors: reported as such
     out.taylor_min_margin = taylorViolations(*setup, x, critical, fs.exchange_tolerance, viol);
-    if (viol.empty()) break;
+    if (viol.empty()) break;  // no Taylor model violated
     if (addRows(viol) == 0) {
-      // Violated only at its own rows: IPOPT's feasibility tolerance, not a missing row.
+      // Violated only at its own rows at the user's tolerance: not a missing row.
       out.solver.status = SolverStatus::Error;
       out.solver.message = "exchange: violated at its own rows by " + std::to_string(-out.taylor_min_margin) +
                            " N (tighten solver.tolerance or raise constraints.margin)";

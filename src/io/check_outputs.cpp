@@ -183,7 +183,8 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
   agreement("trajectory.csv joints [rad]", joint_diff, 1e-10);
 
   // --- The dense check: recomputed, compared with report.json, and within its limits. ---
-  const ForceOptimizationResult result{SolverResults{}, force_spline, intervals, 0, 0, 0.0, 0.0};
+  ForceOptimizationResult result{SolverResults{}, force_spline};
+  result.intervals = intervals;
   const DenseCheck dc = denseCheck(evaluator, input, result, times);
   out.dense_samples = dc.samples;
   const nlohmann::json& rdc = requireField(report, "dense_check", rp);

@@ -231,6 +231,7 @@ TEST_P(ForceTaylorAccuracy, TaylorModelsMatchExactFunctions) {
   o.motion_control_points = 16;  // 11 motion spans of 0.2 s
   ForceOptimizationInput in = makeInput(hrp2Spec(), o);
   in.settings.force_control_points = 14;  // 11 spans: aligned, intervals of 0.2 s as in the paper
+  in.settings.constraint_margin = 0.0;    // the functions themselves (the margin shift is tested below)
   const ForceProblemSetup setup(in);
   ASSERT_EQ(setup.intervals().size(), 11u);
   const Eigen::VectorXd x = setup.unconstrainedMinimizer();
@@ -271,6 +272,38 @@ TEST_P(ForceTaylorAccuracy, TaylorModelsMatchExactFunctions) {
             << " N^2 (relative to W = " << W << " N: " << maxForce / W << ", cone " << maxCone / (W * W) << ")\n";
   EXPECT_LT(maxForce / W, 1e-5);
   EXPECT_LT(maxCone / (W * W), 1e-5);
+}
+
+// The constraint margin delta shifts u_n by delta / mu in every function: the normal function
+// drops by delta / mu, and the cone's Taylor model becomes that of (mu u_n - delta)^2 - |u_t|^2.
+TEST(ForceConstraintMargin, ShiftsTheNormalForceByDeltaOverMu) {
+  ForceOptimizationInput in = makeInput(hrp2Spec(), TestMotionOptions{});
+  in.settings.constraint_margin = 0.0;
+  const ForceProblemSetup plain(in);
+  in.settings.constraint_margin = 0.25;
+  const ForceProblemSetup shifted(in);
+  const Eigen::VectorXd x = plain.unconstrainedMinimizer();
+  const int n = plain.order() + 1;
+  std::vector<double> a(n), b(n), ca(n), cb(n);
+  Eigen::MatrixXd u(3, n);
+  const auto& iv0 = plain.intervals()[3];
+  const auto& iv1 = shifted.intervals()[3];
+  for (std::size_t p = 0; p < iv0.points.size(); ++p) {
+    const double mu = iv0.points[p].mu;
+    plain.functionCoefficients(iv0, iv0.points[p], PointFunction::Normal, x, a.data());
+    shifted.functionCoefficients(iv1, iv1.points[p], PointFunction::Normal, x, b.data());
+    EXPECT_NEAR(a[0] - b[0], 0.25 / mu, 1e-12);
+    for (int m = 1; m < n; ++m) EXPECT_EQ(a[m], b[m]);
+    // cone: recompute from the unshifted coefficients with u_n - delta / mu
+    plain.localForceCoefficients(iv0, iv0.points[p], x, u);
+    u(2, 0) -= 0.25 / mu;
+    shifted.functionCoefficients(iv1, iv1.points[p], PointFunction::Cone, x, cb.data());
+    for (int m = 0; m < n; ++m) {
+      double s = 0.0;
+      for (int i = 0; i <= m; ++i) s += mu * mu * u(2, i) * u(2, m - i) - u(0, i) * u(0, m - i) - u(1, i) * u(1, m - i);
+      EXPECT_NEAR(cb[m], s, 1e-9 * (1.0 + std::abs(s)));
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(DoubleAndSingleSupport, ForceTaylorAccuracy, ::testing::Values(false, true));

@@ -5,11 +5,15 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "contacto/core/error.hpp"
+#include "contacto/forces/force_nlp.hpp"
 #include "contacto/forces/force_optimization.hpp"
+#include "contacto/nlp/derivative_check.hpp"
 #include "scenarios.hpp"
 
 using namespace contacto;
@@ -219,4 +223,127 @@ TEST(ForceEvaluatorTest, NewtonEulerHoldsForAnyForceSplineAndPointsFollowTheRobo
     }
   }
   EXPECT_THROW(ev.evaluate(3.0, s), NumericError);
+}
+
+// ---- exchange strategy (docs/forces.md "Exchange") ---------------------------------------------
+
+// Near the friction frontier the cones are active: the exchange loop must still converge, and
+// its solution must hold densely on the exact functions (not only on the Taylor models).
+TEST(ForceExchange, SolvesNearTheFrictionFrontierAndHoldsDensely) {
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  // Necessary friction: the total contact force F = d_f's force part must lie in the cone.
+  ForceEvaluator probe(in, BSpline(3, BSpline::clampedUniformKnots(3, 4, in.motion.t0(), in.motion.t1()),
+                                   Eigen::MatrixXd::Zero(in.contacts.reducedDimension(), 4)));
+  double need = 0.0;
+  ForceSample s;
+  for (const double t : denseTimes(in, 500.0)) {
+    probe.evaluate(t, s);
+    need = std::max(need, std::hypot(s.wrench_df(0), s.wrench_df(1)) / s.wrench_df(2));
+  }
+  ASSERT_GT(need, 0.01);  // the test motion does need friction
+  for (const auto formulation : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::ContinuousCritical}) {
+    ForceOptimizationInput near = in;
+    std::vector<ContactSurface> surfaces = near.contacts.surfaces();
+    for (auto& sf : surfaces) sf.mu = 1.1 * need;
+    near.contacts = ContactSet(surfaces, near.contacts.root().name);
+    near.settings.formulation = formulation;
+    const ForceOptimizationResult r = optimizeForces(near);
+    ASSERT_TRUE(nlp::isSolved(r.solver.status)) << nlp::toString(r.solver.status) << " " << r.solver.message;
+    ForceEvaluator ev(near, r.force_spline);
+    const DenseCheck dc = denseCheck(ev, near, r, denseTimes(near));
+    std::cout << "[ exchange near frontier, mu = " << 1.1 * need << ", " << toString(formulation) << " ] "
+              << r.exchange_rounds << " IPOPT solves, " << r.solver.iterations << " iterations, " << r.constraints
+              << " rows, Taylor-model margin " << r.taylor_min_margin << " N, dense margin " << dc.min_cone_margin
+              << " N, max ratio " << dc.max_cone_ratio << "\n";
+    EXPECT_GE(r.taylor_min_margin, -near.settings.exchange_tolerance);
+    EXPECT_GE(dc.min_cone_margin, -1e-6);
+    EXPECT_GE(dc.min_normal_force, -1e-6);
+    EXPECT_LT(dc.min_cone_margin, 0.5);  // the cones are really active (else this test proves nothing)
+    EXPECT_LE(dc.max_fed_residual, 1e-9 * in.model->totalMass() * 9.81);
+    EXPECT_FALSE(r.exchange_points.empty());
+  }
+}
+
+// The exchange rows (fixed points, tangent planes of the cone) have exact derivatives: Jacobian
+// and Hessian of the whole NLP against finite differences at a random point.
+TEST(ForceExchange, RowsAtFixedPointsAndTangentPlanesMatchFiniteDifferences) {
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  in.settings.force_control_points = 8;
+  in.settings.regularization = 1e-3;
+  auto setup = std::make_shared<const ForceProblemSetup>(in);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  std::vector<RowWeights> weights;
+  std::vector<std::vector<double>> faces;
+  for (const auto& iv : setup->intervals())
+    for (std::size_t p = 0; p < iv.points.size(); ++p)
+      for (const PointFunction fn : setup->functions()) {
+        std::vector<double> taus = {iv.h * uni(rng), iv.h * uni(rng), iv.h};
+        weights.push_back(RowWeights::atPoints(setup->order(), iv.h, taus));
+        faces.push_back(fn == PointFunction::Cone ? std::vector<double>{3 * uni(rng), 3 * uni(rng), 0.5}
+                                                  : std::vector<double>{});
+      }
+  ForceNlp nlp(setup, std::move(weights), std::move(faces));
+  EXPECT_EQ(nlp.problem().numConstraints(), static_cast<Eigen::Index>(setup->intervals().size()) * 8 * 2 * 3);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::VectorXd x = nlp.initialPoint();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += 5.0 * gauss(rng);
+  Eigen::VectorXd lambda(nlp.problem().numConstraints());
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda(i) = gauss(rng);
+  const auto r = nlp::checkDerivatives(nlp.problem(), x, lambda, 0.7, 1e-5);
+  EXPECT_LT(r.jacobian.max_rel, 1e-6) << "row " << r.jacobian.worst_row << " col " << r.jacobian.worst_col;
+  ASSERT_TRUE(r.hessian_checked);
+  EXPECT_LT(r.hessian.max_rel, 1e-6);
+  // A tangent-plane row is mu u_n - cos(theta) u_1 - sin(theta) u_2 at its tau, over W: compare
+  // one row with its direct evaluation from the surface-frame Taylor coefficients.
+  nlp.problem().setVariables(x);
+  Eigen::VectorXd g(nlp.problem().numConstraints());
+  nlp.constraints().evaluate(g);
+  const auto& iv = setup->intervals()[0];
+  const auto& pm = iv.points[0];
+  Eigen::MatrixXd u(3, setup->order() + 1);
+  setup->constraintForceCoefficients(iv, pm, x, u);
+  // rows of interval 0, point 0: normal (3 rows), then cone faces (3 rows); the third cone row is at tau = h, theta = 0.5
+  double v[3];
+  for (int a = 0; a < 3; ++a) {
+    double acc = 0.0;
+    for (int m = setup->order(); m >= 0; --m) acc = acc * iv.h + u(a, m);
+    v[a] = acc;
+  }
+  const double expected = (pm.mu * v[2] - std::cos(0.5) * v[0] - std::sin(0.5) * v[1]) / setup->referenceForce();
+  EXPECT_NEAR(g(5), expected, 1e-12 * (1.0 + std::abs(expected)));
+}
+
+// User-given interval boundaries are the optimizer's intervals; one that would straddle a knot
+// is refused, naming the field.
+TEST(ForceIntervalsFixed, BoundariesAreUsedAndKnotsMustBeBoundaries) {
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  const ForceProblemSetup automatic(in);
+  std::vector<double> b = {in.motion.t0()};
+  for (const auto& [ta, tb] : automatic.intervalBounds()) {
+    b.push_back(0.5 * (ta + tb));  // every automatic interval split in two
+    b.push_back(tb);
+  }
+  in.settings.interval_boundaries = b;
+  const ForceProblemSetup fixed(in);
+  ASSERT_EQ(fixed.intervals().size(), b.size() - 1);
+  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+    EXPECT_DOUBLE_EQ(fixed.intervals()[i].t_a, b[i]);
+    EXPECT_DOUBLE_EQ(fixed.intervals()[i].t_b, b[i + 1]);
+  }
+  const ForceOptimizationResult r = optimizeForces(in);
+  EXPECT_TRUE(nlp::isSolved(r.solver.status));
+  EXPECT_EQ(r.intervals.size(), b.size() - 1);
+  // Drop an interior knot: the interval around it straddles it.
+  std::vector<double> bad = {b.front()};
+  for (std::size_t i = 2; i < b.size(); i += 2) bad.push_back(b[i]);  // knots only ...
+  bad.erase(bad.begin() + 3);                                         // ... minus one
+  in.settings.interval_boundaries = bad;
+  try {
+    const ForceProblemSetup s(in);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("settings.interval_boundaries"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("straddle"), std::string::npos) << e.what();
+  }
 }

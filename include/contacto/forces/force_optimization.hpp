@@ -51,17 +51,17 @@ struct ForceOptimizationInput {
 struct ForceOptimizationResult {
   SolverResults solver;           ///< status, iterations, objective (unscaled integral), x, multipliers
   BSpline force_spline;           ///< f~(t), dimension 3k - 6, on the motion's [t0, t1]
-  std::vector<std::pair<double, double>> intervals;  ///< [t_a, t_b], in time order
+  std::vector<std::pair<double, double>> intervals = {};  ///< [t_a, t_b], in time order
   int variables = 0, constraints = 0;
   double setup_time_s = 0, solve_time_s = 0;
   /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all).
   int exchange_rounds = 1;
   /// Exchange strategy: the fixed points (tau = t - t_mid) of every (interval, point, function)
   /// slot, in row order (intervals, points in parametrization order, functions); empty otherwise.
-  std::vector<std::vector<double>> exchange_points;
+  std::vector<std::vector<double>> exchange_points = {};
   /// Exchange strategy, exact cone: the tangent-plane angle of every row of the cone slots (same
   /// layout as exchange_points; empty lists for the other slots).
-  std::vector<std::vector<double>> exchange_faces;
+  std::vector<std::vector<double>> exchange_faces = {};
   /// Worst Taylor-model margin at the solution [N] (min over intervals, points and functions of
   /// the analytic minimum, in N: normal force, pyramid face or mu u_n - |u_t| at the cone's
   /// minimizer, all after the constraint_margin shift). NaN when not computed.

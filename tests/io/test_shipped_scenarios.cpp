@@ -1,0 +1,88 @@
+// Every shipped scenario (examples/*.yaml) end to end, as `contacto solve` runs it: solved,
+// Newton-Euler residual <= 1e-9 of the weight at every dense sample, and, for the continuous
+// formulations, dense cone margin and normal force >= -1e-6 N (exact functions at 1 kHz plus
+// every interval's critical points). The infeasible example is reported infeasible, with its
+// own formulation and with continuous-min.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "contacto/forces/force_optimization.hpp"
+#include "contacto/io/scenario.hpp"
+#include "contacto/io/scenario_problem.hpp"
+#include "io_test_paths.hpp"
+
+namespace contacto::testing {
+namespace {
+
+std::vector<double> denseTimes(const ForceOptimizationInput& in, double rate = 1000.0) {
+  const double T = in.motion.t1() - in.motion.t0();
+  const int n = static_cast<int>(std::ceil(T * rate));
+  std::vector<double> t(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) t[static_cast<std::size_t>(i)] = in.motion.t0() + T * i / n;
+  return t;
+}
+
+std::vector<std::filesystem::path> shippedScenarios() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(examplesDir()))
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool continuous(ConstraintFormulation f) {
+  return f == ConstraintFormulation::ContinuousMin || f == ConstraintFormulation::ContinuousCritical;
+}
+
+TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
+  const auto files = shippedScenarios();
+  ASSERT_GE(files.size(), 6u);
+  int checked = 0;
+  for (const auto& file : files) {
+    const std::string name = file.stem().string();
+    if (name.find("infeasible") != std::string::npos) continue;
+    SCOPED_TRACE(name);
+    const io::Scenario sc = io::loadScenario(file);
+    const io::ScenarioProblem pb = io::buildScenarioProblem(sc);
+    const ForceOptimizationInput& in = pb.input;
+    const ForceOptimizationResult r = optimizeForces(in);
+    ASSERT_TRUE(nlp::isSolved(r.solver.status)) << nlp::toString(r.solver.status) << " " << r.solver.message;
+    ForceEvaluator ev(in, r.force_spline);
+    const DenseCheck dc = denseCheck(ev, in, r, denseTimes(in));
+    const double weight = in.model->totalMass() * 9.81;
+    std::cout << "[ " << name << " ] " << toString(in.settings.formulation) << ", " << r.exchange_rounds
+              << " IPOPT solves, " << r.solver.iterations << " iterations, " << r.constraints << " rows, setup "
+              << r.setup_time_s << " s, solve " << r.solve_time_s << " s; max FED residual " << dc.max_fed_residual
+              << " N (" << dc.max_fed_residual / weight << " of the weight), min f_n " << dc.min_normal_force
+              << " N, min cone margin " << dc.min_cone_margin << " N\n";
+    EXPECT_LE(dc.max_fed_residual, 1e-9 * weight);
+    EXPECT_GT(dc.samples, 1000);
+    if (continuous(in.settings.formulation)) {
+      EXPECT_GE(dc.min_cone_margin, -1e-6);
+      EXPECT_GE(dc.min_normal_force, -1e-6);
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
+}
+
+TEST(ShippedScenarios, TheInfeasibleExampleIsReportedInfeasible) {
+  const io::Scenario sc = io::loadScenario(examplesDir() / "hrp2_sway_infeasible.yaml");
+  const io::ScenarioProblem pb = io::buildScenarioProblem(sc);
+  for (const auto f : {pb.input.settings.formulation, ConstraintFormulation::ContinuousMin}) {
+    ForceOptimizationInput in = pb.input;
+    in.settings.formulation = f;
+    const ForceOptimizationResult r = optimizeForces(in);
+    std::cout << "[ infeasible, " << toString(f) << " ] " << nlp::toString(r.solver.status) << " after "
+              << r.solver.iterations << " iterations\n";
+    EXPECT_EQ(r.solver.status, nlp::SolverStatus::Infeasible) << toString(f);
+  }
+}
+
+}  // namespace
+}  // namespace contacto::testing
