@@ -40,21 +40,30 @@ void BM_ForceSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_ForceSetup)->Unit(benchmark::kMillisecond);
 
+// Cases: 0 continuous-min (exchange, the default), 1 continuous-min (direct rows, the paper's),
+// 2 continuous-critical (exchange), 3 sampled (3 per interval), 4 hull.
 void BM_ForceOptimize(benchmark::State& state) {
-  const auto f = static_cast<ConstraintFormulation>(state.range(0));
+  const long c = state.range(0);
+  const ConstraintFormulation f = c <= 1   ? ConstraintFormulation::ContinuousMin
+                                  : c == 2 ? ConstraintFormulation::ContinuousCritical
+                                  : c == 3 ? ConstraintFormulation::Sampled
+                                           : ConstraintFormulation::Hull;
   const bool tight = state.range(1) != 0;
-  const ForceOptimizationInput in = input(f, tight);
+  ForceOptimizationInput in = input(f, tight);
+  in.settings.strategy = c == 1 ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
   double setup = 0, solve = 0;
-  int iterations = 0, solved = 0, runs = 0;
+  int iterations = 0, solved = 0, runs = 0, rounds = 0;
   for (auto _ : state) {
     const ForceOptimizationResult r = optimizeForces(in);
     setup += r.setup_time_s;
     solve += r.solve_time_s;
     iterations += r.solver.iterations;
     solved += nlp::isSolved(r.solver.status) ? 1 : 0;
+    rounds += r.exchange_rounds;
     ++runs;
   }
-  state.SetLabel(toString(f) + (tight ? " mu=0.0151" : " mu=0.7"));
+  state.SetLabel(toString(f) + (c == 1 ? " direct" : c <= 2 ? " exchange" : "") + (tight ? " mu=0.0151" : " mu=0.7"));
+  state.counters["ipopt_solves"] = static_cast<double>(rounds) / runs;
   state.counters["iterations"] = static_cast<double>(iterations) / runs;
   state.counters["setup_ms"] = 1e3 * setup / runs;
   state.counters["solve_ms"] = 1e3 * solve / runs;
@@ -62,10 +71,7 @@ void BM_ForceOptimize(benchmark::State& state) {
   state.counters["solved"] = static_cast<double>(solved) / runs;
 }
 BENCHMARK(BM_ForceOptimize)
-    // continuous-critical is left out: it does not converge on this case (docs/forces.md).
-    ->ArgsProduct({{static_cast<long>(ConstraintFormulation::ContinuousMin),
-                    static_cast<long>(ConstraintFormulation::Sampled), static_cast<long>(ConstraintFormulation::Hull)},
-                   {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 // One callback round at the initial point: constraints + Jacobian, and the Hessian of the Lagrangian.

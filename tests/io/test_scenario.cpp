@@ -135,6 +135,16 @@ TEST(Scenario, WrongTypesAndRanges) {
               {"motion.generated.duration: expected a number, got a list"});
   expectError(replaced(flagshipText(), "taylor_order: 5", "taylor_order: 9"),
               {"constraints.taylor_order: expected an integer in [3, 7], got 9"});
+  expectError(replaced(flagshipText(), "taylor_order: 5", "taylor_order: 5\n  strategy: fast"),
+              {"constraints.strategy", "exchange", "direct"});
+  expectError(replaced(flagshipText(), "taylor_order: 5", "taylor_order: 5\n  margin: -0.001"),
+              {"constraints.margin"});
+  {
+    const Scenario s = parseScenario(replaced(flagshipText(), "taylor_order: 5", "taylor_order: 5\n  strategy: direct\n  margin: 0"),
+                                     "examples/x.yaml", examplesDir());
+    EXPECT_EQ(s.constraints.strategy, "direct");
+    EXPECT_EQ(s.constraints.margin, 0.0);
+  }
   expectError(replaced(flagshipText(), "control_points: 20", "control_points: 2.5"),
               {"forces.control_points: expected an integer"});
   expectError(replaced(flagshipText(), "formulation: continuous-min", "formulation: continuous"),
