@@ -35,6 +35,8 @@ int runCompare(const CompareOptions& o) {
   cmp.scenario = p.name;
   cmp.mu = p.input.contacts.root().mu;
   cmp.contact_points = static_cast<int>(p.input.contacts.pointCount());
+  cmp.strategy = toString(p.input.settings.strategy);
+  cmp.constraint_margin = p.input.settings.constraint_margin;
   const study::SolveLimits limits = o.limits.limits();
   for (const study::FormulationCase& c : cases) {
     cmp.rows.push_back(study::runCase(p.input, c, o.rate, limits));

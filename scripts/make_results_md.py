@@ -218,6 +218,13 @@ def main():
                  cpu_model(), run.get("cores", os.cpu_count()), run.get("max_iterations", "?"),
                  run.get("time_limit_s", "?"), ", ".join("%s %s" % kv for kv in stage.items()) or "?",
                  sum(stage.values()) if stage else "?"))
+    strategies = sorted(set(c.get("strategy", "?") for c in compare.values()))
+    margins = sorted(set(c.get("constraint_margin_N", "?") for c in compare.values()), key=str)
+    if compare:
+        L.append("Forces-layer settings of the shipped scenarios (docs/forces.md): continuous formulations use "
+                 "the **%s** strategy; every formulation asks mu f_n - |f_t| >= delta with the safety margin "
+                 "**delta = %s N**. The frontier and scaling studies use the same settings.\n" % (
+                     ", ".join(strategies), ", ".join(str(m) for m in margins)))
     L.append("Dense checks evaluate the exact functions (no Taylor series) at 1 kHz plus every interval's "
              "critical points; a solution is *densely feasible* when every cone margin mu f_n - |f_t| and "
              "every normal force is >= -%g N.\n" % TOL)

@@ -28,9 +28,11 @@ mkdir -p "$OUT" "$ROOT/docs/figures"
 
 # Bisection: geometric, relative tolerance REL (mu in [0.0005, 0.7], the shipped scenarios' mu
 # being the top; sole scale in [0.02, 1], 1 being the shipped soles). Caps per solve: ITER
-# iterations, LIMIT seconds (CPU and wall clock). compare keeps the scenarios' own caps (500).
-MODE=full; REL=0.05; ITER=300; LIMIT=60; REPEATS=3
-if [ "${QUICK:-0}" = 1 ]; then MODE=quick; REL=0.2; ITER=120; LIMIT=20; REPEATS=1; fi
+# iterations, LIMIT seconds (CPU and wall clock); full: 500 = the scenarios' own cap (the exchange
+# strategy of the continuous formulations needs ~350 iterations on the sway motions). QUICK caps
+# are too low for those: expect "none" there. compare keeps the scenarios' own caps (500).
+MODE=full; REL=0.05; ITER=500; LIMIT=60; REPEATS=3
+if [ "${QUICK:-0}" = 1 ]; then MODE=quick; REL=0.2; ITER=150; LIMIT=15; REPEATS=1; fi
 LIMITS=(--max-iterations "$ITER" --time-limit "$LIMIT")
 
 SCENARIOS=(hrp2_double_support hrp2_single_support hrp2_sway jvrc1_double_support jvrc1_single_support jvrc1_sway)

@@ -96,6 +96,7 @@ CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& 
   o.variables = r.variables;
   o.constraints = r.constraints;
   o.intervals = static_cast<int>(r.intervals.size());
+  o.exchange_rounds = r.exchange_rounds;
   ForceEvaluator evaluator(in, r.force_spline);
   o.dense = denseCheck(evaluator, in, r, denseTimes(in.motion.t0(), in.motion.t1(), rate));
   o.violation_between_samples =
@@ -111,6 +112,8 @@ Comparison compareFormulations(const ForceOptimizationInput& input, const std::s
   cmp.scenario = scenario;
   cmp.mu = input.contacts.root().mu;
   cmp.contact_points = static_cast<int>(input.contacts.pointCount());
+  cmp.strategy = toString(input.settings.strategy);
+  cmp.constraint_margin = input.settings.constraint_margin;
   for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(input, c, rate, limits));
   return cmp;
 }
@@ -130,13 +133,15 @@ nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 std::string comparisonMarkdown(const Comparison& cmp) {
   std::ostringstream s;
-  s << "### " << cmp.scenario << " (mu = " << num(cmp.mu) << ", " << cmp.contact_points << " contact points)\n\n"
-    << "| formulation | status | iterations | constraints | setup [s] | solve [s] | objective | "
+  s << "### " << cmp.scenario << " (mu = " << num(cmp.mu) << ", " << cmp.contact_points << " contact points, "
+    << "continuous strategy " << cmp.strategy << ", constraint margin " << num(cmp.constraint_margin) << " N)\n\n"
+    << "| formulation | status | iterations (IPOPT solves) | constraints | setup [s] | solve [s] | objective | "
        "dense min cone margin [N] | dense min normal force [N] | max cone ratio | violation between samples [N] "
        "| densely feasible |\n"
     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const CaseOutcome& o : cmp.rows)
-    s << "| " << o.formulation.label << " | " << nlp::toString(o.status) << " | " << o.iterations << " | "
+    s << "| " << o.formulation.label << " | " << nlp::toString(o.status) << " | " << o.iterations
+      << (o.exchange_rounds > 1 ? " (" + std::to_string(o.exchange_rounds) + ")" : std::string()) << " | "
       << o.constraints << " | " << num(o.setup_time_s, "%.3f") << " | " << num(o.solve_time_s, "%.3f") << " | "
       << num(o.objective, "%.6g") << " | " << num(o.dense.min_cone_margin, "%.3e") << " | "
       << num(o.dense.min_normal_force, "%.3e") << " | " << num(o.dense.max_cone_ratio, "%.6f") << " | "
@@ -170,6 +175,7 @@ std::string comparisonJson(const Comparison& cmp) {
                     {"status", std::string(nlp::toString(o.status))},
                     {"message", o.message},
                     {"iterations", o.iterations},
+                    {"exchange_rounds", o.exchange_rounds},
                     {"variables", o.variables},
                     {"constraints", o.constraints},
                     {"intervals", o.intervals},
@@ -188,6 +194,8 @@ std::string comparisonJson(const Comparison& cmp) {
   const nlohmann::json j = {{"scenario", cmp.scenario},
                             {"mu", cmp.mu},
                             {"contact_points", cmp.contact_points},
+                            {"strategy", cmp.strategy},
+                            {"constraint_margin_N", cmp.constraint_margin},
                             {"feasibility_tolerance_N", kFeasibilityTolerance},
                             {"rows", rows}};
   return j.dump(2) + "\n";

@@ -41,6 +41,7 @@ struct CaseOutcome {
   double setup_time_s = 0.0, solve_time_s = 0.0;  ///< wall time
   double objective = 0.0;                          ///< integral of |f|^2 (+ regularization)
   int variables = 0, constraints = 0, intervals = 0;
+  int exchange_rounds = 1;  ///< IPOPT solves (the continuous formulations' exchange strategy runs several)
   DenseCheck dense;  ///< at denseTimes(rate) plus the intervals' critical points
   /// Sampled: max(0, -min(cone margin, normal force)) over the dense check, i.e. the worst
   /// violation between the samples (the samples themselves are constrained). NaN otherwise.
@@ -82,6 +83,8 @@ struct Comparison {
   std::string scenario;
   double mu = 0.0;  ///< friction coefficient of the root surface
   int contact_points = 0;
+  std::string strategy = "exchange";  ///< continuous formulations' strategy (ForceProblemSettings::strategy)
+  double constraint_margin = 0.0;     ///< safety margin delta [N] asked of every formulation
   std::vector<CaseOutcome> rows;
 };
 
