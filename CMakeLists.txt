@@ -33,10 +33,11 @@ if(CONTACTO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # Shared test helpers (tests/testing/*.hpp): data paths, finite differences.
-  add_library(contacto_testing INTERFACE)
-  target_include_directories(contacto_testing INTERFACE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(contacto_testing INTERFACE
+  # Shared test helpers (tests/testing/): data paths, finite differences, the allocation counter
+  # (it interposes malloc: linked into test executables only).
+  add_library(contacto_testing STATIC ${PROJECT_SOURCE_DIR}/tests/testing/allocation_counter.cpp)
+  target_include_directories(contacto_testing PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(contacto_testing PUBLIC
     CONTACTO_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 

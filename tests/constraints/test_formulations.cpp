@@ -19,7 +19,7 @@
 #include "contacto/poly/bernstein.hpp"
 #include "contacto/poly/interval_minimum.hpp"
 #include "testing/finite_difference.hpp"
-#include "allocation_counter.hpp"
+#include "testing/allocation_counter.hpp"
 
 namespace cc = contacto::constraints;
 using Eigen::MatrixXd;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
+#include "testing/allocation_counter.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/derivative_check.hpp"
 #include "contacto/nlp/ipopt_adapter.hpp"

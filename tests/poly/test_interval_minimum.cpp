@@ -14,7 +14,7 @@
 #include "contacto/core/error.hpp"
 #include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
-#include "allocation_counter.hpp"
+#include "testing/allocation_counter.hpp"
 
 namespace cp = contacto::poly;
 

@@ -1,6 +1,7 @@
-// Interposes malloc/calloc/realloc for this test executable (glibc exports the real ones as
-// __libc_*), so that allocations by Eigen (malloc) and operator new are both counted.
-#include "allocation_counter.hpp"
+// Interposes malloc/calloc/realloc for the test executable (glibc exports the real ones as
+// __libc_*), so that allocations by Eigen (malloc) and operator new are both counted: an
+// "allocates nothing" test must see every heap allocation, not only operator new.
+#include "testing/allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -14,10 +15,7 @@ void __libc_free(void*);
 
 namespace {
 std::atomic<std::size_t> g_count{0};
-std::atomic<bool> g_on{false};
-inline void note() {
-  if (g_on.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
-}
+inline void note() { g_count.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace
 
 extern "C" {
@@ -38,5 +36,4 @@ void free(void* p) { __libc_free(p); }
 
 namespace contacto::testing {
 std::size_t allocationCount() { return g_count.load(); }
-void setAllocationCounting(bool on) { g_on.store(on); }
 }  // namespace contacto::testing
