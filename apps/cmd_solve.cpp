@@ -76,9 +76,15 @@ int runSolve(const SolveOptions& o) {
   if (!o.quiet && !o.verbose) {
     std::fprintf(stderr, "%5s %16s %10s %10s   (objective as scaled by the force layer; inf_pr, inf_du: IPOPT)\n", "iter",
                  "objective", "inf_pr", "inf_du");
-    progress = [](const IterationInfo& it) {
-      std::fprintf(stderr, "%5d %16.9e %10.3e %10.3e%s\n", it.iteration, it.objective, it.inf_pr, it.inf_du,
-                   it.restoration ? "  (restoration)" : "");
+    progress = [round = 0](const IterationInfo& it) mutable {
+      // The exchange strategy chains IPOPT solves: say when a new one starts, with its rows.
+      char extra[96] = "";
+      if (it.round != round) {
+        std::snprintf(extra, sizeof extra, "  [exchange round %d: %ld constraints]", it.round, it.constraints);
+        round = it.round;
+      }
+      std::fprintf(stderr, "%5d %16.9e %10.3e %10.3e%s%s\n", it.iteration, it.objective, it.inf_pr, it.inf_du,
+                   it.restoration ? "  (restoration)" : "", extra);
       return true;
     };
   }

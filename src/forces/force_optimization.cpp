@@ -294,11 +294,14 @@ ForceOptimizationResult exchange(std::shared_ptr<const ForceProblemSetup> setup,
     solver.warm_start = start != nullptr;
     applyUserDefaults(solver, start != nullptr);
     const int offset = iterations;
+    const long rows = static_cast<long>(nlp.problem().numConstraints());
     ProgressCallback shifted;
     if (progress)
-      shifted = [&progress, offset](const IterationInfo& info) {
+      shifted = [&progress, offset, round, rows](const IterationInfo& info) {
         IterationInfo i = info;
         i.iteration += offset;
+        i.round = round + 1;
+        i.constraints = rows;
         return progress(i);
       };
     const auto a = Clock::now();

@@ -18,6 +18,10 @@ struct IterationInfo {
   double alpha_pr = 0.0;
   int ls_trials = 0;        ///< line-search trials
   bool restoration = false; ///< in the restoration phase
+  /// Set by callers that chain several solves (the forces layer's exchange strategy): 1-based
+  /// round and its constraint count; 0 for a single solve.
+  int round = 0;
+  long constraints = 0;
 };
 
 /// Called once per iteration; return false to stop the solve (status UserStop).
