@@ -274,6 +274,15 @@ def main():
              "of %s repeat(s); these problems converge in a handful of iterations, so the times are small "
              "and noisy, and the time per iteration is given too. The exponent is the slope of a "
              "least-squares fit of log time against log size (1 = linear).\n" % run.get("repeats", "?"))
+    if scaling:
+        n_at = scaling["fit_vs_contact_points"].get("intervals")
+        sizes = sorted(set((p["contact_points"], p["variables"], p["problem"]) for p in scaling["points"]
+                           if p["intervals"] == n_at))
+        if sizes:
+            L.append("Against contact points the x axis hides two other changes: the variables grow with the 3k - 6 "
+                     "components of f~ (%s), and the three problems are different motions needing different "
+                     "iteration counts; the exponent of the time per iteration is the fairer measure there.\n" % (
+                         ", ".join("k = %d: %d variables (%s)" % sz for sz in sizes)))
     md = os.path.join(res, "scaling", "scaling.md")
     if os.path.exists(md):
         L.append(read(md))
