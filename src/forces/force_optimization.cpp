@@ -293,6 +293,10 @@ ForceOptimizationResult exchange(std::shared_ptr<const ForceProblemSetup> setup,
     }
     solver.warm_start = start != nullptr;
     applyUserDefaults(solver, start != nullptr);
+    // Every exchange row is linear and the cost quadratic: IPOPT may evaluate the constraint
+    // Jacobian and the Hessian once (a user value wins).
+    solver.extra_options.emplace("jac_d_constant", "yes");
+    solver.extra_options.emplace("hessian_constant", "yes");
     const int offset = iterations;
     const long rows = static_cast<long>(nlp.problem().numConstraints());
     ProgressCallback shifted;
