@@ -120,7 +120,7 @@ double taylorViolations(const ForceProblemSetup& setup, const Eigen::VectorXd& x
           structural = candidates.size();
           for (int j = 1; j < kSamples; ++j) candidates.push_back(-iv.h + 2.0 * iv.h * j / kSamples);
         } else {
-          setup.functionCoefficients(iv, pm, fn, x, c.data());
+          functionFromSurfaceForce(fn, pm.mu, u, c.data());
           cs = std::span<const double>(c.data(), c.size());
           candidates.push_back(poly::intervalMinimum(cs, -iv.h, iv.h).argmin);
           if (all_local_minima) {

@@ -343,7 +343,11 @@ void ForceProblemSetup::functionCoefficients(const IntervalTaylorModel& iv, cons
   const int n = order_ + 1;
   Eigen::Matrix<double, 3, 8> u;  // K <= 7
   constraintForceCoefficients(iv, pm, x, u.leftCols(n));
-  const double mu = pm.mu;
+  functionFromSurfaceForce(fn, pm.mu, u.leftCols(n), c);
+}
+
+void functionFromSurfaceForce(PointFunction fn, double mu, const Eigen::Ref<const Eigen::MatrixXd>& u, double* c) {
+  const int n = static_cast<int>(u.cols());
   const double mp = mu / std::sqrt(2.0);  // inscribed pyramid
   switch (fn) {
     case PointFunction::Normal:

@@ -195,7 +195,7 @@ void FrictionConstraints::setVariables(Eigen::Ref<const Eigen::VectorXd> x) {
         const RowWeights& weights = *slots_[fun];
         const int R = weights.rows();
         double* c = coeffs_.data() + fun * static_cast<std::size_t>(n);
-        setup_.functionCoefficients(iv, pm, fn, x_, c);
+        functionFromSurfaceForce(fn, pm.mu, u_, c);  // u_: this point's shifted coefficients
         ++fun;
         double* w = w_.data() + row * static_cast<std::size_t>(n);
         double* gw = gw_.data() + row * static_cast<std::size_t>(n);

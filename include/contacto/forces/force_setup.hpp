@@ -52,6 +52,10 @@ struct IntervalTaylorModel {
 /// Constraint functions per point: exact cone -> {normal, cone}; pyramid -> 4 faces.
 enum class PointFunction { Normal, Cone, FacePlusT1, FaceMinusT1, FacePlusT2, FaceMinusT2 };
 
+/// Taylor coefficients (u.cols() of them) of function fn from a point's surface-frame force
+/// coefficients u (3 x (K+1), rows t1.f, t2.f, n.f). No allocation.
+void functionFromSurfaceForce(PointFunction fn, double mu, const Eigen::Ref<const Eigen::MatrixXd>& u, double* c);
+
 /// The immutable setup of one force problem.
 class ForceProblemSetup {
  public:
