@@ -120,7 +120,7 @@ double taylorViolations(const ForceProblemSetup& setup, const Eigen::VectorXd& x
           structural = candidates.size();
           for (int j = 1; j < kSamples; ++j) candidates.push_back(-iv.h + 2.0 * iv.h * j / kSamples);
         } else {
-          setup.functionCoefficients(iv, pm, fn, x, c.data());
+          functionFromSurfaceForce(fn, pm.mu, u, c.data());
           cs = std::span<const double>(c.data(), c.size());
           candidates.push_back(poly::intervalMinimum(cs, -iv.h, iv.h).argmin);
           if (all_local_minima) {
@@ -293,6 +293,10 @@ ForceOptimizationResult exchange(std::shared_ptr<const ForceProblemSetup> setup,
     }
     solver.warm_start = start != nullptr;
     applyUserDefaults(solver, start != nullptr);
+    // Every exchange row is linear and the cost quadratic: IPOPT may evaluate the constraint
+    // Jacobian and the Hessian once (a user value wins).
+    solver.extra_options.emplace("jac_d_constant", "yes");
+    solver.extra_options.emplace("hessian_constant", "yes");
     const int offset = iterations;
     const long rows = static_cast<long>(nlp.problem().numConstraints());
     ProgressCallback shifted;
