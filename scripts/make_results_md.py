@@ -214,7 +214,8 @@ def main():
              "scenarios' own cap (500 iterations). IPOPT runs with MUMPS and `mumps_mem_percent=10` "
              "(same iterates as the default, half the time on these problems). Run time per stage [s]: %s "
              "(total %s s).\n" % (
-                 time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), git_commit(root), run.get("mode", "?"),
+                 time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), run.get("commit") or git_commit(root),
+                 run.get("mode", "?"),
                  cpu_model(), run.get("cores", os.cpu_count()), run.get("max_iterations", "?"),
                  run.get("time_limit_s", "?"), ", ".join("%s %s" % kv for kv in stage.items()) or "?",
                  sum(stage.values()) if stage else "?"))
@@ -228,6 +229,37 @@ def main():
     L.append("Dense checks evaluate the exact functions (no Taylor series) at 1 kHz plus every interval's "
              "critical points; a solution is *densely feasible* when every cone margin mu f_n - |f_t| and "
              "every normal force is >= -%g N.\n" % TOL)
+    # ---- addendum: continuous-min mu frontier with a 3000-iteration cap (full mode)
+    addendum = []
+    rerun = os.path.join(res, "frontier_rerun", "frontier_mu.json")
+    if os.path.exists(rerun):
+        addendum.append("## Addendum: continuous-min mu frontier with a 3000-iteration cap\n")
+        addendum.append("Near its frontier the exchange loop of continuous-min (docs/forces.md) needs more IPOPT "
+                        "iterations than the common cap above; the same bisection for continuous-min alone with "
+                        "3000 iterations and 150 s per solve (`scripts/results.sh`, full mode; every step in "
+                        "`docs/results/frontier_rerun/frontier_mu_steps.csv`):\n")
+        addendum.append(read(os.path.join(res, "frontier_rerun", "frontier_mu.md")))
+        hull = {r["problem"]: r for r in frontier.get("mu", []) if r["formulation"] == "hull"}
+        verdicts = []
+        for r in json.load(open(rerun))["rows"]:
+            h = hull.get(r["problem"])
+            if not h or not r.get("found") or not h.get("found"):
+                continue
+            cm, hv = float(r["value"]), float(h["value"])
+            verdict = ("holds" if hv >= cm else
+                       "holds within the bisection's %g %%" % (100 * rel) if hv >= cm / (1 + rel) else "FAILS")
+            line = ("%s: continuous-min %.4g (densely feasible: %s), hull %.4g (densely feasible: %s, margin "
+                    "%.3g N): hull >= continuous-min %s" % (
+                        r["problem"], cm, "yes" if r.get("densely_feasible") else "no", hv,
+                        "yes" if h.get("densely_feasible") else "no", float(h.get("min_cone_margin", "nan")),
+                        verdict))
+            addendum.append("- " + line + ".")
+            verdicts.append(line)
+        addendum.append("")
+        if verdicts:
+            F.append("**With a 3000-iteration cap for continuous-min** (Addendum), hull vs continuous-min in mu: " +
+                     "; ".join(verdicts) + ". Where the hull accepts a smaller mu than continuous-min, check its "
+                     "dense feasibility: the hull bounds the Taylor model, not the exact cone.")
     L.append("## Findings\n")
     L.extend("- %s" % f for f in F)
     L.append("")
@@ -288,6 +320,7 @@ def main():
         L.append(read(md))
     L.append("![scaling vs intervals](figures/scaling_intervals.png)\n")
     L.append("![scaling vs points](figures/scaling_points.png)\n")
+    L.extend(addendum)
     text = "\n".join(L)
     tmp = out_md + ".tmp"
     with open(tmp, "w") as f:

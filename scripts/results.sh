@@ -65,6 +65,16 @@ echo "== feasibility frontier: sole scale"
   --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
 stage frontier_scale
 
+if [ "$MODE" = full ]; then
+  # Near its frontier the exchange loop of continuous-min needs more than the common cap: the same
+  # mu bisection with 3000 iterations / 150 s per solve (docs/results.md, Addendum).
+  echo "== feasibility frontier: mu, continuous-min with a 3000-iteration cap"
+  "$CLI" frontier "${FILES[@]}" --out "$OUT/frontier_rerun" --parameter mu --lower 0.0005 --upper 0.7 \
+    --tolerance 1e-6 --relative-tolerance "$REL" --formulations continuous-min --max-iterations 3000 \
+    --time-limit 150 > /dev/null
+  stage frontier_mu_rerun
+fi
+
 echo "== scaling"
 "$CLI" scaling --out "$OUT/scaling" --intervals-scenario "$ROOT/examples/hrp2_double_support.yaml" \
   --points-scenarios "$ROOT/examples/hrp2_single_support.yaml" "$ROOT/examples/hrp2_double_support.yaml" \
@@ -74,7 +84,7 @@ stage scaling
 
 IFS=,
 cat > "$OUT/run.json" <<JSON
-{"mode": "$MODE", "relative_tolerance": $REL, "max_iterations": $ITER, "time_limit_s": $LIMIT,
+{"mode": "$MODE", "commit": "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)", "relative_tolerance": $REL, "max_iterations": $ITER, "time_limit_s": $LIMIT,
  "repeats": $REPEATS, "cores": $CORES, "stage_time_s": {${STAGES[*]}}}
 JSON
 unset IFS
