@@ -28,22 +28,42 @@
 
 namespace contacto {
 
-/// Workspace for expansions of order K (a Data on jets).
-template <int K>
-using DataJet = Data<Jet<K>>;
+/// Workspace for expansions of order K (a Data on jets; T = Interval for enclosures).
+template <int K, class T = double>
+using DataJet = Data<Jet<K, T>>;
 
 /// Result of expandOnInterval: jets in tau = t - t_mid.
-template <int K>
+template <int K, class T = double>
 struct IntervalExpansion {
   double tMid = 0.0;       ///< expansion point t_mid = (t_a + t_b) / 2 (0 when given q_taylor directly)
   double halfWidth = 0.0;  ///< h = (t_b - t_a) / 2: tau ranges over [-h, h]
   /// d_f = [F; M_O] (6 jets of order K).
-  Vector6<Jet<K>> wrench;
+  Vector6<Jet<K, T>> wrench;
   /// World positions of the requested points, in the order given (3-vectors of jets).
-  std::vector<Vector3<Jet<K>>, Eigen::aligned_allocator<Vector3<Jet<K>>>> points;
+  std::vector<Vector3<Jet<K, T>>, Eigen::aligned_allocator<Vector3<Jet<K, T>>>> points;
   /// Whole-body centre of mass (jets of order K).
-  Vector3<Jet<K>> com;
+  Vector3<Jet<K, T>> com;
 };
+
+/// The kinematic passes of an expansion once data.q, data.qd, data.qdd hold the jets of q, q'
+/// and q'' (any coefficient type): positions, velocities, accelerations, then d_f, the CoM and
+/// the points. Shared by expandOnInterval and by callers that build the joint jets themselves
+/// (the certificate: interval enclosures of q's Taylor coefficients). No allocation once sized.
+template <int K, class T>
+void expandJointJets(const Model& model, const FixedRoot& root, DataJet<K, T>& data,
+                     const std::vector<LinkPoint>& points, IntervalExpansion<K, T>& out) {
+  detail::checkSizes(model, root, data.nbodies, static_cast<Eigen::Index>(data.q.size()), "expandJointJets");
+  detail::forwardPositions(model, root, data, data.q);
+  detail::forwardVelocities(root, data, data.qd);
+  detail::forwardAccelerations(root, data, data.qd, data.qdd);
+  out.wrench = newtonEulerWrench(model, data);
+  out.com = centerOfMass(model, data);
+  out.points.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (points[k].link >= model.nlinks()) throw NumericError("expandJointJets: point link index out of range");
+    out.points[k] = pointPosition(model, data, points[k]);
+  }
+}
 
 /// Order-K expansion of d_f and of `points` from the Taylor coefficients of q about t_mid:
 /// q_taylor is nq x (K + 3), column j = coefficient of tau^j (q enters with order K + 2).
@@ -71,16 +91,7 @@ void expandOnInterval(const Model& model, const FixedRoot& root, DataJet<K>& dat
     if (!std::isfinite(q[0] + qd[0] + qdd[0] + q_taylor.row(i).sum()))
       throw NumericError("expandOnInterval: non-finite Taylor coefficient for joint '" + model.jointNames()[i] + "'");
   }
-  detail::forwardPositions(model, root, data, data.q);
-  detail::forwardVelocities(root, data, data.qd);
-  detail::forwardAccelerations(root, data, data.qd, data.qdd);
-  out.wrench = newtonEulerWrench(model, data);
-  out.com = centerOfMass(model, data);
-  out.points.resize(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (points[k].link >= model.nlinks()) throw NumericError("expandOnInterval: point link index out of range");
-    out.points[k] = pointPosition(model, data, points[k]);
-  }
+  expandJointJets(model, root, data, points, out);
 }
 
 /// Order-K expansion on [t_a, t_b] of a joint trajectory given as a B-spline of dimension nq

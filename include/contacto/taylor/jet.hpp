@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Truncated Taylor series scalar ("jet") of compile-time order K.
+/// Truncated Taylor series scalar ("jet") of compile-time order K and coefficient type T.
 ///
-/// A `Jet<K>` holds the coefficients c_0..c_K of sum_j c_j tau^j, tau = t - t_mid (the
+/// A `Jet<K>` (= `Jet<K, double>`) holds the coefficients c_0..c_K of sum_j c_j tau^j, tau = t - t_mid (the
 /// expansion variable of the paper's Sec. IV: every time function g(x, t) on an interval is
 /// replaced by its order-K Taylor polynomial around the interval midpoint). Arithmetic on jets
 /// is arithmetic on power series truncated after tau^K, so running the double-precision
@@ -20,47 +20,70 @@
 ///   except for a constant argument (sqrt of the zero series is zero; asin(+-1) is +-pi/2);
 /// - abs(x) is x or -x according to the sign of c_0 (c_0 == 0 -> x): the expansion of |x| on the
 ///   side where it is smooth.
+///
+/// Coefficient type T (default double): any scalar with +, -, * and / among themselves and with
+/// double, and, for the elementary functions, the scalar functions found by ADL (sin, cos, sqrt,
+/// ...). `Jet<K, Interval>` (taylor/interval.hpp) runs the same recurrences in outward-rounded
+/// interval arithmetic: the coefficients are then rigorous enclosures. Comparisons and abs() look
+/// at c_0 and need T's comparisons (not provided for intervals, on purpose: a branch on an
+/// interval has no single meaning).
 #include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <ostream>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
 namespace contacto {
 
-/// Truncated Taylor series sum_{j=0..K} c_j tau^j of compile-time order K.
-template <int K>
+template <int K, class T>
+class Jet;
+
+namespace detail {
+/// A plain number that mixes with a jet of coefficient type T: T itself or an arithmetic type
+/// (double, int) converting to T.
+template <class U, class T>
+concept JetScalar = (std::is_arithmetic_v<U> || std::is_same_v<U, T>) && std::is_convertible_v<U, T>;
+}  // namespace detail
+
+/// Truncated Taylor series sum_{j=0..K} c_j tau^j of compile-time order K, coefficients of type T.
+template <int K, class T = double>
 class Jet {
   static_assert(K >= 0, "Jet<K>: the order K must be >= 0");
 
  public:
   /// Expansion order (highest power of tau kept).
   static constexpr int order = K;
-  using Coefficients = std::array<double, K + 1>;
+  using Coefficient = T;
+  using Coefficients = std::array<T, K + 1>;
 
-  /// The zero series.
+  /// The zero series (T{} must be zero).
   constexpr Jet() : c_{} {}
-  /// The constant series c_0 = constant (implicit: doubles mix freely with jets).
-  constexpr Jet(double constant) : c_{} { c_[0] = constant; }  // NOLINT(google-explicit-constructor)
+  /// The constant series c_0 = constant (implicit: numbers mix freely with jets).
+  template <class U>
+    requires detail::JetScalar<U, T>
+  constexpr Jet(const U& constant) : c_{} {  // NOLINT(google-explicit-constructor)
+    c_[0] = T(constant);
+  }
   /// A series from its coefficients c_0..c_K.
   constexpr explicit Jet(const Coefficients& coefficients) : c_(coefficients) {}
 
   /// The expansion variable scaled: value + slope * tau (slope is dropped when K == 0).
-  static constexpr Jet variable(double value, double slope = 1.0) {
+  static constexpr Jet variable(const T& value, const T& slope = T(1.0)) {
     Jet r(value);
     if constexpr (K >= 1) r.c_[1] = slope;
     return r;
   }
 
   /// Coefficient of tau^j, 0 <= j <= K.
-  constexpr double& operator[](int j) {
+  constexpr T& operator[](int j) {
     assert(j >= 0 && j <= K);
     return c_[j];
   }
-  constexpr const double& operator[](int j) const {
+  constexpr const T& operator[](int j) const {
     assert(j >= 0 && j <= K);
     return c_[j];
   }
@@ -68,16 +91,18 @@ class Jet {
   constexpr Coefficients& coeffs() { return c_; }
 
   /// c_0: the value at tau = 0 (the interval midpoint).
-  constexpr double value() const { return c_[0]; }
+  constexpr const T& value() const { return c_[0]; }
 
   /// The truncated series evaluated at tau (Horner).
-  constexpr double eval(double tau) const {
-    double r = c_[K];
+  constexpr T eval(double tau) const {
+    T r = c_[K];
     for (int j = K - 1; j >= 0; --j) r = r * tau + c_[j];
     return r;
   }
 
-  // ---- arithmetic (hidden friends: found by ADL, doubles convert on either side) -----------
+  // ---- arithmetic (hidden friends: found by ADL; numbers mix on either side) ---------------
+  // Mixed jet / number operations are templates over the number type U (double, int, or T):
+  // for T = double they compile to exactly the former double overloads.
 
   friend constexpr Jet operator+(const Jet& a) { return a; }
   friend constexpr Jet operator-(const Jet& a) {
@@ -91,24 +116,34 @@ class Jet {
     for (int j = 0; j <= K; ++j) r.c_[j] = a.c_[j] + b.c_[j];
     return r;
   }
-  friend constexpr Jet operator+(const Jet& a, double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator+(const Jet& a, const U& b) {
     Jet r = a;
     r.c_[0] += b;
     return r;
   }
-  friend constexpr Jet operator+(double a, const Jet& b) { return b + a; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator+(const U& a, const Jet& b) {
+    return b + a;
+  }
 
   friend constexpr Jet operator-(const Jet& a, const Jet& b) {
     Jet r;
     for (int j = 0; j <= K; ++j) r.c_[j] = a.c_[j] - b.c_[j];
     return r;
   }
-  friend constexpr Jet operator-(const Jet& a, double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator-(const Jet& a, const U& b) {
     Jet r = a;
     r.c_[0] -= b;
     return r;
   }
-  friend constexpr Jet operator-(double a, const Jet& b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator-(const U& a, const Jet& b) {
     Jet r = -b;
     r.c_[0] += a;
     return r;
@@ -118,43 +153,53 @@ class Jet {
   friend constexpr Jet operator*(const Jet& a, const Jet& b) {
     Jet r;
     for (int k = 0; k <= K; ++k) {
-      double s = 0.0;
+      T s(0.0);
       for (int i = 0; i <= k; ++i) s += a.c_[i] * b.c_[k - i];
       r.c_[k] = s;
     }
     return r;
   }
-  friend constexpr Jet operator*(const Jet& a, double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator*(const Jet& a, const U& b) {
     Jet r;
     for (int j = 0; j <= K; ++j) r.c_[j] = a.c_[j] * b;
     return r;
   }
-  friend constexpr Jet operator*(double a, const Jet& b) { return b * a; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator*(const U& a, const Jet& b) {
+    return b * a;
+  }
 
   /// Series division q = a / b from q * b = a: q_k = (a_k - sum_{i=1..k} b_i q_{k-i}) / b_0.
   /// b_0 == 0 gives IEEE inf / NaN coefficients (no exception: hot paths stay branch-free).
   friend constexpr Jet operator/(const Jet& a, const Jet& b) {
     Jet q;
-    const double inv = 1.0 / b.c_[0];
+    const T inv = T(1.0) / b.c_[0];
     for (int k = 0; k <= K; ++k) {
-      double s = a.c_[k];
+      T s = a.c_[k];
       for (int i = 1; i <= k; ++i) s -= b.c_[i] * q.c_[k - i];
       q.c_[k] = s * inv;
     }
     return q;
   }
-  friend constexpr Jet operator/(const Jet& a, double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator/(const Jet& a, const U& b) {
     Jet r;
     for (int j = 0; j <= K; ++j) r.c_[j] = a.c_[j] / b;
     return r;
   }
-  friend constexpr Jet operator/(double a, const Jet& b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr Jet operator/(const U& a, const Jet& b) {
     // Reciprocal series: q_0 = a / b_0, q_k = -(sum_{i=1..k} b_i q_{k-i}) / b_0.
     Jet q;
-    const double inv = 1.0 / b.c_[0];
+    const T inv = T(1.0) / b.c_[0];
     q.c_[0] = a * inv;
     for (int k = 1; k <= K; ++k) {
-      double s = 0.0;
+      T s(0.0);
       for (int i = 1; i <= k; ++i) s -= b.c_[i] * q.c_[k - i];
       q.c_[k] = s * inv;
     }
@@ -165,7 +210,9 @@ class Jet {
     for (int j = 0; j <= K; ++j) c_[j] += b.c_[j];
     return *this;
   }
-  constexpr Jet& operator+=(double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  constexpr Jet& operator+=(const U& b) {
     c_[0] += b;
     return *this;
   }
@@ -173,17 +220,23 @@ class Jet {
     for (int j = 0; j <= K; ++j) c_[j] -= b.c_[j];
     return *this;
   }
-  constexpr Jet& operator-=(double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  constexpr Jet& operator-=(const U& b) {
     c_[0] -= b;
     return *this;
   }
   constexpr Jet& operator*=(const Jet& b) { return *this = *this * b; }
-  constexpr Jet& operator*=(double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  constexpr Jet& operator*=(const U& b) {
     for (int j = 0; j <= K; ++j) c_[j] *= b;
     return *this;
   }
   constexpr Jet& operator/=(const Jet& b) { return *this = *this / b; }
-  constexpr Jet& operator/=(double b) {
+  template <class U>
+    requires detail::JetScalar<U, T>
+  constexpr Jet& operator/=(const U& b) {
     for (int j = 0; j <= K; ++j) c_[j] /= b;
     return *this;
   }
@@ -201,18 +254,42 @@ class Jet {
   friend constexpr bool operator>=(const Jet& a, const Jet& b) { return a.c_[0] >= b.c_[0]; }
   friend constexpr bool operator==(const Jet& a, const Jet& b) { return a.c_[0] == b.c_[0]; }
   friend constexpr bool operator!=(const Jet& a, const Jet& b) { return a.c_[0] != b.c_[0]; }
-  friend constexpr bool operator<(const Jet& a, double b) { return a.c_[0] < b; }
-  friend constexpr bool operator>(const Jet& a, double b) { return a.c_[0] > b; }
-  friend constexpr bool operator<=(const Jet& a, double b) { return a.c_[0] <= b; }
-  friend constexpr bool operator>=(const Jet& a, double b) { return a.c_[0] >= b; }
-  friend constexpr bool operator==(const Jet& a, double b) { return a.c_[0] == b; }
-  friend constexpr bool operator!=(const Jet& a, double b) { return a.c_[0] != b; }
-  friend constexpr bool operator<(double a, const Jet& b) { return a < b.c_[0]; }
-  friend constexpr bool operator>(double a, const Jet& b) { return a > b.c_[0]; }
-  friend constexpr bool operator<=(double a, const Jet& b) { return a <= b.c_[0]; }
-  friend constexpr bool operator>=(double a, const Jet& b) { return a >= b.c_[0]; }
-  friend constexpr bool operator==(double a, const Jet& b) { return a == b.c_[0]; }
-  friend constexpr bool operator!=(double a, const Jet& b) { return a != b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator<(const Jet& a, const U& b) { return a.c_[0] < b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator>(const Jet& a, const U& b) { return a.c_[0] > b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator<=(const Jet& a, const U& b) { return a.c_[0] <= b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator>=(const Jet& a, const U& b) { return a.c_[0] >= b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator==(const Jet& a, const U& b) { return a.c_[0] == b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator!=(const Jet& a, const U& b) { return a.c_[0] != b; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator<(const U& a, const Jet& b) { return a < b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator>(const U& a, const Jet& b) { return a > b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator<=(const U& a, const Jet& b) { return a <= b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator>=(const U& a, const Jet& b) { return a >= b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator==(const U& a, const Jet& b) { return a == b.c_[0]; }
+  template <class U>
+    requires detail::JetScalar<U, T>
+  friend constexpr bool operator!=(const U& a, const Jet& b) { return a != b.c_[0]; }
 
   friend std::ostream& operator<<(std::ostream& os, const Jet& a) {
     os << "Jet<" << K << ">[";
@@ -224,28 +301,28 @@ class Jet {
   Coefficients c_;
 };
 
-/// Type trait: true for Jet<K>.
+/// Type trait: true for Jet<K, T>.
 template <class T>
 struct IsJet : std::false_type {};
-template <int K>
-struct IsJet<Jet<K>> : std::true_type {};
+template <int K, class T>
+struct IsJet<Jet<K, T>> : std::true_type {};
 
 // ---- order changes ---------------------------------------------------------------------------
 
 /// Time derivative d/dt = d/dtau: (j+1) c_{j+1} for j = 0..K-1; one order is lost.
-template <int K>
-constexpr Jet<K - 1> derivative(const Jet<K>& x) {
+template <int K, class T>
+constexpr Jet<K - 1, T> derivative(const Jet<K, T>& x) {
   static_assert(K >= 1, "derivative: needs order >= 1");
-  Jet<K - 1> r;
+  Jet<K - 1, T> r;
   for (int j = 0; j < K; ++j) r[j] = (j + 1) * x[j + 1];
   return r;
 }
 
 /// The first M + 1 coefficients (M <= K).
-template <int M, int K>
-constexpr Jet<M> truncate(const Jet<K>& x) {
+template <int M, int K, class T>
+constexpr Jet<M, T> truncate(const Jet<K, T>& x) {
   static_assert(M >= 0 && M <= K, "truncate<M>: needs 0 <= M <= K");
-  Jet<M> r;
+  Jet<M, T> r;
   for (int j = 0; j <= M; ++j) r[j] = x[j];
   return r;
 }
@@ -253,29 +330,45 @@ constexpr Jet<M> truncate(const Jet<K>& x) {
 /// Value of a scalar at the expansion point: c_0 for a jet, the number itself for a double.
 /// Lets scalar-generic code extract a double (e.g. for a check) without knowing the type.
 constexpr double valueOf(double x) { return x; }
-template <int K>
-constexpr double valueOf(const Jet<K>& x) {
+template <int K, class T>
+constexpr const T& valueOf(const Jet<K, T>& x) {
   return x.value();
+}
+
+/// Exactly zero (the singular-branch tests below; an interval: the point 0).
+constexpr bool isExactZero(double x) { return x == 0.0; }
+constexpr bool isExactZero(long double x) { return x == 0.0L; }
+/// sin and cos of a double together (the coefficient-type hook of sincos for jets).
+inline void scalarSinCos(double x, double& s, double& c) {
+  s = std::sin(x);
+  c = std::cos(x);
+}
+/// Same in long double (Jet<K, long double>: the higher-precision reference of the interval tests).
+inline void scalarSinCos(long double x, long double& s, long double& c) {
+  s = std::sin(x);
+  c = std::cos(x);
 }
 
 namespace detail {
 /// All coefficients of tau^1..tau^K are zero (only tested on singular branches).
-template <int K>
-constexpr bool isConstant(const Jet<K>& x) {
+template <int K, class T>
+constexpr bool isConstant(const Jet<K, T>& x) {
   for (int j = 1; j <= K; ++j)
-    if (x[j] != 0.0) return false;
+    if (!isExactZero(x[j])) return false;
   return true;
 }
 }  // namespace detail
 
 // ---- elementary functions (free templates, found by ADL next to `using std::sin;`) ---------
+// The coefficient functions (sin, sqrt, ... of c_0) are called unqualified after `using std::f`,
+// so that a coefficient type's own overloads (Interval's) are found by ADL.
 
-template <int K>
-constexpr Jet<K> square(const Jet<K>& x) {
+template <int K, class T>
+constexpr Jet<K, T> square(const Jet<K, T>& x) {
   // Symmetric Cauchy product: half the multiplications of x * x.
-  Jet<K> r;
+  Jet<K, T> r;
   for (int k = 0; k <= K; ++k) {
-    double s = 0.0;
+    T s(0.0);
     for (int i = 0; 2 * i < k; ++i) s += x[i] * x[k - i];
     s *= 2.0;
     if (k % 2 == 0) s += x[k / 2] * x[k / 2];
@@ -286,15 +379,14 @@ constexpr Jet<K> square(const Jet<K>& x) {
 
 /// s = sin(x), c = cos(x) together (they share the recurrence): with s' = c x', c' = -s x',
 /// k s_k = sum_{i=1..k} i x_i c_{k-i} and k c_k = -sum_{i=1..k} i x_i s_{k-i}.
-template <int K>
-void sincos(const Jet<K>& x, Jet<K>& s, Jet<K>& c) {
-  Jet<K> ss, cc;  // local: s or c may alias x
-  ss[0] = std::sin(x[0]);
-  cc[0] = std::cos(x[0]);
+template <int K, class T>
+void sincos(const Jet<K, T>& x, Jet<K, T>& s, Jet<K, T>& c) {
+  Jet<K, T> ss, cc;  // local: s or c may alias x
+  scalarSinCos(x[0], ss[0], cc[0]);
   for (int k = 1; k <= K; ++k) {
-    double sk = 0.0, ck = 0.0;
+    T sk(0.0), ck(0.0);
     for (int i = 1; i <= k; ++i) {
-      const double ix = i * x[i];
+      const T ix = i * x[i];
       sk += ix * cc[k - i];
       ck -= ix * ss[k - i];
     }
@@ -305,31 +397,32 @@ void sincos(const Jet<K>& x, Jet<K>& s, Jet<K>& c) {
   c = cc;
 }
 
-template <int K>
-Jet<K> sin(const Jet<K>& x) {
-  Jet<K> s, c;
+template <int K, class T>
+Jet<K, T> sin(const Jet<K, T>& x) {
+  Jet<K, T> s, c;
   sincos(x, s, c);
   return s;
 }
 
-template <int K>
-Jet<K> cos(const Jet<K>& x) {
-  Jet<K> s, c;
+template <int K, class T>
+Jet<K, T> cos(const Jet<K, T>& x) {
+  Jet<K, T> s, c;
   sincos(x, s, c);
   return c;
 }
 
 /// t = tan(x) from t' = (1 + t^2) x': with u = 1 + t^2, k t_k = sum_{i=1..k} i x_i u_{k-i}.
-template <int K>
-Jet<K> tan(const Jet<K>& x) {
-  Jet<K> t, u;
-  t[0] = std::tan(x[0]);
+template <int K, class T>
+Jet<K, T> tan(const Jet<K, T>& x) {
+  using std::tan;
+  Jet<K, T> t, u;
+  t[0] = tan(x[0]);
   u[0] = 1.0 + t[0] * t[0];
   for (int k = 1; k <= K; ++k) {
-    double s = 0.0;
+    T s(0.0);
     for (int i = 1; i <= k; ++i) s += i * x[i] * u[k - i];
     t[k] = s / k;
-    double uk = 0.0;  // u_k = sum_{i=0..k} t_i t_{k-i}, needs t_0..t_k
+    T uk(0.0);  // u_k = sum_{i=0..k} t_i t_{k-i}, needs t_0..t_k
     for (int i = 0; i <= k; ++i) uk += t[i] * t[k - i];
     u[k] = uk;
   }
@@ -337,16 +430,17 @@ Jet<K> tan(const Jet<K>& x) {
 }
 
 /// r = sqrt(x) from r^2 = x: r_k = (x_k - sum_{i=1..k-1} r_i r_{k-i}) / (2 r_0).
-template <int K>
-Jet<K> sqrt(const Jet<K>& x) {
-  Jet<K> r;
-  r[0] = std::sqrt(x[0]);
+template <int K, class T>
+Jet<K, T> sqrt(const Jet<K, T>& x) {
+  using std::sqrt;
+  Jet<K, T> r;
+  r[0] = sqrt(x[0]);
   // x_0 == 0: the series of sqrt exists only for the zero series (e.g. the norm of a zero
   // vector); keep that one finite, anything else gets the IEEE inf / NaN of 1 / (2 r_0).
-  if (x[0] == 0.0 && detail::isConstant(x)) return r;
-  const double inv = 1.0 / (2.0 * r[0]);
+  if (isExactZero(x[0]) && detail::isConstant(x)) return r;
+  const T inv = 1.0 / (2.0 * r[0]);
   for (int k = 1; k <= K; ++k) {
-    double s = x[k];
+    T s = x[k];
     for (int i = 1; i < k; ++i) s -= r[i] * r[k - i];
     r[k] = s * inv;
   }
@@ -354,12 +448,13 @@ Jet<K> sqrt(const Jet<K>& x) {
 }
 
 /// e = exp(x) from e' = e x': k e_k = sum_{i=1..k} i x_i e_{k-i}.
-template <int K>
-Jet<K> exp(const Jet<K>& x) {
-  Jet<K> e;
-  e[0] = std::exp(x[0]);
+template <int K, class T>
+Jet<K, T> exp(const Jet<K, T>& x) {
+  using std::exp;
+  Jet<K, T> e;
+  e[0] = exp(x[0]);
   for (int k = 1; k <= K; ++k) {
-    double s = 0.0;
+    T s(0.0);
     for (int i = 1; i <= k; ++i) s += i * x[i] * e[k - i];
     e[k] = s / k;
   }
@@ -367,13 +462,14 @@ Jet<K> exp(const Jet<K>& x) {
 }
 
 /// l = log(x) from x l' = x': l_k = (x_k - (1/k) sum_{i=1..k-1} i l_i x_{k-i}) / x_0.
-template <int K>
-Jet<K> log(const Jet<K>& x) {
-  Jet<K> l;
-  l[0] = std::log(x[0]);
-  const double inv = 1.0 / x[0];
+template <int K, class T>
+Jet<K, T> log(const Jet<K, T>& x) {
+  using std::log;
+  Jet<K, T> l;
+  l[0] = log(x[0]);
+  const T inv = 1.0 / x[0];
   for (int k = 1; k <= K; ++k) {
-    double s = 0.0;
+    T s(0.0);
     for (int i = 1; i < k; ++i) s += i * l[i] * x[k - i];
     l[k] = (x[k] - s / k) * inv;
   }
@@ -381,10 +477,10 @@ Jet<K> log(const Jet<K>& x) {
 }
 
 /// x^n for an integer n by repeated squaring (exact also when x_0 == 0, n >= 0).
-template <int K>
-Jet<K> pow(const Jet<K>& x, int n) {
+template <int K, class T>
+Jet<K, T> pow(const Jet<K, T>& x, int n) {
   if (n < 0) return 1.0 / pow(x, -n);
-  Jet<K> result(1.0), base = x;
+  Jet<K, T> result(1.0), base = x;
   while (n > 0) {
     if (n & 1) result *= base;
     n >>= 1;
@@ -396,14 +492,15 @@ Jet<K> pow(const Jet<K>& x, int n) {
 /// p = x^a for a real a from x p' = a x' p:
 /// k x_0 p_k = sum_{i=1..k} (a i - (k - i)) x_i p_{k-i}.
 /// x_0 == 0: an integer a >= 0 is computed exactly by multiplication; otherwise inf / NaN.
-template <int K>
-Jet<K> pow(const Jet<K>& x, double a) {
-  if (x[0] == 0.0 && a >= 0.0 && a == std::floor(a) && a <= 64.0) return pow(x, static_cast<int>(a));
-  Jet<K> p;
-  p[0] = std::pow(x[0], a);
-  const double inv = 1.0 / x[0];
+template <int K, class T>
+Jet<K, T> pow(const Jet<K, T>& x, double a) {
+  using std::pow;
+  if (isExactZero(x[0]) && a >= 0.0 && a == std::floor(a) && a <= 64.0) return pow(x, static_cast<int>(a));
+  Jet<K, T> p;
+  p[0] = pow(x[0], a);
+  const T inv = 1.0 / x[0];
   for (int k = 1; k <= K; ++k) {
-    double s = 0.0;
+    T s(0.0);
     for (int i = 1; i <= k; ++i) s += (a * i - (k - i)) * x[i] * p[k - i];
     p[k] = s * inv / k;
   }
@@ -411,28 +508,29 @@ Jet<K> pow(const Jet<K>& x, double a) {
 }
 
 /// x^y = exp(y log x) (x_0 > 0).
-template <int K>
-Jet<K> pow(const Jet<K>& x, const Jet<K>& y) {
+template <int K, class T>
+Jet<K, T> pow(const Jet<K, T>& x, const Jet<K, T>& y) {
   return exp(y * log(x));
 }
 
 /// a^y = exp(y log a) (a > 0).
-template <int K>
-Jet<K> pow(double a, const Jet<K>& y) {
+template <int K, class T>
+Jet<K, T> pow(double a, const Jet<K, T>& y) {
   return exp(y * std::log(a));
 }
 
 /// t = atan(x) from (1 + x^2) t' = x': with u = 1 + x^2,
 /// k u_0 t_k = k x_k - sum_{j=1..k-1} j t_j u_{k-j}.
-template <int K>
-Jet<K> atan(const Jet<K>& x) {
-  Jet<K> u = square(x);
+template <int K, class T>
+Jet<K, T> atan(const Jet<K, T>& x) {
+  using std::atan;
+  Jet<K, T> u = square(x);
   u[0] += 1.0;
-  Jet<K> t;
-  t[0] = std::atan(x[0]);
-  const double inv = 1.0 / u[0];
+  Jet<K, T> t;
+  t[0] = atan(x[0]);
+  const T inv = 1.0 / u[0];
   for (int k = 1; k <= K; ++k) {
-    double s = k * x[k];
+    T s = k * x[k];
     for (int j = 1; j < k; ++j) s -= j * t[j] * u[k - j];
     t[k] = s * inv / k;
   }
@@ -441,15 +539,16 @@ Jet<K> atan(const Jet<K>& x) {
 
 /// t = atan2(y, x): c_0 from std::atan2 (right quadrant), higher coefficients from
 /// r t' = x y' - y x' with r = x^2 + y^2 (undefined at x_0 = y_0 = 0: NaN).
-template <int K>
-Jet<K> atan2(const Jet<K>& y, const Jet<K>& x) {
-  Jet<K> r = square(x) + square(y);
-  Jet<K> t;
-  t[0] = std::atan2(y[0], x[0]);
-  const double inv = 1.0 / r[0];
+template <int K, class T>
+Jet<K, T> atan2(const Jet<K, T>& y, const Jet<K, T>& x) {
+  using std::atan2;
+  Jet<K, T> r = square(x) + square(y);
+  Jet<K, T> t;
+  t[0] = atan2(y[0], x[0]);
+  const T inv = 1.0 / r[0];
   for (int k = 1; k <= K; ++k) {
     // n_{k-1}: coefficient of tau^{k-1} in x y' - y x', where (y')_m = (m+1) y_{m+1}.
-    double n = 0.0;
+    T n(0.0);
     for (int i = 0; i < k; ++i) n += (k - i) * (x[i] * y[k - i] - y[i] * x[k - i]);
     for (int j = 1; j < k; ++j) n -= j * t[j] * r[k - j];
     t[k] = n * inv / k;
@@ -460,13 +559,13 @@ Jet<K> atan2(const Jet<K>& y, const Jet<K>& x) {
 namespace detail {
 /// Coefficients 1..K of asin(x) given w = sqrt(1 - x^2): w s' = x',
 /// k w_0 s_k = k x_k - sum_{j=1..k-1} j s_j w_{k-j}.
-template <int K>
-void asinTail(const Jet<K>& x, Jet<K>& s) {
-  Jet<K> w = 1.0 - square(x);
+template <int K, class T>
+void asinTail(const Jet<K, T>& x, Jet<K, T>& s) {
+  Jet<K, T> w = 1.0 - square(x);
   w = sqrt(w);
-  const double inv = 1.0 / w[0];
+  const T inv = 1.0 / w[0];
   for (int k = 1; k <= K; ++k) {
-    double acc = k * x[k];
+    T acc = k * x[k];
     for (int j = 1; j < k; ++j) acc -= j * s[j] * w[k - j];
     s[k] = acc * inv / k;
   }
@@ -474,71 +573,78 @@ void asinTail(const Jet<K>& x, Jet<K>& s) {
 }  // namespace detail
 
 /// asin(x), |x_0| < 1 (at |x_0| == 1 the higher coefficients are inf / NaN).
-template <int K>
-Jet<K> asin(const Jet<K>& x) {
-  Jet<K> s;
-  s[0] = std::asin(x[0]);
-  if (std::abs(x[0]) == 1.0 && detail::isConstant(x)) return s;  // a constant is fine at +-1
+template <int K, class T>
+Jet<K, T> asin(const Jet<K, T>& x) {
+  using std::abs;
+  using std::asin;
+  Jet<K, T> s;
+  s[0] = asin(x[0]);
+  if (abs(x[0]) == 1.0 && detail::isConstant(x)) return s;  // a constant is fine at +-1
   detail::asinTail(x, s);
   return s;
 }
 
 /// acos(x) = pi/2 - asin(x), with c_0 from std::acos for accuracy near x_0 = 1.
-template <int K>
-Jet<K> acos(const Jet<K>& x) {
-  Jet<K> s;
-  if (std::abs(x[0]) == 1.0 && detail::isConstant(x)) return Jet<K>(std::acos(x[0]));
+template <int K, class T>
+Jet<K, T> acos(const Jet<K, T>& x) {
+  using std::abs;
+  using std::acos;
+  Jet<K, T> s;
+  if (abs(x[0]) == 1.0 && detail::isConstant(x)) return Jet<K, T>(acos(x[0]));
   detail::asinTail(x, s);
-  Jet<K> c = -s;
-  c[0] = std::acos(x[0]);
+  Jet<K, T> c = -s;
+  c[0] = acos(x[0]);
   return c;
 }
 
-template <int K>
-Jet<K> sinh(const Jet<K>& x) {
-  const Jet<K> e = exp(x);
+template <int K, class T>
+Jet<K, T> sinh(const Jet<K, T>& x) {
+  const Jet<K, T> e = exp(x);
   return 0.5 * (e - 1.0 / e);
 }
-template <int K>
-Jet<K> cosh(const Jet<K>& x) {
-  const Jet<K> e = exp(x);
+template <int K, class T>
+Jet<K, T> cosh(const Jet<K, T>& x) {
+  const Jet<K, T> e = exp(x);
   return 0.5 * (e + 1.0 / e);
 }
-template <int K>
-Jet<K> tanh(const Jet<K>& x) {
+template <int K, class T>
+Jet<K, T> tanh(const Jet<K, T>& x) {
   // tanh = 1 - 2 / (exp(2x) + 1): no overflow for large negative x.
   return 1.0 - 2.0 / (exp(2.0 * x) + 1.0);
 }
 
-/// x or -x according to the sign of c_0 (see the file comment).
-template <int K>
-Jet<K> abs(const Jet<K>& x) {
+/// x or -x according to the sign of c_0 (see the file comment; needs T's comparison).
+template <int K, class T>
+Jet<K, T> abs(const Jet<K, T>& x) {
   return x[0] < 0.0 ? -x : x;
 }
-template <int K>
-Jet<K> fabs(const Jet<K>& x) {
+template <int K, class T>
+Jet<K, T> fabs(const Jet<K, T>& x) {
   return abs(x);
 }
 
 /// All coefficients finite.
-template <int K>
-bool isfinite(const Jet<K>& x) {
+template <int K, class T>
+bool isfinite(const Jet<K, T>& x) {
+  using std::isfinite;
   for (int j = 0; j <= K; ++j)
-    if (!std::isfinite(x[j])) return false;
+    if (!isfinite(x[j])) return false;
   return true;
 }
 /// Some coefficient is NaN.
-template <int K>
-bool isnan(const Jet<K>& x) {
+template <int K, class T>
+bool isnan(const Jet<K, T>& x) {
+  using std::isnan;
   for (int j = 0; j <= K; ++j)
-    if (std::isnan(x[j])) return true;
+    if (isnan(x[j])) return true;
   return false;
 }
 /// Some coefficient is +-inf.
-template <int K>
-bool isinf(const Jet<K>& x) {
+template <int K, class T>
+bool isinf(const Jet<K, T>& x) {
+  using std::isinf;
   for (int j = 0; j <= K; ++j)
-    if (std::isinf(x[j])) return true;
+    if (isinf(x[j])) return true;
   return false;
 }
 
@@ -548,21 +654,22 @@ bool isinf(const Jet<K>& x) {
 
 namespace Eigen {
 
-/// Jets are real, signed, non-integer scalars; costs reflect the O(K) add and O(K^2) multiply.
-template <int K>
-struct NumTraits<contacto::Jet<K>> : GenericNumTraits<double> {
-  using Real = contacto::Jet<K>;
-  using NonInteger = contacto::Jet<K>;
-  using Nested = contacto::Jet<K>;
-  using Literal = contacto::Jet<K>;
+/// Jets are real, signed, non-integer scalars; costs reflect the O(K) add and O(K^2) multiply
+/// (in units of the coefficient type's own costs).
+template <int K, class T>
+struct NumTraits<contacto::Jet<K, T>> : GenericNumTraits<double> {
+  using Real = contacto::Jet<K, T>;
+  using NonInteger = contacto::Jet<K, T>;
+  using Nested = contacto::Jet<K, T>;
+  using Literal = contacto::Jet<K, T>;
   enum {
     IsComplex = 0,
     IsInteger = 0,
     IsSigned = 1,
     RequireInitialization = 1,
-    ReadCost = K + 1,
-    AddCost = K + 1,
-    MulCost = (K + 1) * (K + 2) / 2
+    ReadCost = (K + 1) * NumTraits<T>::ReadCost,
+    AddCost = (K + 1) * NumTraits<T>::AddCost,
+    MulCost = (K + 1) * (K + 2) / 2 * NumTraits<T>::MulCost
   };
   static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
   static inline Real dummy_precision() { return Real(NumTraits<double>::dummy_precision()); }
@@ -575,13 +682,13 @@ struct NumTraits<contacto::Jet<K>> : GenericNumTraits<double> {
 };
 
 /// Jet op double and double op Jet give a Jet (matrix * 2.0, Matrix3d * jet vector, ...).
-template <int K, typename BinaryOp>
-struct ScalarBinaryOpTraits<contacto::Jet<K>, double, BinaryOp> {
-  using ReturnType = contacto::Jet<K>;
+template <int K, class T, typename BinaryOp>
+struct ScalarBinaryOpTraits<contacto::Jet<K, T>, double, BinaryOp> {
+  using ReturnType = contacto::Jet<K, T>;
 };
-template <int K, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, contacto::Jet<K>, BinaryOp> {
-  using ReturnType = contacto::Jet<K>;
+template <int K, class T, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, contacto::Jet<K, T>, BinaryOp> {
+  using ReturnType = contacto::Jet<K, T>;
 };
 
 }  // namespace Eigen

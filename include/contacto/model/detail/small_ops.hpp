@@ -16,8 +16,8 @@ inline void sinCos(double x, double& s, double& c) {
   s = std::sin(x);
   c = std::cos(x);
 }
-template <int K>
-inline void sinCos(const Jet<K>& x, Jet<K>& s, Jet<K>& c) {
+template <int K, class T>
+inline void sinCos(const Jet<K, T>& x, Jet<K, T>& s, Jet<K, T>& c) {
   contacto::sincos(x, s, c);
 }
 
