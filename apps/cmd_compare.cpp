@@ -7,6 +7,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_folder_option.hpp"
 #include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/formulation_comparison.hpp"
@@ -24,6 +25,7 @@ struct CompareOptions {
 };
 
 int runCompare(const CompareOptions& o) {
+  validateOutOption(o.out, {o.scenario});
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   if (!o.quiet) std::fprintf(stderr, "contacto compare: %s: building the problem\n", o.scenario.c_str());
   study::StudyProblem p = study::loadStudyProblem(o.scenario);
@@ -42,7 +44,7 @@ int runCompare(const CompareOptions& o) {
     cmp.rows.push_back(study::runCase(p.input, c, o.rate, limits));
     if (!o.quiet) reportSolve("compare", p.name + " " + c.label, cmp.rows.back());
   }
-  study::writeComparison(cmp, o.out);
+  study::writeComparison(cmp, o.out, outputRules({o.scenario}));
   std::printf("%s", study::comparisonMarkdown(cmp).c_str());
   std::printf("\noutputs: %s/compare.{md,csv,json}\n", o.out.c_str());
   return kExitSolved;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "output_folder_option.hpp"
 #include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/scenario_input.hpp"
@@ -27,6 +28,7 @@ struct FrontierOptions {
 };
 
 int runFrontier(const FrontierOptions& o) {
+  validateOutOption(o.out, o.scenarios);
   study::FrontierSettings fs;
   if (o.parameter == "mu")
     fs.parameter = study::FrontierParameter::FrictionCoefficient;
@@ -61,7 +63,7 @@ int runFrontier(const FrontierOptions& o) {
       rows.push_back(std::move(row));
     }
   }
-  study::writeFrontier(rows, fs.parameter, o.out);
+  study::writeFrontier(rows, fs.parameter, o.out, outputRules(o.scenarios));
   std::printf("%s", study::frontierMarkdown(rows).c_str());
   std::printf("\noutputs: %s/frontier_%s.{md,csv,json}\n", o.out.c_str(), o.parameter.c_str());
   return kExitSolved;

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "contacto/core/atomic_file.hpp"
+#include "contacto/core/output_folder.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/motion/motion_csv.hpp"
 #include "contacto/motion/shipped_motions.hpp"
@@ -14,7 +17,10 @@
 namespace contacto::cli {
 namespace {
 
-int runMotion(const std::string& name, const std::string& data_dir, const std::string& csv, double step) {
+int runMotion(const std::string& name, const std::string& data_dir, const std::optional<std::string>& csv,
+              double step) {
+  // Checked before the motion is generated; an existing file is never overwritten.
+  if (csv) validateNewOutputFile(*csv, "--csv");
   const std::string robot = name.substr(0, name.find('_'));
   const std::string robot_dir = data_dir + "/robots/" + robot;
   const Model model = Model::fromUrdfFile(robot_dir + "/" + robot + ".urdf");
@@ -35,9 +41,10 @@ int runMotion(const std::string& name, const std::string& data_dir, const std::s
                 h.orientation, h.orientation_only ? " (orientation only)" : "");
   std::printf("  CoM tracking error %.2e m, joint limit violation %.2e\n", g.check.max_com_error,
               g.check.max_joint_limit_violation);
-  if (!csv.empty()) {
-    writeMotionCsv(csv, model, g.motion, step);
-    std::printf("wrote         %s (step %.3f s)\n", csv.c_str(), step);
+  if (csv) {
+    const std::string text = formatMotionCsv(model, g.motion, step);
+    writeNewFileAtomically(*csv, "--csv", [&](std::ostream& out) { out << text; });
+    std::printf("wrote         %s (step %.3f s)\n", csv->c_str(), step);
   }
   return kExitSolved;
 }
@@ -51,9 +58,11 @@ const CommandRegistrar registrar{Command{
       auto step = std::make_shared<double>(0.01);
       sub.add_option("name", *name, "Motion: <hrp2|jvrc1>_<lower_com|single_support_lower_com|sway_com>")->required();
       sub.add_option("--data", *data, "Data folder holding robots/<robot>/ (default: the source tree's data/)");
-      sub.add_option("--csv", *csv, "Write the motion as CSV (t, joints, base pose) to this file");
+      CLI::Option* csv_option = sub.add_option("--csv", *csv, "Write the motion as CSV (t, joints, base pose) to this new file (never overwritten)");
       sub.add_option("--step", *step, "CSV sampling step [s]")->check(CLI::PositiveNumber);
-      return [=] { return runMotion(*name, *data, *csv, *step); };
+      return [=] {
+        return runMotion(*name, *data, csv_option->count() > 0 ? std::optional<std::string>(*csv) : std::nullopt, *step);
+      };
     }}};
 
 }  // namespace

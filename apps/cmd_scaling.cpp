@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "output_folder_option.hpp"
 #include "study_limits.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/study/scenario_input.hpp"
@@ -46,6 +47,9 @@ std::vector<int> parseCounts(const std::string& text) {
 }
 
 int runScaling(const ScalingOptions& o) {
+  std::vector<std::string> inputs = o.points_scenarios;
+  if (!o.intervals_scenario.empty()) inputs.push_back(o.intervals_scenario);
+  validateOutOption(o.out, inputs);
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   const std::vector<int> counts = parseCounts(o.intervals);
   std::vector<study::ScalingPoint> points;
@@ -75,7 +79,7 @@ int runScaling(const ScalingOptions& o) {
     measure(p, o.points_intervals);
   }
   if (points.empty()) throw InputError("scaling: give --intervals-scenario and / or --points-scenarios");
-  study::writeScaling(points, o.out);
+  study::writeScaling(points, o.out, outputRules(inputs));
   std::printf("%s", study::scalingMarkdown(points).c_str());
   std::printf("\noutputs: %s/scaling.{md,csv,json}\n", o.out.c_str());
   return kExitSolved;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_folder_option.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
@@ -50,6 +51,7 @@ int exitCodeFor(SolverStatus status) {
 }
 
 int runSolve(const SolveOptions& o) {
+  validateOutOption(o.out, {o.scenario});
   io::ScenarioOverrides overrides;
   if (!o.formulation.empty()) overrides.formulation = o.formulation;
   if (o.mu != 0.0) overrides.mu = o.mu;

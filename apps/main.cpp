@@ -1,5 +1,6 @@
 // contacto: command-line entry point. Sub-commands live in apps/cmd_*.cpp.
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -26,6 +27,12 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return action();
   } catch (const contacto::InputError& e) {
     std::cerr << "contacto: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file of the user's that cannot be read (permissions, a path too long, a loop of links):
+    // bad input, not a bug. Loaders say which field named it; this is the last net.
+    std::cerr << "contacto: error: " << (e.path1().empty() ? "" : e.path1().string() + ": ") << e.code().message()
+              << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "contacto: internal error: " << e.what() << "\n";

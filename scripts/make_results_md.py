@@ -72,7 +72,7 @@ def main():
                 compare[s] = json.load(open(js))
     frontier, steps = {}, {}
     for par in ("mu", "scale"):
-        p = os.path.join(res, "frontier", "frontier_%s.json" % par)
+        p = os.path.join(res, "frontier_%s" % par, "frontier_%s.json" % par)
         if os.path.exists(p):
             frontier[par] = json.load(open(p))["rows"]
     scaling = None
@@ -161,7 +161,7 @@ def main():
             F.append("**Hull LESS demanding than continuous-min in %s, contrary to the paper's claim,** on: %s. "
                      "An iteration_limit / time_limit there means IPOPT did not converge with continuous-min near "
                      "its frontier (docs/forces.md, known problems), not that the problem is infeasible; every "
-                     "solve is in `docs/results/frontier/frontier_%s_steps.csv`." % (par, " | ".join(fails), par))
+                     "solve is in `docs/results/frontier_%s/frontier_%s_steps.csv`." % (par, " | ".join(fails), par, par))
         if undecided:
             F.append("No %s frontier to compare (a formulation solved at no value tried) on: %s." % (
                 par, "; ".join(undecided)))
@@ -288,9 +288,9 @@ def main():
              "whether that solution holds densely, and its dense minima. If the upper end is not solved, two "
              "values halfway down are tried before reporting *none*; *non-monotone* marks a formulation "
              "that failed above the value it finally solved. Every solve is listed in "
-             "`docs/results/frontier/frontier_<parameter>_steps.csv`.\n" % rel)
+             "`docs/results/frontier_<parameter>/frontier_<parameter>_steps.csv`.\n" % rel)
     for par in ("mu", "scale"):
-        md = os.path.join(res, "frontier", "frontier_%s.md" % par)
+        md = os.path.join(res, "frontier_%s" % par, "frontier_%s.md" % par)
         if os.path.exists(md):
             L.append("### %s\n" % ("Friction coefficient mu" if par == "mu" else "Sole scale"))
             L.append(read(md))

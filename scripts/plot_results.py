@@ -99,7 +99,7 @@ def scaling(results, figures):
 
 
 def frontier(results, figures, parameter):
-    path = os.path.join(results, "frontier", "frontier_%s.csv" % parameter)
+    path = os.path.join(results, "frontier_%s" % parameter, "frontier_%s.csv" % parameter)
     if not os.path.exists(path):
         return
     rows = read_csv(path)

@@ -6,7 +6,7 @@
 #   ./scripts/results.sh [BUILD_DIR]      (default: build; configured Release if missing)
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
 #
-# Raw tables go to docs/results/ (Markdown, CSV, JSON per study). Every solve is bounded by an
+# Raw tables go to docs/results/<study>/ (Markdown, CSV, JSON per study; one contacto output folder each). Every solve is bounded by an
 # iteration cap and a CPU / wall-clock limit (a solve reaching one is "not solved", with its
 # status). Measured on the 2-core shared machine: QUICK about 10 min, full about 30-40 min
 # (docs/results/run.json records the run's own stage times).
@@ -23,7 +23,8 @@ fi
 cmake --build "$BUILD" -j2 --target contacto_cli example_sec2_two_link
 CLI="$BUILD/apps/contacto"
 OUT="$ROOT/docs/results"
-rm -rf "$OUT"
+# No blanket removal: each study's output folder under docs/results/ is replaced by contacto itself,
+# which only replaces folders it wrote (marker .contacto-output, README.md "Output folders").
 mkdir -p "$OUT" "$ROOT/docs/figures"
 
 # Bisection: geometric, relative tolerance REL (mu in [0.0005, 0.7], the shipped scenarios' mu
@@ -57,13 +58,35 @@ done
 stage compare
 
 echo "== feasibility frontier: mu"
-"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter mu --lower 0.0005 --upper 0.7 \
+"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier_mu" --parameter mu --lower 0.0005 --upper 0.7 \
   --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
 stage frontier_mu
 echo "== feasibility frontier: sole scale"
-"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier" --parameter scale --lower 0.02 --upper 1.0 \
+"$CLI" frontier "${FILES[@]}" --out "$OUT/frontier_scale" --parameter scale --lower 0.02 --upper 1.0 \
   --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
 stage frontier_scale
+
+# Removes a folder contacto wrote (marker .contacto-output, nothing but the files it lists); refuses
+# anything else, like contacto itself.
+remove_contacto_output() {
+  local dir=$1 marker=$1/.contacto-output f
+  [ -e "$dir" ] || return 0
+  if [ -L "$dir" ] || [ ! -f "$marker" ] || [ "$(head -n1 "$marker")" != "contacto-output 1" ]; then
+    echo "results.sh: $dir is not a contacto output folder; delete it yourself" >&2
+    exit 2
+  fi
+  for f in "$dir"/* "$dir"/.[!.]*; do
+    [ -e "$f" ] || [ -L "$f" ] || continue
+    [ "$f" = "$marker" ] && continue
+    if [ -L "$f" ] || [ ! -f "$f" ] || ! grep -qxF "file $(basename "$f")" "$marker"; then
+      echo "results.sh: $dir holds $(basename "$f"), which contacto did not write; delete it yourself" >&2
+      exit 2
+    fi
+  done
+  grep '^file ' "$marker" | cut -c6- | while IFS= read -r f; do rm -f -- "$dir/$f"; done
+  rm -f -- "$marker"
+  rmdir -- "$dir"
+}
 
 if [ "$MODE" = full ]; then
   # Near its frontier the exchange loop of continuous-min needs more than the common cap: the same
@@ -73,6 +96,8 @@ if [ "$MODE" = full ]; then
     --tolerance 1e-6 --relative-tolerance "$REL" --formulations continuous-min --max-iterations 3000 \
     --time-limit 150 > /dev/null
   stage frontier_mu_rerun
+else
+  remove_contacto_output "$OUT/frontier_rerun"  # a full run's addendum does not belong to a quick run
 fi
 
 echo "== scaling"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "contacto/core/atomic_file.hpp"
+#include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/model/data.hpp"
@@ -307,7 +308,9 @@ FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const f
   nlohmann::json report = makeReport(run, tables);
   const nlohmann::json solution = makeSolution(run);
   FigureResult figures;
-  writeDirectoryAtomically(dir, [&](const fs::path& tmp) {
+  OutputFolderRules rules;
+  rules.input_folders = {run.scenario->path.parent_path()};
+  writeDirectoryAtomically(dir, rules, [&](const fs::path& tmp) {
     writeJson(tmp / "report.json", report);
     writeJson(tmp / "solution.json", solution);
     for (const auto& [name, table] : {std::pair<const char*, const CsvTable*>{"trajectory.csv", &tables.trajectory},

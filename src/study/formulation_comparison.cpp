@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contacto/core/atomic_file.hpp"
+#include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
 
 namespace contacto::study {
@@ -201,13 +202,13 @@ std::string comparisonJson(const Comparison& cmp) {
   return j.dump(2) + "\n";
 }
 
-void writeComparison(const Comparison& cmp, const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
-  writeFileAtomically(dir / "compare.md", [&](std::ostream& o) { o << comparisonMarkdown(cmp); });
-  writeFileAtomically(dir / "compare.csv", [&](std::ostream& o) { o << comparisonCsv(cmp); });
-  writeFileAtomically(dir / "compare.json", [&](std::ostream& o) { o << comparisonJson(cmp); });
+void writeComparison(const Comparison& cmp, const std::filesystem::path& dir,
+                     const OutputFolderRules& rules) {
+  writeDirectoryAtomically(dir, rules, [&](const std::filesystem::path& tmp) {
+    writeFileAtomically(tmp / "compare.md", [&](std::ostream& o) { o << comparisonMarkdown(cmp); });
+    writeFileAtomically(tmp / "compare.csv", [&](std::ostream& o) { o << comparisonCsv(cmp); });
+    writeFileAtomically(tmp / "compare.json", [&](std::ostream& o) { o << comparisonJson(cmp); });
+  });
 }
 
 }  // namespace contacto::study

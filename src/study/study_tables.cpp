@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contacto/core/atomic_file.hpp"
+#include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
 
 namespace contacto::study {
@@ -25,12 +26,6 @@ std::string num(double v, const char* fmt = "%.4g") {
 }
 
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-void ensureDir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
-}
 
 /// Per formulation label: fits of solve time (and of time per iteration) against intervals
 /// (problem with the most distinct interval counts) and against contact points (at the most common
@@ -187,13 +182,15 @@ std::string frontierStepsCsv(const std::vector<FrontierRow>& rows) {
   return s.str();
 }
 
-void writeFrontier(const std::vector<FrontierRow>& rows, FrontierParameter parameter, const std::filesystem::path& dir) {
-  ensureDir(dir);
+void writeFrontier(const std::vector<FrontierRow>& rows, FrontierParameter parameter, const std::filesystem::path& dir,
+                   const OutputFolderRules& rules) {
   const std::string stem = std::string("frontier_") + toString(parameter);
-  writeFileAtomically(dir / (stem + "_steps.csv"), [&](std::ostream& o) { o << frontierStepsCsv(rows); });
-  writeFileAtomically(dir / (stem + ".md"), [&](std::ostream& o) { o << frontierMarkdown(rows); });
-  writeFileAtomically(dir / (stem + ".csv"), [&](std::ostream& o) { o << frontierCsv(rows); });
-  writeFileAtomically(dir / (stem + ".json"), [&](std::ostream& o) { o << frontierJson(rows); });
+  writeDirectoryAtomically(dir, rules, [&](const std::filesystem::path& tmp) {
+    writeFileAtomically(tmp / (stem + "_steps.csv"), [&](std::ostream& o) { o << frontierStepsCsv(rows); });
+    writeFileAtomically(tmp / (stem + ".md"), [&](std::ostream& o) { o << frontierMarkdown(rows); });
+    writeFileAtomically(tmp / (stem + ".csv"), [&](std::ostream& o) { o << frontierCsv(rows); });
+    writeFileAtomically(tmp / (stem + ".json"), [&](std::ostream& o) { o << frontierJson(rows); });
+  });
 }
 
 std::string scalingMarkdown(const std::vector<ScalingPoint>& pts) {
@@ -276,11 +273,13 @@ std::string scalingJson(const std::vector<ScalingPoint>& pts) {
          "\n";
 }
 
-void writeScaling(const std::vector<ScalingPoint>& pts, const std::filesystem::path& dir) {
-  ensureDir(dir);
-  writeFileAtomically(dir / "scaling.md", [&](std::ostream& o) { o << scalingMarkdown(pts); });
-  writeFileAtomically(dir / "scaling.csv", [&](std::ostream& o) { o << scalingCsv(pts); });
-  writeFileAtomically(dir / "scaling.json", [&](std::ostream& o) { o << scalingJson(pts); });
+void writeScaling(const std::vector<ScalingPoint>& pts, const std::filesystem::path& dir,
+                  const OutputFolderRules& rules) {
+  writeDirectoryAtomically(dir, rules, [&](const std::filesystem::path& tmp) {
+    writeFileAtomically(tmp / "scaling.md", [&](std::ostream& o) { o << scalingMarkdown(pts); });
+    writeFileAtomically(tmp / "scaling.csv", [&](std::ostream& o) { o << scalingCsv(pts); });
+    writeFileAtomically(tmp / "scaling.json", [&](std::ostream& o) { o << scalingJson(pts); });
+  });
 }
 
 }  // namespace contacto::study

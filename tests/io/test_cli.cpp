@@ -3,7 +3,6 @@
 // physical laws and round-trip; `check` accepts them and rejects a tampered forces.csv (6); the
 // infeasible example exits 3 with status infeasible and still writes its outputs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -19,10 +18,7 @@
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 #include "io_test_paths.hpp"
-
-#ifndef CONTACTO_CLI_PATH
-#error "CONTACTO_CLI_PATH (the built contacto binary) must be defined by apps/CMakeLists.txt"
-#endif
+#include "testing/cli.hpp"
 
 namespace {
 
@@ -30,24 +26,15 @@ namespace fs = std::filesystem;
 using contacto::testing::examplesDir;
 using contacto::testing::readText;
 using contacto::testing::TempDir;
+using RunResult = contacto::testing::CliResult;
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
+std::string quote(const std::string& s) { return contacto::testing::shellQuote(s); }
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-/// Runs `contacto <args>` and captures exit code, stdout and stderr.
-RunResult runCli(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = quote(CONTACTO_CLI_PATH) + " " + args + " > " + quote(out.string()) + " 2> " + quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  RunResult r;
-  r.code = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = readText(out);
-  r.err = readText(err);
-  return r;
+/// Runs `contacto <args>` as the unprivileged user (when root) that owns `dir`.
+RunResult runCli(const std::string& args, const TempDir& dir) {
+  contacto::testing::CliOptions o;
+  o.unprivileged_in = &dir;
+  return contacto::testing::runCli(args, o);
 }
 
 /// The flagship scenario with its relative data paths made absolute, so it can live anywhere.
@@ -74,15 +61,16 @@ void expectBadInput(const std::string& scenario_text, const std::vector<std::str
   const fs::path scenario = dir.path / "bad.yaml", out = dir.path / "out";
   write(scenario, scenario_text);
   const RunResult r = runCli("solve " + quote(scenario.string()) + " --out " + quote(out.string()) + " --quiet " + extra_args,
-                             dir.path);
+                             dir);
   EXPECT_EQ(r.code, 2) << r.err;
   for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
   EXPECT_FALSE(fs::exists(out)) << "an output directory was left behind";
   for (const auto& e : fs::directory_iterator(dir.path))  // nor a temporary one
-    EXPECT_EQ(e.path().filename().string().find("out.tmp"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename(), "bad.yaml") << e.path();
 }
 
 TEST(Cli, BadScenarioFieldsExitTwoWithoutOutput) {
+  CONTACTO_REQUIRE_CLI();
   expectBadInput(replaced(flagshipAbsolute(), "mu: 0.7", "mu: -0.3"),
                  {"bad.yaml: contacts.mu: expected a number > 0, got -0.3"});
   expectBadInput(replaced(flagshipAbsolute(), "mu: 0.7", "mu: 0"), {"contacts.mu: expected a number > 0, got 0"});
@@ -96,20 +84,22 @@ TEST(Cli, BadScenarioFieldsExitTwoWithoutOutput) {
 }
 
 TEST(Cli, BadCommandLineExitsTwo) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_args");
   const fs::path scenario = dir.path / "s.yaml";
   write(scenario, flagshipAbsolute());
   expectBadInput(flagshipAbsolute(), {"--formulation: expected one of continuous-min"}, "--formulation bogus");
   expectBadInput(flagshipAbsolute(), {"--mu: expected a number > 0"}, "--mu -1");
-  EXPECT_EQ(runCli("solve " + quote(scenario.string()), dir.path).code, 2);  // --out is required
+  EXPECT_EQ(runCli("solve " + quote(scenario.string()), dir).code, 2);  // --out is required
   EXPECT_EQ(runCli("solve " + quote((dir.path / "missing.yaml").string()) + " --out " + quote((dir.path / "o").string()),
-                   dir.path)
+                   dir)
                 .code,
             2);
   EXPECT_FALSE(fs::exists(dir.path / "o"));
 }
 
 TEST(Cli, UnknownLinkExitsTwo) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_link");
   std::string contacts = readText(contacto::testing::robotFile("hrp2", "contacts.yaml"));
   contacts = replaced(contacts, "link: LLEG_LINK5", "link: LLEG_LINK9");
@@ -125,6 +115,7 @@ TEST(Cli, UnknownLinkExitsTwo) {
 }
 
 TEST(Cli, CollinearRootPointsExitTwo) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_collinear");
   // Right sole corners all on the line y = 0: J_ff^T loses rank (paper Sec. III).
   std::string contacts = readText(contacto::testing::robotFile("hrp2", "contacts.yaml"));
@@ -137,6 +128,7 @@ TEST(Cli, CollinearRootPointsExitTwo) {
 }
 
 TEST(Cli, CsvMotionMovingTheRootExitsTwo) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_csv");
   // Half-sitting joints (missing columns take the reference posture) while the base rises by 1 cm:
   // the right sole, the fixed root, would move with it.
@@ -153,6 +145,7 @@ TEST(Cli, CsvMotionMovingTheRootExitsTwo) {
 }
 
 TEST(Cli, FixedIntervalsStraddlingAKnotExitTwo) {
+  CONTACTO_REQUIRE_CLI();
   // 20 cubic control points on [0, 2.2]: knots every 2.2/17 s; an interval [0, 1.1] straddles several.
   expectBadInput(replaced(flagshipAbsolute(), "  max_length: 0.2", "  max_length: 2.2\n  boundaries: [0, 1.1, 2.2]"),
                  {"intervals.boundaries[0]: interval [0.000000, 1.100000] straddles the knot"});
@@ -162,11 +155,12 @@ TEST(Cli, FixedIntervalsStraddlingAKnotExitTwo) {
 contacto::io::CsvTable table(const fs::path& p) { return contacto::io::readCsv(p); }
 
 TEST(Cli, FlagshipSolvesAndCheckAcceptsAndRejectsTampering) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_flagship");
   const fs::path out = dir.path / "hrp2_double_support";
   const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_double_support.yaml").string()) + " --out " +
                                  quote(out.string()) + " --no-figures",
-                             dir.path);
+                             dir);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.err.find("inf_pr"), std::string::npos) << "no progress table on stderr";  // progress shown by default
   const nlohmann::json report = contacto::io::readJson(out / "report.json");
@@ -243,7 +237,7 @@ TEST(Cli, FlagshipSolvesAndCheckAcceptsAndRejectsTampering) {
   EXPECT_LE(worst, 1e-6);
 
   // check: 0 on the untouched output ...
-  const RunResult c = runCli("check " + quote(out.string()), dir.path);
+  const RunResult c = runCli("check " + quote(out.string()), dir);
   EXPECT_EQ(c.code, 0) << c.out << c.err;
   EXPECT_NE(c.out.find("max FED residual"), std::string::npos) << c.out;
   // ... 6 once one force in forces.csv is changed by 1 N ...
@@ -253,22 +247,23 @@ TEST(Cli, FlagshipSolvesAndCheckAcceptsAndRejectsTampering) {
     std::ofstream f(out / "forces.csv", std::ios::binary | std::ios::trunc);
     contacto::io::writeCsv(f, t);
   }
-  const RunResult bad = runCli("check " + quote(out.string()), dir.path);
+  const RunResult bad = runCli("check " + quote(out.string()), dir);
   EXPECT_EQ(bad.code, 6) << bad.out << bad.err;
   EXPECT_NE(bad.out.find("forces.csv forces"), std::string::npos) << bad.out;
   // ... and 2 when a file is missing.
   fs::remove(out / "solution.json");
-  const RunResult missing = runCli("check " + quote(out.string()), dir.path);
+  const RunResult missing = runCli("check " + quote(out.string()), dir);
   EXPECT_EQ(missing.code, 2) << missing.out << missing.err;
   EXPECT_NE(missing.err.find("solution.json"), std::string::npos) << missing.err;
 }
 
 TEST(Cli, InfeasibleExampleExitsThreeAndStillWritesOutputs) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_infeasible");
   const fs::path out = dir.path / "inf";
   const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_sway_infeasible.yaml").string()) + " --out " +
                                  quote(out.string()) + " --quiet",
-                             dir.path);
+                             dir);
   ASSERT_EQ(r.code, 3) << r.out << r.err;
   EXPECT_TRUE(r.err.empty() || r.err.find("iter") == std::string::npos) << "--quiet printed progress: " << r.err;
   const nlohmann::json report = contacto::io::readJson(out / "report.json");
@@ -276,7 +271,7 @@ TEST(Cli, InfeasibleExampleExitsThreeAndStillWritesOutputs) {
   EXPECT_FALSE(report["dense_check"]["passed"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "forces.csv"));
   // check reports the violation.
-  EXPECT_EQ(runCli("check " + quote(out.string()), dir.path).code, 6);
+  EXPECT_EQ(runCli("check " + quote(out.string()), dir).code, 6);
 }
 
 }  // namespace
@@ -284,17 +279,18 @@ TEST(Cli, InfeasibleExampleExitsThreeAndStillWritesOutputs) {
 namespace {
 
 TEST(Cli, CsvMotionScenarioSolvesAndChecks) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_csvmotion");
   const fs::path out = dir.path / "csv";
   const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_double_support_csv.yaml").string()) + " --out " +
                                  quote(out.string()) + " --quiet --no-figures",
-                             dir.path);
+                             dir);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const nlohmann::json report = contacto::io::readJson(out / "report.json");
   EXPECT_EQ(report["motion"]["source"], "csv");
   EXPECT_EQ(report["figures"]["made"], false);
   EXPECT_NE(report["figures"]["note"].get<std::string>().find("disabled"), std::string::npos);
-  const RunResult c = runCli("check " + quote(out.string()), dir.path);
+  const RunResult c = runCli("check " + quote(out.string()), dir);
   EXPECT_EQ(c.code, 0) << c.out << c.err;
 }
 
@@ -303,11 +299,12 @@ TEST(Cli, CsvMotionScenarioSolvesAndChecks) {
 namespace {
 
 TEST(Cli, OverridesAreRecordedAndRecheckedAndBadRunsKeepAnOldOutput) {
+  CONTACTO_REQUIRE_CLI();
   TempDir dir("cli_overrides");
   const fs::path out = dir.path / "hull";
   const RunResult r = runCli("solve " + quote((examplesDir() / "hrp2_double_support.yaml").string()) + " --out " +
                                  quote(out.string()) + " --quiet --no-figures --formulation hull --mu 0.5",
-                             dir.path);
+                             dir);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const nlohmann::json report = contacto::io::readJson(out / "report.json");
   EXPECT_EQ(report["method"], "hull");
@@ -316,17 +313,17 @@ TEST(Cli, OverridesAreRecordedAndRecheckedAndBadRunsKeepAnOldOutput) {
   for (const auto& c : report["contacts"]) EXPECT_EQ(c["mu"], 0.5);
   // check rebuilds the same (overridden) problem: with the scenario's mu = 0.7 the cone margins
   // recomputed from forces.csv would differ from report.json's.
-  const RunResult c = runCli("check " + quote(out.string()), dir.path);
+  const RunResult c = runCli("check " + quote(out.string()), dir);
   EXPECT_EQ(c.code, 0) << c.out << c.err;
 
   // A failing run (bad input) into the same directory leaves the previous, complete output alone.
   const std::string before = readText(out / "forces.csv");
   const RunResult bad = runCli("solve " + quote((examplesDir() / "hrp2_double_support.yaml").string()) + " --out " +
                                    quote(out.string()) + " --quiet --mu -2",
-                               dir.path);
+                               dir);
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(readText(out / "forces.csv"), before);
-  EXPECT_EQ(runCli("check " + quote(out.string()), dir.path).code, 0);
+  EXPECT_EQ(runCli("check " + quote(out.string()), dir).code, 0);
 }
 
 }  // namespace

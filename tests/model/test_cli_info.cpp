@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
+#include "testing/cli.hpp"
 #include "testing/data.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace {
 
@@ -24,26 +25,11 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-#ifdef CONTACTO_CLI_PATH
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
+/// Runs `contacto <args>`: stdout and stderr together.
 CliRun runCli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = quote(CONTACTO_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const contacto::testing::CliResult c = contacto::testing::runCli(args);
+  return {c.code, c.out + c.err};
 }
-#endif
 
 /// The numbers after `label` on the last line starting with it ("mass         56.037 kg" -> 56.037; a vector line
 /// "CoM          (0.1, 0.2, 0.3) m in the frame of X" -> its three coordinates).
@@ -68,19 +54,8 @@ std::vector<double> numbersOnLine(const std::string& text, const std::string& la
 
 class CliInfo : public ::testing::Test {
  protected:
-  void SetUp() override {
-#ifndef CONTACTO_CLI_PATH
-    GTEST_SKIP() << "contacto CLI not built (CONTACTO_BUILD_APPS=OFF)";
-#endif
-  }
-  CliRun run(const std::string& args) {
-#ifdef CONTACTO_CLI_PATH
-    return runCli(args);
-#else
-    (void)args;
-    return {};
-#endif
-  }
+  void SetUp() override { CONTACTO_REQUIRE_CLI(); }
+  CliRun run(const std::string& args) { return runCli(args); }
 };
 
 using contacto::testing::robotFile;
@@ -148,11 +123,8 @@ TEST_F(CliInfo, Jvrc1CountsMimicAndFixedJoints) {
 }
 
 TEST_F(CliInfo, BadInputExitsWithCode2AndNamesTheFile) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("contacto_cli_info_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-       std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-  std::filesystem::create_directories(dir);
+  const contacto::testing::TempDir tmp("cli_info");
+  const std::filesystem::path& dir = tmp.path;
   const std::string missing = (dir / "missing.urdf").string();
   CliRun r = run("info " + missing);
   EXPECT_EQ(r.exitCode, 2) << r.output;
@@ -180,5 +152,4 @@ TEST_F(CliInfo, BadInputExitsWithCode2AndNamesTheFile) {
 
   r = run("info");  // missing argument: a usage error
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  std::filesystem::remove_all(dir);
 }

@@ -8,11 +8,11 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "contacto/motion/motion_csv.hpp"
 #include "robot_fixture.hpp"
+#include "testing/cli.hpp"
+#include "testing/temp_dir.hpp"
 
 using namespace contacto;
 using contacto::motion_testing::robot;
@@ -25,32 +25,22 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 
-RunResult run(const std::string& args) {
-#ifdef CONTACTO_CLI_PATH
-  const std::string cmd = std::string("'") + CONTACTO_CLI_PATH + "' " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-#else
-  (void)args;
-  return {};
-#endif
+/// Runs `contacto <args>` (as the unprivileged user owning `dir` when root).
+RunResult run(const std::string& args, const contacto::testing::TempDir* dir = nullptr) {
+  contacto::testing::CliOptions o;
+  o.unprivileged_in = dir;
+  const contacto::testing::CliResult c = contacto::testing::runCli(args, o);
+  return {c.code, c.out + c.err};
 }
 
 }  // namespace
 
 TEST(MotionCommand, GeneratesPrintsTheDenseCheckAndWritesTheMotion) {
-#ifndef CONTACTO_CLI_PATH
-  GTEST_SKIP() << "contacto CLI not built";
-#endif
+  CONTACTO_REQUIRE_CLI();
   const std::string name = "hrp2_single_support_lower_com";
-  const auto csv = std::filesystem::temp_directory_path() / ("contacto_cli_motion_" + std::to_string(::getpid()) + ".csv");
-  const RunResult r = run("motion " + name + " --csv '" + csv.string() + "' --step 0.01");
+  const contacto::testing::TempDir dir("cli_motion");
+  const auto csv = dir / "motion.csv";
+  const RunResult r = run("motion " + name + " --csv " + contacto::testing::shellQuote(csv.string()) + " --step 0.01", &dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Held bodies: the left sole (6D) and the right wrist (orientation only), each within the band.
   const std::regex held(R"(held (\S+)\s+position drift (\S+) m, orientation drift (\S+) rad)");
@@ -75,7 +65,6 @@ TEST(MotionCommand, GeneratesPrintsTheDenseCheckAndWritesTheMotion) {
   o.spline.degree = g.motion.trajectory.degree();
   o.spline.control_points = g.motion.trajectory.numControlPoints();
   const JointMotion back = loadMotionCsv(robot("hrp2").model, csv.string(), o);
-  std::filesystem::remove(csv);
   double e = 0.0;
   const double T = g.motion.duration();
   for (int i = 0; i <= 2200; ++i)
@@ -84,9 +73,7 @@ TEST(MotionCommand, GeneratesPrintsTheDenseCheckAndWritesTheMotion) {
 }
 
 TEST(MotionCommand, UnknownMotionIsABadInputExitNamingTheChoices) {
-#ifndef CONTACTO_CLI_PATH
-  GTEST_SKIP() << "contacto CLI not built";
-#endif
+  CONTACTO_REQUIRE_CLI();
   const RunResult r = run("motion hrp2_walk");
   EXPECT_EQ(r.exit_code, 2) << r.output;  // kExitBadInput
   EXPECT_NE(r.output.find("shipped motion 'hrp2_walk'"), std::string::npos) << r.output;

@@ -1,6 +1,7 @@
 #pragma once
-// Output files are written to a temporary sibling and renamed into place when complete, so a
-// crash or an error never leaves a half-written file that looks complete.
+// Output files are written to a uniquely named temporary sibling (mkstemp) and renamed into place
+// when complete, so a crash or an error never leaves a half-written file that looks complete, and
+// no file of the user's is ever taken for a temporary. Whole output folders: output_folder.hpp.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -10,14 +11,16 @@
 
 namespace contacto {
 
-/// Calls `write(stream)` on `<path>.tmp-<pid>`, flushes, checks the stream, then renames to `path`.
-/// On any failure (exception from `write`, I/O error) the temporary file is removed and the
-/// exception propagates; `path` is then untouched.
+/// Calls `write(stream)` on a new temporary file beside `path`, flushes, checks the stream, then
+/// renames it to `path` (replacing it: for files inside a folder contacto owns). On any failure
+/// (exception from `write`, I/O error) the temporary file is removed and the exception propagates;
+/// `path` is then untouched.
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
-/// Writes a whole output directory atomically: `fill(tmp_dir)` populates a temporary sibling
-/// directory, which then replaces `dir` (an existing `dir` is removed only after `fill` succeeded).
-void writeDirectoryAtomically(const std::filesystem::path& dir,
-                              const std::function<void(const std::filesystem::path& tmp_dir)>& fill);
+/// Same, for a file that must not exist (validateNewOutputFile): the complete temporary is linked
+/// to `path` only if nothing is there, so a file that appeared meanwhile is never overwritten
+/// (InputError naming `option`).
+void writeNewFileAtomically(const std::filesystem::path& path, const std::string& option,
+                            const std::function<void(std::ostream&)>& write);
 
 }  // namespace contacto

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "contacto/core/output_folder.hpp"
 #include "contacto/forces/force_optimization.hpp"
 
 namespace contacto::study {
@@ -97,8 +98,10 @@ std::string comparisonMarkdown(const Comparison& comparison);
 std::string comparisonCsv(const Comparison& comparison);
 std::string comparisonJson(const Comparison& comparison);
 
-/// Writes compare.md, compare.csv and compare.json into dir (created if needed), each atomically.
-void writeComparison(const Comparison& comparison, const std::filesystem::path& dir);
+/// Writes the output folder dir with compare.md, compare.csv and compare.json (writeDirectoryAtomically:
+/// dir must be new, empty or a previous contacto output).
+void writeComparison(const Comparison& comparison, const std::filesystem::path& dir,
+                     const OutputFolderRules& rules = {});
 
 }  // namespace contacto::study
 
