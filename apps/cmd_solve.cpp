@@ -2,7 +2,8 @@
 // loads and validates a scenario, builds its motion, optimizes the contact forces with IPOPT
 // (progress per iteration on stderr), runs the dense check and writes the output directory
 // atomically (docs/scenarios.md). Exit codes (command.hpp): 0 solved, 3 infeasible, 4 iteration /
-// time limit, 5 other solver failure, 2 bad input. Unsolved runs still write their outputs.
+// time limit, 5 other solver failure, 2 bad input, 6 solved but `certify: true` and not certified.
+// Unsolved runs still write their outputs.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include "command.hpp"
 #include "output_folder_option.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/io/certify_outputs.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
@@ -102,9 +104,18 @@ int runSolve(const SolveOptions& o) {
     ForceEvaluator evaluator(input, result.force_spline);
     run.dense = denseCheck(evaluator, input, result, run.times);
   }
+  // `certify: true`: the certificate of a solved run goes into report.json (docs/certificate.md).
+  std::optional<certify::ContactCertificate> certificate;
+  if (scenario.certify.enabled && nlp::isSolved(result.solver.status)) {
+    if (!o.quiet) std::fprintf(stderr, "contacto solve: certifying the solution (interval Taylor models)\n");
+    certificate = certify::certifyContactForces(input, result.force_spline, result.intervals,
+                                                io::certifySettings(scenario.certify));
+    run.certificate = io::certificateJson(*certificate);
+  }
   const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript());
 
-  const int code = exitCodeFor(result.solver.status);
+  int code = exitCodeFor(result.solver.status);
+  if (certificate && certificate->verdict != certify::Verdict::Certified) code = kExitCheckFailed;
   const double weight = input.model->totalMass() * 9.81;
   std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
   std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
@@ -126,6 +137,7 @@ int runSolve(const SolveOptions& o) {
   std::printf("              min cone margin %.6g N (t = %.4f s), max cone ratio %.6g: %s\n", run.dense.min_cone_margin,
               run.dense.t_min_cone_margin, run.dense.max_cone_ratio,
               io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
+  if (certificate) std::printf("%s", io::formatCertificate(*certificate).c_str());
   std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json}\n",
               o.out.c_str());
   if (figures.made) {

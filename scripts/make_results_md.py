@@ -52,6 +52,72 @@ def g(v, fmt="%.4g"):
     return fmt % float(v)
 
 
+def certificate_section(res):
+    """Section 5: the certificate (issue 15), from docs/results/certify/summary.json."""
+    path = os.path.join(res, "certify", "summary.json")
+    if not os.path.exists(path):
+        return []
+    S = json.load(open(path))
+    L = ["## 5. The certificate (`contacto certify`, docs/certificate.md)\n"]
+    L.append("Each shipped scenario solved as shipped, then certified: interval Taylor models of the exact "
+             "cone margin mu f_n - |f_t|, normal force and Newton-Euler residual on every interval (bisected "
+             "up to depth 6 where a bound is below 0). *proven* is the certified lower bound of the cone margin "
+             "over all intervals and points; *sampled* the smallest of the certificate's own exact samples "
+             "(33 per interval); *dense* the solve's dense check (1 kHz + critical points); *ratio* = "
+             "proven / sampled (1 = exact). NE: proven bound of the residual / weight.\n")
+    def fmt(v, f="%.4g"):
+        return "-" if v is None else (f % v)
+    L.append("| scenario | intervals | verdict (K = 5) | proven cone margin [mN] | sampled [mN] | dense [mN] | ratio K = 3 / 5 / 7 | ratio K = 5, pieces x2 / x4 | depth used | NE bound / weight | time K = 5 [ms] |")
+    L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for e in S["scenarios"]:
+        c = e["certificates"]
+        if "K5" not in c or "error" in c["K5"]:
+            L.append("| %s | - | not solved (exit %s) | | | | | | | | |" % (e["name"], e["solve_exit_code"]))
+            continue
+        k5 = c["K5"]
+        def ratio(key):
+            x = c.get(key, {})
+            return fmt(x.get("tightness"), "%.3f") if "error" not in x else "err"
+        L.append("| %s | %s | %s | %s | %s | %s | %s / %s / %s | %s / %s | %d | %s | %.0f |" % (
+            e["name"], e.get("intervals", "-"), k5["verdict"],
+            fmt(1e3 * k5["min_cone_margin_bound"]["value"] if k5["min_cone_margin_bound"]["value"] is not None else None),
+            fmt(1e3 * k5["sampled_min_cone_margin"] if k5["sampled_min_cone_margin"] is not None else None),
+            fmt(1e3 * e["dense_min_cone_margin"]), ratio("K3"), ratio("K5"), ratio("K7"), ratio("K5_split2"),
+            ratio("K5_split4"), k5["depth_used"],
+            fmt(k5["max_fed_residual_bound"] / k5["weight_n"] if k5["max_fed_residual_bound"] is not None else None, "%.1e"),
+            1e3 * k5["time_s"]))
+    L.append("")
+    notes = []
+    for e in S["scenarios"]:
+        for key, c in e["certificates"].items():
+            if "error" in c:
+                notes.append("%s %s: error: %s" % (e["name"], key, c["error"]))
+            elif c["verdict"] != "certified":
+                notes.append("%s %s: %s, uncertified intervals %s, depth used %d" % (
+                    e["name"], key, c["verdict"], c["uncertified_intervals"], c["depth_used"]))
+    if notes:
+        L.append("Not certified (or errors), with the reason:\n")
+        L.extend("- " + n for n in notes)
+        L.append("")
+    if S.get("frontier"):
+        L.append("### The frontier through the certificate\n")
+        L.append("At continuous-min's smallest solved mu of the frontier study (Section 3), the sways solved "
+                 "again with the constraint margin delta of docs/forces.md (mu f_n - |f_t| >= delta on the Taylor "
+                 "models) and certified (K = 5):\n")
+        L.append("| scenario | mu | margin delta [mN] | solve | dense min margin [mN] | verdict | proven cone margin [mN] | depth used |")
+        L.append("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for e in S["frontier"]:
+            c = e.get("certificate")
+            L.append("| %s | %.4g | %g | %s | %s | %s | %s | %s |" % (
+                e["name"], e["mu"], 1e3 * e["margin"], "solved" if e["solve_exit_code"] == 0 else "exit %d" % e["solve_exit_code"],
+                fmt(1e3 * e["dense_min_cone_margin"]) if "dense_min_cone_margin" in e else "-",
+                c["verdict"] if c and "error" not in c else "-",
+                fmt(1e3 * c["min_cone_margin_bound"]["value"]) if c and "error" not in c and c["min_cone_margin_bound"]["value"] is not None else "-",
+                c["depth_used"] if c and "error" not in c else "-"))
+        L.append("")
+    return L
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -320,6 +386,7 @@ def main():
         L.append(read(md))
     L.append("![scaling vs intervals](figures/scaling_intervals.png)\n")
     L.append("![scaling vs points](figures/scaling_points.png)\n")
+    L.extend(certificate_section(res))
     L.extend(addendum)
     text = "\n".join(L)
     tmp = out_md + ".tmp"

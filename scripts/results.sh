@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the evidence of docs/results.md: the Sec. II demonstration, the formulation
-# comparison on every shipped scenario, the feasibility frontiers (mu and sole scale) and the
-# scaling study, then the figures (docs/figures/*.png) and docs/results.md itself.
+# comparison on every shipped scenario, the feasibility frontiers (mu and sole scale), the
+# scaling study and the certificate study (scripts/certify_study.py), then the figures
+# (docs/figures/*.png) and docs/results.md itself.
 #
 #   ./scripts/results.sh [BUILD_DIR]      (default: build; configured Release if missing)
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
@@ -106,6 +107,10 @@ echo "== scaling"
   "$ROOT/data/study/hrp2_double_support_hand.yaml" --spans 5 --intervals 5,10,20,40,80 --points-intervals 20 \
   --repeats "$REPEATS" "${LIMITS[@]}" > /dev/null
 stage scaling
+
+echo "== certificate (contacto certify): every shipped scenario, K = 3 / 5 / 7, pieces, the mu frontier"
+"$PY" "$ROOT/scripts/certify_study.py" "$CLI" "$ROOT/examples" "$OUT/certify" "$OUT/frontier_mu/frontier_mu.csv" > /dev/null
+stage certify
 
 IFS=,
 cat > "$OUT/run.json" <<JSON

@@ -143,7 +143,7 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
   const YamlField root = YamlField::parse(yaml, file);
   if (!root.node().IsMap()) root.expected("a map (robot, contacts, motion, ...)");
   root.requireMap({"name", "description", "robot", "contacts", "motion", "forces", "constraints", "intervals",
-                   "solver", "output"});
+                   "solver", "output", "certify"});
   Scenario s;
   s.path = fs::absolute(fs::path(file)).lexically_normal();
   s.name = root.child("name").string(fs::path(file).stem().string());
@@ -197,6 +197,17 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
     f.requireMap({"rate", "figures"});
     s.output.rate = f.child("rate").positive(s.output.rate);
     s.output.figures = f.child("figures").boolean(s.output.figures);
+  }
+  if (const YamlField f = root.child("certify"); f.present()) {
+    if (f.node().IsScalar()) {
+      s.certify.enabled = f.boolean(false);
+    } else {
+      f.requireMap({"enabled", "order", "max_depth", "fed_relative"});
+      s.certify.enabled = f.child("enabled").boolean(true);
+      s.certify.order = f.child("order").integer(3, 7, s.certify.order);
+      s.certify.max_depth = f.child("max_depth").integer(0, 20, s.certify.max_depth);
+      s.certify.fed_relative = f.child("fed_relative").positive(s.certify.fed_relative);
+    }
   }
   if (s.motion.source == MotionSource::Generated && !s.intervals.boundaries.empty() &&
       std::abs(s.intervals.boundaries.back() - s.motion.generated.duration) > 1e-12)

@@ -230,6 +230,7 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   dc["margin_limit"] = DenseCheckLimits{}.min_margin;
   dc["passed"] = denseCheckPasses(run.dense, weight);
   j["dense_check"] = dc;
+  if (run.certificate) j["certificate"] = *run.certificate;
 
   // Provenance and context (extra fields).
   j["scenario"] = sc.path.string();

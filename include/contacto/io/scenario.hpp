@@ -108,6 +108,15 @@ struct ScenarioOutput {
   bool figures = true;
 };
 
+/// `certify:` true | false | {enabled, order, max_depth, fed_relative}: run the certificate
+/// (docs/certificate.md) after a successful solve; report.json gets `certificate`.
+struct ScenarioCertify {
+  bool enabled = false;
+  int order = 5;              ///< K of the certificate's Taylor models (3..7)
+  int max_depth = 6;          ///< bisection depth
+  double fed_relative = 1e-9; ///< Newton–Euler residual bound, fraction of the weight
+};
+
 struct Scenario {
   std::filesystem::path path;  ///< the scenario file (absolute)
   std::string name;            ///< default: the file's stem
@@ -120,6 +129,7 @@ struct Scenario {
   ScenarioIntervals intervals;
   ScenarioSolver solver;
   ScenarioOutput output;
+  ScenarioCertify certify;
 };
 
 /// Reads and validates a scenario file. InputError "<file>: <field.path>: <what was expected>, got

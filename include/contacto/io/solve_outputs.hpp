@@ -9,6 +9,7 @@
 //   cone_ratio.png, contact_forces.png   figures (scripts/plot_forces.py), unless disabled/unavailable
 // The whole directory is written atomically (writeDirectoryAtomically).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ struct SolveRun {
   const ForceOptimizationResult* result = nullptr;
   DenseCheck dense;
   std::vector<double> times;
+  /// report.json `certificate` (io/certify_outputs.hpp), when the scenario asked for one.
+  std::optional<nlohmann::json> certificate;
 };
 
 /// report.json content (without the "figures" entry).

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""The certificate's evidence (issue 15, docs/certificate.md), for scripts/results.sh.
+
+  certify_study.py CLI EXAMPLES_DIR OUT_DIR [FRONTIER_CSV]
+
+For every shipped scenario: solve it (contacto solve --out OUT/<name>/solve), certify it with
+K = 3, 5, 7 and, at K = 5, with every interval cut into 2 and 4 pieces first (tightness against
+the piece length). At continuous-min's smallest solved mu of the frontier study (FRONTIER_CSV),
+the sway scenarios are solved again with constraint margins 1e-3 (the default), 3e-4, 1e-4 and 0
+and certified: which margin does the certificate need? Writes OUT/summary.json. Output goes only
+under OUT (created here; results.sh removes docs/results before a run).
+"""
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+
+def run(cmd):
+    t = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    return p.returncode, p.stdout + p.stderr, time.time() - t
+
+
+def certify(cli, solve_dir, json_path, extra):
+    t = time.time()
+    p = subprocess.run([cli, "certify", solve_dir, "--json", "-"] + extra, capture_output=True, text=True)
+    secs = time.time() - t
+    code = p.returncode
+    if code not in (0, 6):
+        text = (p.stdout + p.stderr).strip()
+        return {"error": text.splitlines()[-1] if text else "exit %d" % code}
+    c = json.loads(p.stdout)
+    with open(json_path, "w") as f:  # this script's own folder
+        json.dump(c, f, indent=1)
+    c.pop("per_interval", None)
+    c["exit_code"] = code
+    c["wall_s"] = secs
+    return c
+
+
+def scenario_with_margin(src, dst, margin, mu):
+    """A copy of a shipped scenario with absolute paths, constraints.margin and contacts.mu set."""
+    text = open(src).read()
+    base = os.path.dirname(os.path.abspath(src))
+    text = re.sub(r"(\s)(\.\./[^\s,\]]+)", lambda m: m.group(1) + os.path.normpath(os.path.join(base, m.group(2))), text)
+    text = re.sub(r"^(\s*mu:\s*)[0-9.eE+-]+", lambda m: m.group(1) + repr(mu), text, count=1, flags=re.M)
+    if re.search(r"^constraints:\s*$", text, flags=re.M):
+        text = re.sub(r"^constraints:\s*$", "constraints:\n  margin: %r" % margin, text, count=1, flags=re.M)
+    else:
+        text += "\nconstraints:\n  margin: %r\n" % margin
+    with open(dst, "w") as f:
+        f.write(text)
+
+
+def main():
+    cli, examples, out = sys.argv[1], sys.argv[2], sys.argv[3]
+    frontier_csv = sys.argv[4] if len(sys.argv) > 4 else None
+    os.makedirs(out, exist_ok=True)
+    names = ["hrp2_double_support", "hrp2_single_support", "hrp2_sway", "jvrc1_double_support",
+             "jvrc1_single_support", "jvrc1_sway"]
+    summary = {"scenarios": [], "frontier": []}
+    for name in names:
+        d = os.path.join(out, name)
+        os.makedirs(d, exist_ok=True)
+        solve_dir = os.path.join(d, "solve")
+        code, text, secs = run([cli, "solve", os.path.join(examples, name + ".yaml"), "--out", solve_dir, "--quiet",
+                                "--no-figures"])
+        entry = {"name": name, "solve_exit_code": code, "solve_wall_s": secs, "certificates": {}}
+        if code == 0:
+            with open(os.path.join(solve_dir, "report.json")) as f:
+                rep = json.load(f)
+            entry["dense_min_cone_margin"] = rep["dense_check"]["min_cone_margin"]
+            entry["dense_min_normal_force"] = rep["dense_check"]["min_normal_force"]
+            entry["intervals"] = rep["intervals"]
+            entry["taylor_order"] = rep["taylor_order"]
+            for k in (3, 5, 7):
+                entry["certificates"]["K%d" % k] = certify(cli, solve_dir, os.path.join(d, "certificate_K%d.json" % k),
+                                                           ["--order", str(k)])
+            for split in (2, 4):
+                entry["certificates"]["K5_split%d" % split] = certify(
+                    cli, solve_dir, os.path.join(d, "certificate_K5_split%d.json" % split), ["--order", "5", "--split", str(split)])
+            entry["certificates"]["K5_depth0"] = certify(cli, solve_dir, os.path.join(d, "certificate_K5_depth0.json"),
+                                                         ["--order", "5", "--max-depth", "0"])
+        summary["scenarios"].append(entry)
+        print("certify study: %s done" % name, flush=True)
+
+    if frontier_csv and os.path.exists(frontier_csv):
+        smallest = {}
+        with open(frontier_csv) as f:
+            for row in csv.DictReader(f):
+                if row["formulation"] == "continuous-min" and row["found"] == "true" and row["status"] == "solved":
+                    smallest[row["problem"]] = float(row["value"])
+        for name in ("hrp2_sway", "jvrc1_sway"):
+            if name not in smallest:
+                continue
+            mu = smallest[name]
+            for margin in (1e-3, 3e-4, 1e-4, 0.0):
+                d = os.path.join(out, "frontier", "%s_margin_%g" % (name, margin))
+                os.makedirs(d, exist_ok=True)
+                yaml_path = os.path.join(d, "scenario.yaml")
+                scenario_with_margin(os.path.join(examples, name + ".yaml"), yaml_path, margin, mu)
+                solve_dir = os.path.join(d, "solve")
+                code, text, secs = run([cli, "solve", yaml_path, "--out", solve_dir, "--quiet", "--no-figures"])
+                e = {"name": name, "mu": mu, "margin": margin, "solve_exit_code": code, "solve_wall_s": secs}
+                if code == 0:
+                    with open(os.path.join(solve_dir, "report.json")) as f:
+                        rep = json.load(f)
+                    e["dense_min_cone_margin"] = rep["dense_check"]["min_cone_margin"]
+                    e["certificate"] = certify(cli, solve_dir, os.path.join(d, "certificate.json"), [])
+                summary["frontier"].append(e)
+                print("certify study: frontier %s margin %g done" % (name, margin), flush=True)
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
