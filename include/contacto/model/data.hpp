@@ -25,6 +25,7 @@ struct Data {
         axis(nbodies), jointPoint(nbodies), jointValue(nbodies),
         angularVelocity(nbodies), linearVelocity(nbodies),
         angularAcceleration(nbodies), linearAcceleration(nbodies),
+        subtreeForce(nbodies), subtreeMoment(nbodies),
         q(static_cast<std::size_t>(model.nq())), qd(q.size()), qdd(q.size()) {}
 
   std::size_t nbodies;
@@ -40,6 +41,9 @@ struct Data {
   Vec<Vector3<Scalar>> linearVelocity;       ///< velocity of the body point currently at the world origin
   Vec<Vector3<Scalar>> angularAcceleration;  ///< w_i'
   Vec<Vector3<Scalar>> linearAcceleration;   ///< spatial (not classical) linear acceleration at the origin
+  // --- jointTorques: wrench [F; M_O] needed by the bodies beyond each body's joint (backward pass) ---
+  Vec<Vector3<Scalar>> subtreeForce;
+  Vec<Vector3<Scalar>> subtreeMoment;  ///< about the world origin
   // --- joint-space buffers (size nq) for callers that build q, qdot, qddot in place (expandOnInterval) ---
   std::vector<Scalar> q, qd, qdd;
   // --- expandOnInterval(BSpline): polynomial piece of q (sized on first use, then reused) ---
