@@ -1,0 +1,486 @@
+#pragma once
+// Analytic partial derivatives, at one instant, of the Newton-Euler wrench d_f, the joint torques
+// (joint_torques.hpp), the centre of mass and contact point positions with respect to the joint
+// positions q, velocities q' and accelerations q'' (in the spirit of Carpentier & Mansard's RNEA
+// derivatives, in world-frame spatial algebra at the origin, on any scalar: double or Jet<K>).
+//
+// Notation (Featherstone, world frame, all spatial vectors at the world origin): a motion is
+// (w, v) with v the velocity of the body point at the origin, a force is (n, f) with n the moment
+// about the origin; m x m', m x* f the spatial cross products; m . f = w.n + v.f. Each traversal
+// step j (joint angle theta_j = scale q_c + bias) has the unit twist X_j = (s, o x s) (revolute,
+// axis s through o) or (0, s) (prismatic); lambda(j) is the body before it. For body b the spatial
+// inertia I_b, velocity V_b, acceleration A_b (no gravity), momentum h_b = I_b V_b and inertial
+// wrench W_b = I_b A_b + V_b x* h_b (its sum over all bodies is the inertial part of d_f). A
+// perturbation of theta_j moves the bodies beyond j rigidly with X_j, which gives, for b beyond j,
+//
+//   dV_b/dtheta_j  = X_j x (V_b - V_l),   dA_b/dtheta_j = X_j x (A_b - A_l) + Y_j x (V_b - V_l),
+//   dV_b/dtheta'_j = X_j,                 dA_b/dtheta'_j = X_j x V_b + 2 Y_j,      dA_b/dtheta''_j = X_j,
+//   dI_b/dtheta_j  = X_j x* I_b - I_b X_j x,                 with l = lambda(j), Y_j = V_l x X_j,
+//
+// and, summing over the subtree S_j (composites ^C: I^C, H^C = sum h_b, W^C, and the inertia rate
+// Idot^C = sum (V_b x* I_b - I_b V_b x), itself a spatial inertia of zero mass):
+//
+//   dW^C_j/dtheta_j   = X_j x* W^C_j + I^C_j u_j + Idot^C_j Y_j + Y_j x* H^C_j,  u_j = A_l x X_j - Y_j x V_l
+//   dW^C_j/dtheta'_j  = Idot^C_j X_j + X_j x* H^C_j + 2 I^C_j Y_j
+//   dW^C_j/dtheta''_j = I^C_j X_j
+//
+// which are the columns of d d_f. The torque of step i is tau_i = X_i . W^C_i; for j on the path
+// to i (j = i included) X_i moves with W^C_i and the X_j x* W^C_i terms cancel:
+//
+//   dtau_i/dtheta_j = r_i . u_j + q_i . Y_j,   dtau_i/dtheta'_j = q_i . X_j + 2 r_i . Y_j,
+//   dtau_i/dtheta''_j = r_i . X_j,             r_i = I^C_i X_i,  q_i = Idot^C_i X_i - X_i x* H^C_i,
+//
+// and for j beyond i, dtau_i/d(.)_j = X_i . dW^C_j/d(.)_j. Gravity (the static part) and the contact
+// forces (held fixed in the world) follow the same pattern; dtau/df_k is minus the velocity of the
+// point p_k under X_i. Cost: O(bodies) composites plus O(1) jet operations per (joint, joint on its
+// path) pair; tested against finite differences and forward-mode duals.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "contacto/core/error.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/detail/small_ops.hpp"
+#include "contacto/model/dynamics.hpp"
+#include "contacto/model/fixed_root.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/model/model.hpp"
+
+namespace contacto {
+
+namespace spatial {
+
+template <class S>
+struct Motion {
+  Vector3<S> w, v;  ///< angular velocity; velocity of the body point at the world origin
+};
+template <class S>
+struct Force {
+  Vector3<S> n, f;  ///< moment about the world origin; force
+};
+/// Spatial inertia (or a rate of one, mass 0) at the world origin: mass, first moment h = m c,
+/// rotational inertia about the origin J.
+template <class S>
+struct Inertia {
+  double m = 0.0;
+  Vector3<S> h;
+  Matrix3<S> J;
+};
+
+template <class S>
+inline S dot3(const Vector3<S>& a, const Vector3<S>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class S>
+inline Motion<S> cross(const Motion<S>& a, const Motion<S>& b) {
+  return {detail::cross(a.w, b.w), Vector3<S>(detail::cross(a.w, b.v) + detail::cross(a.v, b.w))};
+}
+template <class S>
+inline Force<S> crossForce(const Motion<S>& a, const Force<S>& f) {
+  return {Vector3<S>(detail::cross(a.w, f.n) + detail::cross(a.v, f.f)), detail::cross(a.w, f.f)};
+}
+template <class S>
+inline S dot(const Motion<S>& m, const Force<S>& f) {
+  return dot3(m.w, f.n) + dot3(m.v, f.f);
+}
+template <class S>
+inline Force<S> apply(const Inertia<S>& I, const Motion<S>& x) {
+  const Vector3<S> Jw = detail::mul(I.J, x.w);
+  return {Vector3<S>(Jw + detail::cross(I.h, x.v)),
+          Vector3<S>(Vector3<S>(x.v[0] * I.m, x.v[1] * I.m, x.v[2] * I.m) - detail::cross(I.h, x.w))};
+}
+template <class S>
+inline Force<S> operator+(const Force<S>& a, const Force<S>& b) {
+  return {Vector3<S>(a.n + b.n), Vector3<S>(a.f + b.f)};
+}
+template <class S>
+inline Force<S> operator-(const Force<S>& a, const Force<S>& b) {
+  return {Vector3<S>(a.n - b.n), Vector3<S>(a.f - b.f)};
+}
+template <class S>
+inline Motion<S> operator-(const Motion<S>& a, const Motion<S>& b) {
+  return {Vector3<S>(a.w - b.w), Vector3<S>(a.v - b.v)};
+}
+template <class S>
+inline Force<S> scaledForce(const Force<S>& a, double s) {
+  return {Vector3<S>(a.n * s), Vector3<S>(a.f * s)};
+}
+template <class S>
+inline void addTo(Inertia<S>& a, const Inertia<S>& b) {
+  a.m += b.m;
+  a.h += b.h;
+  a.J += b.J;
+}
+template <class S>
+inline Force<S> zeroForce() {
+  return {detail::zeroVector<S>(), detail::zeroVector<S>()};
+}
+template <class S>
+inline Inertia<S> zeroInertia() {
+  Inertia<S> I;
+  I.m = 0.0;
+  I.h = detail::zeroVector<S>();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) I.J(i, j) = S(0.0);
+  return I;
+}
+
+}  // namespace spatial
+
+/// Workspace and results of dynamicsDerivatives for one model, root and contact point list.
+/// Built once (allocates); computing allocates nothing. All derivatives are with respect to the
+/// independent coordinates (Model::jointNames()): a step's scale (-1 for joints traversed
+/// backwards, the multiplier of mimic joints) is applied.
+template <class Scalar>
+struct DynamicsDerivatives {
+  using MatrixS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using VectorS = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  DynamicsDerivatives(const Model& model, const FixedRoot& root, const std::vector<LinkPoint>& points);
+
+  // ---- values (filled by dynamicsDerivatives) ---------------------------------------------------
+  /// d_f = wrench_inertial + wrench_static, [F; M_O]: inertial (no gravity) and static (-gravity wrench).
+  Vector6<Scalar> wrenchInertial, wrenchStatic;
+  /// Joint torques tau = torque_inertial + torque_static - torque_contact (jointTorques' convention).
+  VectorS torqueInertial, torqueStatic, torqueContact;
+
+  // ---- partial derivatives (columns: coordinates) -----------------------------------------------
+  /// d d_f_inertial / d(q, q', q'') (6 x nq each, rows [F; M_O]); d d_f_static / dq.
+  MatrixS wrenchInertial_q, wrenchInertial_qd, wrenchInertial_qdd, wrenchStatic_q;
+  /// d tau_inertial / d(q, q', q''), d tau_static / dq, d tau_contact / dq at fixed world forces (nq x nq).
+  MatrixS torqueInertial_q, torqueInertial_qd, torqueInertial_qdd, torqueStatic_q, torqueContact_q;
+  /// d CoM / dq (3 x nq); d p_k / dq (3 x nq per point). d tau_contact / d f_k = point_q[k]^T
+  /// (tau_contact = sum_k J_k(q)^T f_k).
+  MatrixS com_q;
+  std::vector<MatrixS> point_q;
+
+  // ---- structure (fixed at construction) --------------------------------------------------------
+  /// For each step: the steps on the path from the root to it, it included (root side first).
+  std::vector<std::vector<int>> pathSteps;
+  /// For each point: the step reaching its body (-1 on the root body).
+  std::vector<int> pointStep;
+  /// (i, j) coordinate pairs whose torque derivative can be nonzero (one on the other's path).
+  std::vector<std::pair<int, int>> torquePairs;
+  std::vector<LinkPoint> points;
+
+  // ---- workspace --------------------------------------------------------------------------------
+  std::vector<spatial::Inertia<Scalar>> inertia, inertiaRate;  ///< per body, then composites
+  std::vector<spatial::Force<Scalar>> momentum, wrench, staticWrench, contactWrench;
+  std::vector<Matrix3<Scalar>> contactMoment;  ///< sum over the subtree's points of p f^T
+  std::vector<spatial::Motion<Scalar>> X, Y, u;
+  std::vector<spatial::Force<Scalar>> dW, dWd, dWdd, dWs, dWc;  ///< per step: d(subtree composite)/d(own angle)
+  std::vector<spatial::Force<Scalar>> r, qv, gc;                ///< per step: I^C X, Idot^C X - X x* H^C, X x* Wc^C
+  std::vector<Vector3<Scalar>> ca, cb;                          ///< per step: contact pairing vectors
+  std::vector<Vector3<Scalar>> pointWorld;
+};
+
+namespace detail {
+
+template <class S>
+Matrix3<S> symmetricSandwich(const Matrix3<S>& R, const Eigen::Matrix3d& I) {
+  // R I R^T (symmetric: 6 entries computed)
+  const Matrix3<S> RI = mulConst(R, I);
+  Matrix3<S> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      out(i, j) = RI(i, 0) * R(j, 0) + RI(i, 1) * R(j, 1) + RI(i, 2) * R(j, 2);
+      if (j != i) out(j, i) = out(i, j);
+    }
+  return out;
+}
+
+}  // namespace detail
+
+template <class Scalar>
+DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const FixedRoot& root,
+                                                 const std::vector<LinkPoint>& pts)
+    : points(pts) {
+  const int nq = model.nq();
+  const std::size_t nb = model.nbodies(), ns = root.steps().size();
+  if (root.nbodies() != nb) throw NumericError("DynamicsDerivatives: FixedRoot built for another model");
+  const Scalar zero(0.0);
+  auto zeroMatrix = [&](Eigen::Index r, Eigen::Index c) { return MatrixS::Constant(r, c, zero); };
+  torqueInertial = torqueStatic = torqueContact = VectorS::Constant(nq, zero);
+  wrenchInertial_q = wrenchInertial_qd = wrenchInertial_qdd = wrenchStatic_q = zeroMatrix(6, nq);
+  torqueInertial_q = torqueInertial_qd = torqueInertial_qdd = torqueStatic_q = torqueContact_q = zeroMatrix(nq, nq);
+  com_q = zeroMatrix(3, nq);
+  point_q.assign(pts.size(), zeroMatrix(3, nq));
+  pathSteps.resize(ns);
+  const auto& steps = root.steps();
+  for (std::size_t n = 0; n < ns; ++n) {
+    const int parent_step = root.stepOfBody()[steps[n].parent];
+    if (parent_step >= 0) pathSteps[n] = pathSteps[static_cast<std::size_t>(parent_step)];
+    pathSteps[n].push_back(static_cast<int>(n));
+  }
+  pointStep.resize(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (pts[k].link >= model.nlinks()) throw NumericError("DynamicsDerivatives: point link index out of range");
+    pointStep[k] = root.stepOfBody()[model.links()[pts[k].link].body];
+  }
+  std::vector<char> related(static_cast<std::size_t>(nq) * nq, 0);
+  for (std::size_t n = 0; n < ns; ++n)
+    for (int m : pathSteps[n]) {
+      const int ci = steps[n].coordinate, cj = steps[static_cast<std::size_t>(m)].coordinate;
+      related[static_cast<std::size_t>(ci) * nq + cj] = related[static_cast<std::size_t>(cj) * nq + ci] = 1;
+    }
+  for (int i = 0; i < nq; ++i)
+    for (int j = 0; j < nq; ++j)
+      if (related[static_cast<std::size_t>(i) * nq + j]) torquePairs.emplace_back(i, j);
+  inertia.assign(nb, spatial::zeroInertia<Scalar>());
+  inertiaRate = inertia;
+  momentum.assign(nb, spatial::zeroForce<Scalar>());
+  wrench = staticWrench = contactWrench = momentum;
+  contactMoment.assign(nb, Matrix3<Scalar>::Constant(zero));
+  const spatial::Motion<Scalar> zm{detail::zeroVector<Scalar>(), detail::zeroVector<Scalar>()};
+  X.assign(ns, zm);
+  Y = u = X;
+  dW.assign(ns, spatial::zeroForce<Scalar>());
+  dWd = dWdd = dWs = dWc = r = qv = gc = dW;
+  ca.assign(ns, detail::zeroVector<Scalar>());
+  cb = ca;
+  pointWorld.assign(pts.size(), detail::zeroVector<Scalar>());
+}
+
+/// Fills `out` (values and partial derivatives, see DynamicsDerivatives; everything but the
+/// contact torques) for the state in `data` (forwardKinematics with velocities and accelerations,
+/// or expandOnInterval), gravity `gravity`. No allocation.
+template <class Scalar>
+void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
+                         DynamicsDerivatives<Scalar>& out, const Eigen::Vector3d& gravity = kGravity) {
+  using namespace spatial;
+  using detail::cross;
+  using S = Scalar;
+  const auto& bodies = model.bodies();
+  const auto& steps = root.steps();
+  const std::size_t nb = bodies.size(), ns = steps.size();
+  const int nq = model.nq();
+  if (out.inertia.size() != nb || out.X.size() != ns || out.torqueInertial.size() != nq)
+    throw NumericError("dynamicsDerivatives: workspace built for another model or root");
+  const S zero(0.0);
+  const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-gravity))};
+
+  // ---- per body: spatial inertia, its rate, momentum, inertial and static wrenches ---------------
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Body& body = bodies[b];
+    Inertia<S>& I = out.inertia[b];
+    Inertia<S>& Id = out.inertiaRate[b];
+    const Vector3<S>& c = data.com[b];
+    const Matrix3<S> Ic = detail::symmetricSandwich(data.rotation[b], body.inertia);
+    const Motion<S> V{data.angularVelocity[b], data.linearVelocity[b]};
+    const Motion<S> A{data.angularAcceleration[b], data.linearAcceleration[b]};
+    const double m = body.mass;
+    I.m = m;
+    I.h = Vector3<S>(c * m);
+    const S cc = dot3(c, c);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) I.J(i, j) = Ic(i, j) - c[i] * c[j] * m;
+    for (int i = 0; i < 3; ++i) I.J(i, i) += cc * m;
+    // Rate of the inertia moving with V: h' = m c', J' = [w]x Ic - Ic [w]x (= WI + WI^T)
+    // + m (2 c.c' 1 - c' c^T - c c'^T), c' the CoM velocity.
+    const Vector3<S> vc = V.v + cross(V.w, c);
+    Id.m = 0.0;
+    Id.h = Vector3<S>(vc * m);
+    Matrix3<S> WI;  // [w]x Ic
+    for (int j = 0; j < 3; ++j) {
+      const Vector3<S> col(Ic(0, j), Ic(1, j), Ic(2, j));
+      const Vector3<S> wc = cross(V.w, col);
+      WI(0, j) = wc[0], WI(1, j) = wc[1], WI(2, j) = wc[2];
+    }
+    const S cvc = dot3(c, vc) * (2.0 * m);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Id.J(i, j) = WI(i, j) + WI(j, i) - (vc[i] * c[j] + c[i] * vc[j]) * m;
+    for (int i = 0; i < 3; ++i) Id.J(i, i) += cvc;
+    out.momentum[b] = apply(I, V);
+    out.wrench[b] = apply(I, A) + crossForce(V, out.momentum[b]);
+    const Eigen::Vector3d mg = -m * gravity;
+    out.staticWrench[b] = {cross(c, detail::castVector<S>(mg)), detail::castVector<S>(mg)};
+  }
+
+  // ---- backward pass: composites over subtrees, torque values, per-step derivative terms -------
+  for (int c = 0; c < nq; ++c) out.torqueInertial[c] = out.torqueStatic[c] = zero;
+  for (std::size_t n = ns; n-- > 0;) {
+    const TraversalStep& st = steps[n];
+    const std::size_t b = st.body, p = st.parent;
+    const Vector3<S>& s = data.axis[b];
+    Motion<S>& Xn = out.X[n];
+    if (st.prismatic) {
+      Xn.w = detail::zeroVector<S>();
+      Xn.v = s;
+    } else {
+      Xn.w = s;
+      Xn.v = cross(data.jointPoint[b], s);
+    }
+    out.torqueInertial[st.coordinate] += dot(Xn, out.wrench[b]) * st.scale;
+    out.torqueStatic[st.coordinate] += dot(Xn, out.staticWrench[b]) * st.scale;
+    // The subtree composites of b are complete here (children come later in the traversal).
+    const Inertia<S>& IC = out.inertia[b];
+    const Inertia<S>& IdC = out.inertiaRate[b];
+    const Force<S>& HC = out.momentum[b];
+    const Motion<S> Vl{data.angularVelocity[p], data.linearVelocity[p]};
+    const Motion<S> Al{data.angularAcceleration[p], data.linearAcceleration[p]};
+    Motion<S>& Yn = out.Y[n];
+    Yn = spatial::cross(Vl, Xn);
+    out.u[n] = spatial::cross(Al, Xn) - spatial::cross(Yn, Vl);
+    const Force<S> IY = apply(IC, Yn);
+    out.r[n] = apply(IC, Xn);
+    const Force<S> IdX = apply(IdC, Xn), XH = crossForce(Xn, HC);
+    out.qv[n] = IdX - XH;
+    out.dW[n] = crossForce(Xn, out.wrench[b]) + apply(IC, out.u[n]) + apply(IdC, Yn) + crossForce(Yn, HC);
+    out.dWd[n] = IdX + XH + IY + IY;
+    out.dWdd[n] = out.r[n];
+    // Static: d/dtheta of sum I_b a_g over the subtree, a_g = (0, -g): X x* W_s^C + I^C (a_g x X).
+    out.dWs[n] = crossForce(Xn, out.staticWrench[b]) + apply(IC, spatial::cross(ag, Xn));
+    addTo(out.inertia[p], IC);
+    addTo(out.inertiaRate[p], IdC);
+    out.momentum[p] = out.momentum[p] + HC;
+    out.wrench[p] = out.wrench[p] + out.wrench[b];
+    out.staticWrench[p] = out.staticWrench[p] + out.staticWrench[b];
+  }
+  const std::size_t rb = root.rootBody();
+  out.wrenchInertial << out.wrench[rb].f, out.wrench[rb].n;
+  out.wrenchStatic << out.staticWrench[rb].f, out.staticWrench[rb].n;
+
+  // ---- d_f derivatives: each subtree composite's derivative with respect to its own step -------
+  auto setZero = [&](typename DynamicsDerivatives<S>::MatrixS& M) {
+    for (Eigen::Index j = 0; j < M.cols(); ++j)
+      for (Eigen::Index i = 0; i < M.rows(); ++i) M(i, j) = zero;
+  };
+  setZero(out.wrenchInertial_q), setZero(out.wrenchInertial_qd), setZero(out.wrenchInertial_qdd);
+  setZero(out.wrenchStatic_q);
+  auto addWrenchColumn = [](typename DynamicsDerivatives<S>::MatrixS& M, int c, const Force<S>& w, double scale) {
+    for (int i = 0; i < 3; ++i) {
+      M(i, c) += w.f[i] * scale;
+      M(3 + i, c) += w.n[i] * scale;
+    }
+  };
+  for (std::size_t n = 0; n < ns; ++n) {
+    const int c = steps[n].coordinate;
+    const double sc = steps[n].scale;
+    addWrenchColumn(out.wrenchInertial_q, c, out.dW[n], sc);
+    addWrenchColumn(out.wrenchInertial_qd, c, out.dWd[n], sc);
+    addWrenchColumn(out.wrenchInertial_qdd, c, out.dWdd[n], sc);
+    addWrenchColumn(out.wrenchStatic_q, c, out.dWs[n], sc);
+  }
+
+  // ---- torque derivatives: pairs (i, j) with j on the path to i (j == i included) --------------
+  for (const auto& [ci, cj] : out.torquePairs)
+    out.torqueInertial_q(ci, cj) = out.torqueInertial_qd(ci, cj) = out.torqueInertial_qdd(ci, cj) =
+        out.torqueStatic_q(ci, cj) = zero;
+  for (std::size_t i = 0; i < ns; ++i) {
+    const int ci = steps[i].coordinate;
+    const double si = steps[i].scale;
+    for (int j : out.pathSteps[i]) {
+      const std::size_t ju = static_cast<std::size_t>(j);
+      const int cj = steps[ju].coordinate;
+      const double s = si * steps[ju].scale;
+      const Motion<S>& Xj = out.X[ju];
+      const Motion<S>& Yj = out.Y[ju];
+      // tau_i's derivative in j's variables: the X_j x* W^C_i terms cancel with dX_i.
+      out.torqueInertial_q(ci, cj) += (dot(out.u[ju], out.r[i]) + dot(Yj, out.qv[i])) * s;
+      out.torqueInertial_qd(ci, cj) += (dot(Xj, out.qv[i]) + dot(Yj, out.r[i]) * 2.0) * s;
+      out.torqueInertial_qdd(ci, cj) += dot(Xj, out.r[i]) * s;
+      out.torqueStatic_q(ci, cj) += dot(spatial::cross(ag, Xj), out.r[i]) * s;
+      if (ju != i) {
+        // tau_j's derivative in i's variables (i beyond j): X_j . dW^C_i / d(.)_i.
+        out.torqueInertial_q(cj, ci) += dot(Xj, out.dW[i]) * s;
+        out.torqueInertial_qd(cj, ci) += dot(Xj, out.dWd[i]) * s;
+        out.torqueInertial_qdd(cj, ci) += dot(Xj, out.dWdd[i]) * s;
+        out.torqueStatic_q(cj, ci) += dot(Xj, out.dWs[i]) * s;
+      }
+    }
+  }
+
+  // ---- positions: CoM, points -------------------------------------------------------------------
+  setZero(out.com_q);
+  const double inv_mass = 1.0 / model.totalMass();
+  for (std::size_t n = 0; n < ns; ++n) {
+    const Inertia<S>& IC = out.inertia[steps[n].body];
+    const Motion<S>& Xn = out.X[n];
+    const Vector3<S> dc = Vector3<S>(cross(Xn.w, IC.h) + Xn.v * IC.m) * (inv_mass * steps[n].scale);
+    for (int a = 0; a < 3; ++a) out.com_q(a, steps[n].coordinate) += dc[a];
+  }
+  for (std::size_t k = 0; k < out.points.size(); ++k) {
+    auto& Jp = out.point_q[k];
+    setZero(Jp);
+    const Vector3<S> p = pointPosition(model, data, out.points[k]);
+    out.pointWorld[k] = p;
+    if (out.pointStep[k] < 0) continue;
+    for (int n : out.pathSteps[static_cast<std::size_t>(out.pointStep[k])]) {
+      const TraversalStep& st = steps[static_cast<std::size_t>(n)];
+      const Motion<S>& Xn = out.X[static_cast<std::size_t>(n)];
+      const Vector3<S> vp = Vector3<S>(cross(Xn.w, p) + Xn.v);  // velocity of p under X_n
+      for (int a = 0; a < 3; ++a) Jp(a, st.coordinate) += vp[a] * st.scale;
+    }
+  }
+}
+
+/// The contact part of the joint torques, tau_contact = sum_k J_k(q)^T f_k (the torques are
+/// torque_inertial + torque_static - torque_contact), and its derivative with respect to q at fixed
+/// world forces (forces: 3 x points, column k on out.points[k]). Needs dynamicsDerivatives on the
+/// same data first (it uses the step twists and point positions). No allocation.
+template <class Scalar, class DF>
+void contactTorqueDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
+                              const Eigen::MatrixBase<DF>& forces, DynamicsDerivatives<Scalar>& out) {
+  using namespace spatial;
+  using detail::cross;
+  using S = Scalar;
+  (void)data;
+  const auto& steps = root.steps();
+  const std::size_t nb = model.nbodies(), ns = steps.size();
+  if (out.inertia.size() != nb || out.X.size() != ns)
+    throw NumericError("contactTorqueDerivatives: workspace built for another model or root");
+  if (forces.rows() != 3 || forces.cols() != static_cast<Eigen::Index>(out.points.size()))
+    throw NumericError("contactTorqueDerivatives: expected forces of size 3 x " + std::to_string(out.points.size()));
+  const S zero(0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    out.contactWrench[b] = zeroForce<S>();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out.contactMoment[b](i, j) = zero;
+  }
+  for (std::size_t k = 0; k < out.points.size(); ++k) {
+    const std::size_t b = model.links()[out.points[k].link].body;
+    const Vector3<S> f(forces(0, k), forces(1, k), forces(2, k));
+    const Vector3<S>& p = out.pointWorld[k];
+    out.contactWrench[b].n += cross(p, f);
+    out.contactWrench[b].f += f;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out.contactMoment[b](i, j) += p[i] * f[j];
+  }
+  for (Eigen::Index c = 0; c < out.torqueContact.size(); ++c) out.torqueContact[c] = zero;
+  for (std::size_t n = ns; n-- > 0;) {
+    const TraversalStep& st = steps[n];
+    const std::size_t b = st.body, p = st.parent;
+    const Motion<S>& Xn = out.X[n];
+    out.torqueContact[st.coordinate] += dot(Xn, out.contactWrench[b]) * st.scale;
+    // As the subtree's points move with X (world forces fixed), its contact wrench changes by
+    // E(X) = (P^C w - w tr P^C + v x F^C, 0), P^C = sum p f^T over the subtree's points.
+    const Matrix3<S>& P = out.contactMoment[b];
+    const Vector3<S>& Fc = out.contactWrench[b].f;
+    const S trP = P(0, 0) + P(1, 1) + P(2, 2);
+    out.dWc[n].f = detail::zeroVector<S>();
+    out.dWc[n].n = Vector3<S>(detail::mul(P, Xn.w) - Xn.w * trP + cross(Xn.v, Fc));
+    out.gc[n] = crossForce(Xn, out.contactWrench[b]);
+    out.ca[n] = Vector3<S>(detail::mulTransposed(P, Xn.w) - Xn.w * trP);  // X_n . E(X) = ca . w + cb . v
+    out.cb[n] = cross(Fc, Xn.w);
+    out.contactWrench[p] = out.contactWrench[p] + out.contactWrench[b];
+    out.contactMoment[p] += P;
+  }
+  for (const auto& [ci, cj] : out.torquePairs) out.torqueContact_q(ci, cj) = zero;
+  for (std::size_t i = 0; i < ns; ++i) {
+    const int ci = steps[i].coordinate;
+    const double si = steps[i].scale;
+    for (int j : out.pathSteps[i]) {
+      const std::size_t ju = static_cast<std::size_t>(j);
+      const int cj = steps[ju].coordinate;
+      const double s = si * steps[ju].scale;
+      const Motion<S>& Xj = out.X[ju];
+      // d(X_i . Wc^C_i) in j's angle = X_i . E_i(X_j) - X_i . (X_j x* Wc^C_i) = ca.w + cb.v + X_j . (X_i x* Wc^C_i).
+      out.torqueContact_q(ci, cj) += (dot3(out.ca[i], Xj.w) + dot3(out.cb[i], Xj.v) + dot(Xj, out.gc[i])) * s;
+      if (ju != i) out.torqueContact_q(cj, ci) += dot(Xj, out.dWc[i]) * s;  // only i's subtree moves
+    }
+  }
+}
+
+}  // namespace contacto
