@@ -8,25 +8,9 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/spline/bspline.hpp"
+#include "contacto/spline/gauss_legendre.hpp"
 
 namespace contacto {
-
-namespace {
-
-/// Gauss–Legendre nodes and weights on [-1, 1] (Golub–Welsch: eigen-decomposition of the
-/// Jacobi matrix of the Legendre polynomials); exact for polynomials of degree <= 2g - 1.
-void gaussLegendre(int g, Eigen::VectorXd& nodes, Eigen::VectorXd& weights) {
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(g, g);
-  for (int k = 1; k < g; ++k) {
-    const double beta = k / std::sqrt(4.0 * k * k - 1.0);
-    J(k, k - 1) = J(k - 1, k) = beta;
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(J);
-  nodes = es.eigenvalues();
-  weights = 2.0 * es.eigenvectors().row(0).transpose().array().square();
-}
-
-}  // namespace
 
 BSpline BSpline::fit(int degree, std::vector<double> knots, const std::vector<double>& times,
                      const Eigen::MatrixXd& samples, double smoothing, int smoothing_derivative) {
