@@ -52,12 +52,13 @@ struct Values {
   Eigen::VectorXd tau_inertial, tau_static, tau_contact;
   Eigen::Vector3d com;
   std::vector<Eigen::Vector3d> points;
-  Eigen::VectorXd flat() const {
+  /// [wrench inertial, static, tau = lambda tau_inertial + tau_static - tau_contact, CoM, points].
+  Eigen::VectorXd flat(double lambda) const {
     const Eigen::Index nq = tau_inertial.size();
-    Eigen::VectorXd v(12 + 3 * nq + 3 + 3 * static_cast<Eigen::Index>(points.size()));
-    v << wrench_inertial, wrench_static, tau_inertial, tau_static, tau_contact, com,
+    Eigen::VectorXd v(12 + nq + 3 + 3 * static_cast<Eigen::Index>(points.size()));
+    v << wrench_inertial, wrench_static, lambda * tau_inertial + tau_static - tau_contact, com,
         Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(points.size()));
-    for (std::size_t k = 0; k < points.size(); ++k) v.segment<3>(12 + 3 * nq + 3 + 3 * k) = points[k];
+    for (std::size_t k = 0; k < points.size(); ++k) v.segment<3>(12 + nq + 3 + 3 * k) = points[k];
     return v;
   }
 };
@@ -104,7 +105,6 @@ TEST_P(DerivativesOnRobots, DoubleDerivativesMatchFiniteDifferences) {
   forwardKinematics(m, root, d, q, qd, qdd);
   DynamicsDerivatives<double> dd(m, root, pts);
   dynamicsDerivatives(m, root, d, dd);
-  contactTorqueDerivatives(m, root, d, f, dd);
 
   // Values agree with the independent functions.
   const Values v = values(m, root, pts, f, q, qd, qdd);
@@ -113,40 +113,41 @@ TEST_P(DerivativesOnRobots, DoubleDerivativesMatchFiniteDifferences) {
   EXPECT_LT((dd.wrenchStatic - v.wrench_static).norm(), 1e-11 * ws);
   EXPECT_LT((dd.torqueInertial - v.tau_inertial).norm(), 1e-11 * ts);
   EXPECT_LT((dd.torqueStatic - v.tau_static).norm(), 1e-11 * ts);
-  EXPECT_LT((dd.torqueContact - v.tau_contact).norm(), 1e-11 * ts);
 
-  // Central differences in q, q', q''.
-  const double h = 1e-6;
-  auto check = [&](int which, const Eigen::MatrixXd& analytic, int offset, int rows, const char* what) {
-    Eigen::MatrixXd fd(rows, nq);
-    for (int c = 0; c < nq; ++c) {
-      Eigen::VectorXd qp = q, qm = q, qdp = qd, qdm = qd, qddp = qdd, qddm = qdd;
-      Eigen::VectorXd* plus = which == 0 ? &qp : which == 1 ? &qdp : &qddp;
-      Eigen::VectorXd* minus = which == 0 ? &qm : which == 1 ? &qdm : &qddm;
-      (*plus)[c] += h, (*minus)[c] -= h;
-      fd.col(c) = (values(m, root, pts, f, qp, qdp, qddp).flat().segment(offset, rows) -
-                   values(m, root, pts, f, qm, qdm, qddm).flat().segment(offset, rows)) /
-                  (2 * h);
-    }
-    const double scale = 1 + fd.cwiseAbs().maxCoeff();
-    const double err = (analytic - fd).cwiseAbs().maxCoeff();
-    EXPECT_LT(err, 2e-7 * scale) << r.name << " " << what << " max |fd| " << scale;
-  };
-  const int ti = 12, tsr = 12 + nq, tc = 12 + 2 * nq, co = 12 + 3 * nq, po = co + 3;
-  check(0, dd.wrenchInertial_q, 0, 6, "d wrench_inertial / dq");
-  check(1, dd.wrenchInertial_qd, 0, 6, "d wrench_inertial / dq'");
-  check(2, dd.wrenchInertial_qdd, 0, 6, "d wrench_inertial / dq''");
-  check(0, dd.wrenchStatic_q, 6, 6, "d wrench_static / dq");
-  check(0, dd.torqueInertial_q, ti, nq, "d tau_inertial / dq");
-  check(1, dd.torqueInertial_qd, ti, nq, "d tau_inertial / dq'");
-  check(2, dd.torqueInertial_qdd, ti, nq, "d tau_inertial / dq''");
-  check(0, dd.torqueStatic_q, tsr, nq, "d tau_static / dq");
-  check(0, dd.torqueContact_q, tc, nq, "d tau_contact / dq");
-  check(0, dd.com_q, co, 3, "d com / dq");
-  for (std::size_t k = 0; k < pts.size(); ++k) check(0, dd.point_q[k], po + 3 * static_cast<int>(k), 3, "d p_k / dq");
-  // Velocity and acceleration derivatives of static quantities vanish (not stored); the mass
-  // matrix is symmetric.
-  EXPECT_LT((dd.torqueInertial_qdd - dd.torqueInertial_qdd.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  // Central differences in q, q', q''; torques combined with lambda (1, and a normalized-time 1/T^2).
+  for (double lambda : {1.0, 0.37}) {
+    torqueDerivatives(m, root, f, dd, lambda);
+    EXPECT_LT((dd.torqueContact - v.tau_contact).norm(), 1e-11 * ts);
+    const double h = 1e-6;
+    auto check = [&](int which, const Eigen::MatrixXd& analytic, int offset, int rows, const char* what) {
+      Eigen::MatrixXd fd(rows, nq);
+      for (int c = 0; c < nq; ++c) {
+        Eigen::VectorXd qp = q, qm = q, qdp = qd, qdm = qd, qddp = qdd, qddm = qdd;
+        Eigen::VectorXd* plus = which == 0 ? &qp : which == 1 ? &qdp : &qddp;
+        Eigen::VectorXd* minus = which == 0 ? &qm : which == 1 ? &qdm : &qddm;
+        (*plus)[c] += h, (*minus)[c] -= h;
+        fd.col(c) = (values(m, root, pts, f, qp, qdp, qddp).flat(lambda).segment(offset, rows) -
+                     values(m, root, pts, f, qm, qdm, qddm).flat(lambda).segment(offset, rows)) /
+                    (2 * h);
+      }
+      const double scale = 1 + fd.cwiseAbs().maxCoeff();
+      const double err = (analytic - fd).cwiseAbs().maxCoeff();
+      EXPECT_LT(err, 2e-7 * scale) << r.name << " " << what << " max |fd| " << scale << " lambda " << lambda;
+    };
+    const int to = 12, co = 12 + nq, po = co + 3;
+    check(0, dd.torque_q, to, nq, "d tau / dq");
+    check(1, dd.torque_qd, to, nq, "d tau / dq'");
+    check(2, dd.torque_qdd, to, nq, "d tau / dq''");
+    if (lambda != 1.0) continue;
+    check(0, dd.wrenchInertial_q, 0, 6, "d wrench_inertial / dq");
+    check(1, dd.wrenchInertial_qd, 0, 6, "d wrench_inertial / dq'");
+    check(2, dd.wrenchInertial_qdd, 0, 6, "d wrench_inertial / dq''");
+    check(0, dd.wrenchStatic_q, 6, 6, "d wrench_static / dq");
+    check(0, dd.com_q, co, 3, "d com / dq");
+    for (std::size_t k = 0; k < pts.size(); ++k) check(0, dd.point_q[k], po + 3 * static_cast<int>(k), 3, "d p_k / dq");
+    // The mass matrix is symmetric.
+    EXPECT_LT((dd.torque_qdd - dd.torque_qdd.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  }
   // d tau_contact / d f_k = J_k^T by differences in the force.
   for (std::size_t k = 0; k < pts.size(); ++k)
     for (int a = 0; a < 3; ++a) {
@@ -194,23 +195,22 @@ TEST_P(DerivativesOnRobots, JetDerivativesMatchFiniteDifferencesOfJetCoefficient
   DataJet<K> d(m);
   DynamicsDerivatives<J> dd(m, root, pts);
   load(d, cq, cqd, cqdd);
+  const double lambda = 0.61;
   dynamicsDerivatives(m, root, d, dd);
-  contactTorqueDerivatives(m, root, d, fj, dd);
+  torqueDerivatives(m, root, fj, dd, lambda);
   // Flattened coefficients of every value (wrench inertial + static, torques, CoM, points).
   auto flat = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c) {
     DataJet<K> dj(m);
     DynamicsDerivatives<J> v(m, root, pts);
     load(dj, a, b, c);
     dynamicsDerivatives(m, root, dj, v);
-    contactTorqueDerivatives(m, root, dj, fj, v);
     std::vector<J> all;
     for (int i = 0; i < 6; ++i) all.push_back(v.wrenchInertial[i]), all.push_back(v.wrenchStatic[i]);
-    for (int i = 0; i < nq; ++i)
-      all.push_back(v.torqueInertial[i]), all.push_back(v.torqueStatic[i]), all.push_back(v.torqueContact[i]);
-    // Values of the torques also by jointTorques (independent of the derivative code).
-    Eigen::Matrix<J, Eigen::Dynamic, 1> t(nq);
-    jointTorques(m, root, dj, pts, fj, t);
-    for (int i = 0; i < nq; ++i) all.push_back(t[i]);
+    // Torque values by jointTorques (independent of the derivative code), lambda inertial + rest.
+    Eigen::Matrix<J, Eigen::Dynamic, 1> ti(nq), tr(nq);
+    jointTorques(m, root, dj, pts, fj, ti, nullptr, TorqueTerms::Inertial);
+    jointTorques(m, root, dj, pts, fj, tr, nullptr, TorqueTerms::Static);
+    for (int i = 0; i < nq; ++i) all.push_back(ti[i] * lambda + tr[i]);
     const Vector3<J> c3 = centerOfMass(m, dj);
     for (int a3 = 0; a3 < 3; ++a3) all.push_back(c3[a3]);
     for (const LinkPoint& p : pts) {
@@ -222,26 +222,15 @@ TEST_P(DerivativesOnRobots, JetDerivativesMatchFiniteDifferencesOfJetCoefficient
       for (int j = 0; j <= K; ++j) out[static_cast<Eigen::Index>(n) * (K + 1) + j] = all[n][j];
     return out;
   };
-  // The analytic derivatives in the same layout; jointTorques' value derivative is
-  // tau_inertial + tau_static - tau_contact.
+  // The analytic derivatives in the same layout.
   auto analytic = [&](int which, int c) {
     std::vector<J> all;
     for (int i = 0; i < 6; ++i) {
       all.push_back(which == 0 ? dd.wrenchInertial_q(i, c) : which == 1 ? dd.wrenchInertial_qd(i, c) : dd.wrenchInertial_qdd(i, c));
       all.push_back(which == 0 ? dd.wrenchStatic_q(i, c) : J(0.0));
     }
-    for (int i = 0; i < nq; ++i) {
-      const J ti = which == 0 ? dd.torqueInertial_q(i, c) : which == 1 ? dd.torqueInertial_qd(i, c) : dd.torqueInertial_qdd(i, c);
-      const J ts = which == 0 ? dd.torqueStatic_q(i, c) : J(0.0);
-      const J tc = which == 0 ? dd.torqueContact_q(i, c) : J(0.0);
-      all.push_back(ti), all.push_back(ts), all.push_back(tc);
-    }
-    for (int i = 0; i < nq; ++i) {
-      if (which == 0)
-        all.push_back(dd.torqueInertial_q(i, c) + dd.torqueStatic_q(i, c) - dd.torqueContact_q(i, c));
-      else
-        all.push_back(which == 1 ? dd.torqueInertial_qd(i, c) : dd.torqueInertial_qdd(i, c));
-    }
+    for (int i = 0; i < nq; ++i)
+      all.push_back(which == 0 ? dd.torque_q(i, c) : which == 1 ? dd.torque_qd(i, c) : dd.torque_qdd(i, c));
     for (int a3 = 0; a3 < 3; ++a3) all.push_back(which == 0 ? dd.com_q(a3, c) : J(0.0));
     for (std::size_t p = 0; p < pts.size(); ++p)
       for (int a3 = 0; a3 < 3; ++a3) all.push_back(which == 0 ? dd.point_q[p](a3, c) : J(0.0));

@@ -34,6 +34,12 @@
 // forces (held fixed in the world) follow the same pattern; dtau/df_k is minus the velocity of the
 // point p_k under X_i. Cost: O(bodies) composites plus O(1) jet operations per (joint, joint on its
 // path) pair; tested against finite differences and forward-mode duals.
+//
+// Two phases: dynamicsDerivatives (kinematics only: composites, d_f and its derivatives, torque
+// values without contacts, CoM, points) and torqueDerivatives (given the contact forces, which
+// usually depend on d_f: the contact torques and the torque derivatives, combined as
+// lambda * inertial + static - contact so that one matrix per derivative order is formed; lambda
+// scales the inertial terms, 1 / T^2 in normalized time).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -84,6 +90,21 @@ inline Force<S> crossForce(const Motion<S>& a, const Force<S>& f) {
 template <class S>
 inline S dot(const Motion<S>& m, const Force<S>& f) {
   return dot3(m.w, f.n) + dot3(m.v, f.f);
+}
+/// Jets: the six truncated products summed coefficient by coefficient (no temporaries; this is the
+/// inner loop of the torque derivatives).
+template <int K>
+inline Jet<K> dot(const Motion<Jet<K>>& m, const Force<Jet<K>>& f) {
+  const Jet<K>* a[6] = {&m.w[0], &m.w[1], &m.w[2], &m.v[0], &m.v[1], &m.v[2]};
+  const Jet<K>* b[6] = {&f.n[0], &f.n[1], &f.n[2], &f.f[0], &f.f[1], &f.f[2]};
+  Jet<K> r;
+  for (int k = 0; k <= K; ++k) {
+    double s = 0.0;
+    for (int e = 0; e < 6; ++e)
+      for (int i = 0; i <= k; ++i) s += (*a[e])[i] * (*b[e])[k - i];
+    r[k] = s;
+  }
+  return r;
 }
 template <class S>
 inline Force<S> apply(const Inertia<S>& I, const Motion<S>& x) {
@@ -140,18 +161,21 @@ struct DynamicsDerivatives {
 
   DynamicsDerivatives(const Model& model, const FixedRoot& root, const std::vector<LinkPoint>& points);
 
-  // ---- values (filled by dynamicsDerivatives) ---------------------------------------------------
-  /// d_f = wrench_inertial + wrench_static, [F; M_O]: inertial (no gravity) and static (-gravity wrench).
+  // ---- values -----------------------------------------------------------------------------------
+  /// d_f = wrench_inertial + wrench_static, [F; M_O]: inertial (no gravity) and static (-gravity
+  /// wrench). dynamicsDerivatives.
   Vector6<Scalar> wrenchInertial, wrenchStatic;
-  /// Joint torques tau = torque_inertial + torque_static - torque_contact (jointTorques' convention).
+  /// Joint torques tau = lambda torque_inertial + torque_static - torque_contact (jointTorques'
+  /// convention for lambda = 1). Inertial and static: dynamicsDerivatives; contact: torqueDerivatives.
   VectorS torqueInertial, torqueStatic, torqueContact;
 
   // ---- partial derivatives (columns: coordinates) -----------------------------------------------
-  /// d d_f_inertial / d(q, q', q'') (6 x nq each, rows [F; M_O]); d d_f_static / dq.
+  /// d d_f_inertial / d(q, q', q'') (6 x nq each, rows [F; M_O]); d d_f_static / dq. dynamicsDerivatives.
   MatrixS wrenchInertial_q, wrenchInertial_qd, wrenchInertial_qdd, wrenchStatic_q;
-  /// d tau_inertial / d(q, q', q''), d tau_static / dq, d tau_contact / dq at fixed world forces (nq x nq).
-  MatrixS torqueInertial_q, torqueInertial_qd, torqueInertial_qdd, torqueStatic_q, torqueContact_q;
-  /// d CoM / dq (3 x nq); d p_k / dq (3 x nq per point). d tau_contact / d f_k = point_q[k]^T
+  /// d tau / d(q, q', q'') of tau = lambda torque_inertial + torque_static - torque_contact, the
+  /// world contact forces held fixed (nq x nq). torqueDerivatives.
+  MatrixS torque_q, torque_qd, torque_qdd;
+  /// d CoM / dq (3 x nq); d p_k / dq (3 x nq per point). d tau / d f_k = -point_q[k]^T
   /// (tau_contact = sum_k J_k(q)^T f_k).
   MatrixS com_q;
   std::vector<MatrixS> point_q;
@@ -171,9 +195,11 @@ struct DynamicsDerivatives {
   std::vector<Matrix3<Scalar>> contactMoment;  ///< sum over the subtree's points of p f^T
   std::vector<spatial::Motion<Scalar>> X, Y, u;
   std::vector<spatial::Force<Scalar>> dW, dWd, dWdd, dWs, dWc;  ///< per step: d(subtree composite)/d(own angle)
-  std::vector<spatial::Force<Scalar>> r, qv, gc;                ///< per step: I^C X, Idot^C X - X x* H^C, X x* Wc^C
-  std::vector<Vector3<Scalar>> ca, cb;                          ///< per step: contact pairing vectors
+  std::vector<spatial::Force<Scalar>> r, qv;                    ///< per step: I^C X, Idot^C X - X x* H^C
+  std::vector<spatial::Motion<Scalar>> uc;                      ///< per step: lambda u + a_g x X
+  std::vector<spatial::Force<Scalar>> qc, rc, rd, cc, dWq, dWdl, dWddl;  ///< per step: combined pairing vectors
   std::vector<Vector3<Scalar>> pointWorld;
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< of the last dynamicsDerivatives
 };
 
 namespace detail {
@@ -204,7 +230,7 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
   auto zeroMatrix = [&](Eigen::Index r, Eigen::Index c) { return MatrixS::Constant(r, c, zero); };
   torqueInertial = torqueStatic = torqueContact = VectorS::Constant(nq, zero);
   wrenchInertial_q = wrenchInertial_qd = wrenchInertial_qdd = wrenchStatic_q = zeroMatrix(6, nq);
-  torqueInertial_q = torqueInertial_qd = torqueInertial_qdd = torqueStatic_q = torqueContact_q = zeroMatrix(nq, nq);
+  torque_q = torque_qd = torque_qdd = zeroMatrix(nq, nq);
   com_q = zeroMatrix(3, nq);
   point_q.assign(pts.size(), zeroMatrix(3, nq));
   pathSteps.resize(ns);
@@ -235,11 +261,9 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
   contactMoment.assign(nb, Matrix3<Scalar>::Constant(zero));
   const spatial::Motion<Scalar> zm{detail::zeroVector<Scalar>(), detail::zeroVector<Scalar>()};
   X.assign(ns, zm);
-  Y = u = X;
+  Y = u = uc = X;
   dW.assign(ns, spatial::zeroForce<Scalar>());
-  dWd = dWdd = dWs = dWc = r = qv = gc = dW;
-  ca.assign(ns, detail::zeroVector<Scalar>());
-  cb = ca;
+  dWd = dWdd = dWs = dWc = r = qv = qc = rc = rd = cc = dWq = dWdl = dWddl = dW;
   pointWorld.assign(pts.size(), detail::zeroVector<Scalar>());
 }
 
@@ -259,6 +283,7 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   if (out.inertia.size() != nb || out.X.size() != ns || out.torqueInertial.size() != nq)
     throw NumericError("dynamicsDerivatives: workspace built for another model or root");
   const S zero(0.0);
+  out.gravity = gravity;
   const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-gravity))};
 
   // ---- per body: spatial inertia, its rate, momentum, inertial and static wrenches ---------------
@@ -364,34 +389,6 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
     addWrenchColumn(out.wrenchStatic_q, c, out.dWs[n], sc);
   }
 
-  // ---- torque derivatives: pairs (i, j) with j on the path to i (j == i included) --------------
-  for (const auto& [ci, cj] : out.torquePairs)
-    out.torqueInertial_q(ci, cj) = out.torqueInertial_qd(ci, cj) = out.torqueInertial_qdd(ci, cj) =
-        out.torqueStatic_q(ci, cj) = zero;
-  for (std::size_t i = 0; i < ns; ++i) {
-    const int ci = steps[i].coordinate;
-    const double si = steps[i].scale;
-    for (int j : out.pathSteps[i]) {
-      const std::size_t ju = static_cast<std::size_t>(j);
-      const int cj = steps[ju].coordinate;
-      const double s = si * steps[ju].scale;
-      const Motion<S>& Xj = out.X[ju];
-      const Motion<S>& Yj = out.Y[ju];
-      // tau_i's derivative in j's variables: the X_j x* W^C_i terms cancel with dX_i.
-      out.torqueInertial_q(ci, cj) += (dot(out.u[ju], out.r[i]) + dot(Yj, out.qv[i])) * s;
-      out.torqueInertial_qd(ci, cj) += (dot(Xj, out.qv[i]) + dot(Yj, out.r[i]) * 2.0) * s;
-      out.torqueInertial_qdd(ci, cj) += dot(Xj, out.r[i]) * s;
-      out.torqueStatic_q(ci, cj) += dot(spatial::cross(ag, Xj), out.r[i]) * s;
-      if (ju != i) {
-        // tau_j's derivative in i's variables (i beyond j): X_j . dW^C_i / d(.)_i.
-        out.torqueInertial_q(cj, ci) += dot(Xj, out.dW[i]) * s;
-        out.torqueInertial_qd(cj, ci) += dot(Xj, out.dWd[i]) * s;
-        out.torqueInertial_qdd(cj, ci) += dot(Xj, out.dWdd[i]) * s;
-        out.torqueStatic_q(cj, ci) += dot(Xj, out.dWs[i]) * s;
-      }
-    }
-  }
-
   // ---- positions: CoM, points -------------------------------------------------------------------
   setZero(out.com_q);
   const double inv_mass = 1.0 / model.totalMass();
@@ -416,24 +413,25 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   }
 }
 
-/// The contact part of the joint torques, tau_contact = sum_k J_k(q)^T f_k (the torques are
-/// torque_inertial + torque_static - torque_contact), and its derivative with respect to q at fixed
-/// world forces (forces: 3 x points, column k on out.points[k]). Needs dynamicsDerivatives on the
-/// same data first (it uses the step twists and point positions). No allocation.
+/// The joint torques' contact part tau_contact = sum_k J_k(q)^T f_k (world forces: 3 x points,
+/// column k on out.points[k]) and the derivatives of tau = lambda torque_inertial + torque_static -
+/// torque_contact with respect to q, q', q'' at fixed world forces (out.torque_q, _qd, _qdd).
+/// Needs dynamicsDerivatives on the same data first (composites, twists, point positions). No
+/// allocation.
 template <class Scalar, class DF>
-void contactTorqueDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
-                              const Eigen::MatrixBase<DF>& forces, DynamicsDerivatives<Scalar>& out) {
+void torqueDerivatives(const Model& model, const FixedRoot& root, const Eigen::MatrixBase<DF>& forces,
+                       DynamicsDerivatives<Scalar>& out, double inertial_scale = 1.0) {
   using namespace spatial;
   using detail::cross;
   using S = Scalar;
-  (void)data;
   const auto& steps = root.steps();
   const std::size_t nb = model.nbodies(), ns = steps.size();
   if (out.inertia.size() != nb || out.X.size() != ns)
-    throw NumericError("contactTorqueDerivatives: workspace built for another model or root");
+    throw NumericError("torqueDerivatives: workspace built for another model or root");
   if (forces.rows() != 3 || forces.cols() != static_cast<Eigen::Index>(out.points.size()))
-    throw NumericError("contactTorqueDerivatives: expected forces of size 3 x " + std::to_string(out.points.size()));
+    throw NumericError("torqueDerivatives: expected forces of size 3 x " + std::to_string(out.points.size()));
   const S zero(0.0);
+  const double lambda = inertial_scale;
   for (std::size_t b = 0; b < nb; ++b) {
     out.contactWrench[b] = zeroForce<S>();
     for (int i = 0; i < 3; ++i)
@@ -448,6 +446,7 @@ void contactTorqueDerivatives(const Model& model, const FixedRoot& root, const D
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) out.contactMoment[b](i, j) += p[i] * f[j];
   }
+  const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-out.gravity))};
   for (Eigen::Index c = 0; c < out.torqueContact.size(); ++c) out.torqueContact[c] = zero;
   for (std::size_t n = ns; n-- > 0;) {
     const TraversalStep& st = steps[n];
@@ -455,30 +454,50 @@ void contactTorqueDerivatives(const Model& model, const FixedRoot& root, const D
     const Motion<S>& Xn = out.X[n];
     out.torqueContact[st.coordinate] += dot(Xn, out.contactWrench[b]) * st.scale;
     // As the subtree's points move with X (world forces fixed), its contact wrench changes by
-    // E(X) = (P^C w - w tr P^C + v x F^C, 0), P^C = sum p f^T over the subtree's points.
+    // E(X) = (P^C w - w tr P^C + v x F^C, 0), P^C = sum p f^T over the subtree's points; and
+    // X_n . E(X) = ca . w + cb . v with ca = P^C^T w_n - w_n tr P^C, cb = F^C x w_n.
     const Matrix3<S>& P = out.contactMoment[b];
     const Vector3<S>& Fc = out.contactWrench[b].f;
     const S trP = P(0, 0) + P(1, 1) + P(2, 2);
     out.dWc[n].f = detail::zeroVector<S>();
     out.dWc[n].n = Vector3<S>(detail::mul(P, Xn.w) - Xn.w * trP + cross(Xn.v, Fc));
-    out.gc[n] = crossForce(Xn, out.contactWrench[b]);
-    out.ca[n] = Vector3<S>(detail::mulTransposed(P, Xn.w) - Xn.w * trP);  // X_n . E(X) = ca . w + cb . v
-    out.cb[n] = cross(Fc, Xn.w);
+    const Force<S> gc = crossForce(Xn, out.contactWrench[b]);
+    out.cc[n].n = Vector3<S>(detail::mulTransposed(P, Xn.w) - Xn.w * trP + gc.n);
+    out.cc[n].f = Vector3<S>(cross(Fc, Xn.w) + gc.f);
     out.contactWrench[p] = out.contactWrench[p] + out.contactWrench[b];
     out.contactMoment[p] += P;
+    // Combined pairing vectors: lambda * inertial + static - contact.
+    const Motion<S> agx = spatial::cross(ag, Xn);
+    out.uc[n] = {Vector3<S>(out.u[n].w * lambda + agx.w), Vector3<S>(out.u[n].v * lambda + agx.v)};
+    out.qc[n] = scaledForce(out.qv[n], lambda);
+    out.rc[n] = scaledForce(out.r[n], lambda);
+    out.rd[n] = scaledForce(out.r[n], 2.0 * lambda);
+    out.dWq[n] = scaledForce(out.dW[n], lambda) + out.dWs[n] - out.dWc[n];
+    out.dWdl[n] = scaledForce(out.dWd[n], lambda);
+    out.dWddl[n] = scaledForce(out.dWdd[n], lambda);
   }
-  for (const auto& [ci, cj] : out.torquePairs) out.torqueContact_q(ci, cj) = zero;
+  for (const auto& [ci, cj] : out.torquePairs) out.torque_q(ci, cj) = out.torque_qd(ci, cj) = out.torque_qdd(ci, cj) = zero;
   for (std::size_t i = 0; i < ns; ++i) {
     const int ci = steps[i].coordinate;
     const double si = steps[i].scale;
+    const Force<S>& ri = out.r[i];
     for (int j : out.pathSteps[i]) {
       const std::size_t ju = static_cast<std::size_t>(j);
       const int cj = steps[ju].coordinate;
       const double s = si * steps[ju].scale;
       const Motion<S>& Xj = out.X[ju];
-      // d(X_i . Wc^C_i) in j's angle = X_i . E_i(X_j) - X_i . (X_j x* Wc^C_i) = ca.w + cb.v + X_j . (X_i x* Wc^C_i).
-      out.torqueContact_q(ci, cj) += (dot3(out.ca[i], Xj.w) + dot3(out.cb[i], Xj.v) + dot(Xj, out.gc[i])) * s;
-      if (ju != i) out.torqueContact_q(cj, ci) += dot(Xj, out.dWc[i]) * s;  // only i's subtree moves
+      const Motion<S>& Yj = out.Y[ju];
+      // tau_i's derivative in j's variables (j on the path to i, j == i included; the X_j x* W^C_i
+      // terms cancel with dX_i): r_i . (lambda u_j + a_g x X_j) + lambda q_i . Y_j - X_j . c_i, etc.
+      out.torque_q(ci, cj) += (dot(out.uc[ju], ri) + dot(Yj, out.qc[i]) - dot(Xj, out.cc[i])) * s;
+      out.torque_qd(ci, cj) += (dot(Xj, out.qc[i]) + dot(Yj, out.rd[i])) * s;
+      out.torque_qdd(ci, cj) += dot(Xj, out.rc[i]) * s;
+      if (ju != i) {
+        // tau_j's derivative in i's variables (i beyond j): X_j . d(subtree i composite) / d(.)_i.
+        out.torque_q(cj, ci) += dot(Xj, out.dWq[i]) * s;
+        out.torque_qd(cj, ci) += dot(Xj, out.dWdl[i]) * s;
+        out.torque_qdd(cj, ci) += dot(Xj, out.dWddl[i]) * s;
+      }
     }
   }
 }
