@@ -1,0 +1,97 @@
+#include "contacto/trajectory/spline_costs.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "contacto/core/error.hpp"
+#include "contacto/spline/gram.hpp"
+
+namespace contacto {
+
+namespace {
+void checkWeights(const BSpline& q, const Eigen::VectorXd& w, const char* where) {
+  if (w.size() != q.dimension())
+    throw InputError(std::string(where) + ": " + std::to_string(w.size()) + " weights for a spline of dimension " +
+                     std::to_string(q.dimension()));
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!(w[i] >= 0.0) || !std::isfinite(w[i]))
+      throw InputError(std::string(where) + ": weight " + std::to_string(i) + " = " + std::to_string(w[i]) +
+                       ", expected finite >= 0");
+}
+}  // namespace
+
+SplineQuadraticCost SplineQuadraticCost::jerk(const BSpline& q, const Eigen::VectorXd& weights) {
+  checkWeights(q, weights, "SplineQuadraticCost::jerk");
+  SplineQuadraticCost c;
+  c.exponent_ = -5;
+  c.weights_ = weights;
+  c.G_ = derivativeGramMatrix(q, 3);
+  return c;
+}
+
+SplineQuadraticCost SplineQuadraticCost::reference(const BSpline& q, const BSpline& reference,
+                                                   const Eigen::VectorXd& weights) {
+  checkWeights(q, weights, "SplineQuadraticCost::reference");
+  if (reference.dimension() != q.dimension())
+    throw InputError("SplineQuadraticCost::reference: reference of dimension " + std::to_string(reference.dimension()) +
+                     ", expected " + std::to_string(q.dimension()));
+  SplineQuadraticCost c;
+  c.exponent_ = 1;
+  c.weights_ = weights;
+  c.G_ = derivativeGramMatrix(q, 0);
+  c.C_ = crossGramMatrix(q, reference, 0);
+  c.R_ = reference.controlPoints();
+  const Eigen::MatrixXd Gr = derivativeGramMatrix(reference, 0);
+  c.referenceTerm_ = (weights.asDiagonal() * c.R_ * Gr * c.R_.transpose()).trace();
+  return c;
+}
+
+void SplineQuadraticCost::checkP(const Eigen::MatrixXd& P, double T) const {
+  if (P.rows() != nq() || P.cols() != controlPoints())
+    throw NumericError("SplineQuadraticCost: control points " + std::to_string(P.rows()) + " x " +
+                       std::to_string(P.cols()) + ", expected " + std::to_string(nq()) + " x " +
+                       std::to_string(controlPoints()));
+  if (!(T > 0.0) || !std::isfinite(T)) throw NumericError("SplineQuadraticCost: duration must be finite > 0");
+}
+
+double SplineQuadraticCost::bracket(const Eigen::MatrixXd& P) const {
+  double b = (weights_.asDiagonal() * P * G_ * P.transpose()).trace();
+  if (R_.size() > 0) b += -2.0 * (weights_.asDiagonal() * P * C_ * R_.transpose()).trace() + referenceTerm_;
+  return b;
+}
+
+Eigen::MatrixXd SplineQuadraticCost::bracketGradient(const Eigen::MatrixXd& P) const {
+  Eigen::MatrixXd g = P * G_;
+  if (R_.size() > 0) g -= R_ * C_.transpose();
+  return 2.0 * (weights_.asDiagonal() * g);
+}
+
+double SplineQuadraticCost::value(const Eigen::MatrixXd& P, double T) const {
+  checkP(P, T);
+  return std::pow(T, exponent_) * bracket(P);
+}
+
+void SplineQuadraticCost::gradient(const Eigen::MatrixXd& P, double T, Eigen::MatrixXd& dP, double& dT) const {
+  checkP(P, T);
+  const double Te = std::pow(T, exponent_);
+  dP = Te * bracketGradient(P);
+  dT = exponent_ * std::pow(T, exponent_ - 1) * bracket(P);
+}
+
+Eigen::MatrixXd SplineQuadraticCost::hessian(const Eigen::MatrixXd& P, double T) const {
+  checkP(P, T);
+  const int n = controlPoints(), d = nq();
+  const Eigen::Index N = static_cast<Eigen::Index>(n) * d;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(N + 1, N + 1);
+  const double Te = std::pow(T, exponent_);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int c = 0; c < d; ++c) H(i * d + c, j * d + c) = 2.0 * Te * weights_[c] * G_(i, j);
+  const Eigen::MatrixXd g = exponent_ * std::pow(T, exponent_ - 1) * bracketGradient(P);  // d^2 c / dP dT
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < d; ++c) H(i * d + c, N) = H(N, i * d + c) = g(c, i);
+  H(N, N) = exponent_ * (exponent_ - 1) * std::pow(T, exponent_ - 2) * bracket(P);
+  return H;
+}
+
+}  // namespace contacto
