@@ -56,9 +56,16 @@ contacto_add_layer(nlp         DEPS contacto_core PkgConfig::IPOPT)
 contacto_add_layer(forces      DEPS contacto_contact contacto_constraints contacto_nlp contacto_motion)
 contacto_add_layer(io          DEPS contacto_forces yaml-cpp nlohmann_json::nlohmann_json)
 contacto_add_layer(study       DEPS contacto_io)
+contacto_add_layer(viewer      DEPS contacto_io urdfdom::urdfdom_model)
+# The viewer page's own HTML / CSS / JavaScript, compiled into the library (one self-contained file).
+include(cmake/ContactoEmbed.cmake)
+contacto_embed_assets(contacto_viewer
+  viewer_html=${PROJECT_SOURCE_DIR}/src/viewer/assets/viewer.html
+  viewer_css=${PROJECT_SOURCE_DIR}/src/viewer/assets/viewer.css
+  viewer_js=${PROJECT_SOURCE_DIR}/src/viewer/assets/viewer.js)
 
 add_library(contacto INTERFACE)
-target_link_libraries(contacto INTERFACE contacto_io contacto_study)
+target_link_libraries(contacto INTERFACE contacto_io contacto_study contacto_viewer)
 
 if(CONTACTO_BUILD_APPS)
   add_subdirectory(apps)
@@ -78,6 +85,23 @@ if(CONTACTO_BUILD_TESTS AND TARGET contacto_cli AND TARGET contacto_model_tests)
   set_source_files_properties(tests/model/test_cli_info.cpp PROPERTIES
     COMPILE_DEFINITIONS "CONTACTO_CLI_PATH=\"$<TARGET_FILE:contacto_cli>\"")
 endif()
+# The viewer tests solve with the built CLI and run `contacto view`.
+if(TARGET contacto_cli AND TARGET contacto_viewer_tests)
+  add_dependencies(contacto_viewer_tests contacto_cli)
+  target_compile_definitions(contacto_viewer_tests PRIVATE CONTACTO_CLI_PATH="$<TARGET_FILE:contacto_cli>")
+endif()
+# The viewer page in a real browser (tests/viewer/browser_test.py): Debian's headless Chromium,
+# installed by scripts/install-deps.sh when CONTACTO_TEST_VIEWER=ON (as .ci/run does).
+option(CONTACTO_TEST_VIEWER "Test the viewer page in headless Chromium (needs the chromium package)" OFF)
+set(CONTACTO_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and PIL for the browser test (Debian's)")
+if(CONTACTO_TEST_VIEWER AND CONTACTO_BUILD_TESTS AND TARGET contacto_cli)
+  find_program(CONTACTO_CHROMIUM chromium REQUIRED)
+  add_test(NAME viewer.browser
+    COMMAND ${CONTACTO_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/tests/viewer/browser_test.py
+            --contacto $<TARGET_FILE:contacto_cli> --examples ${PROJECT_SOURCE_DIR}/examples --chromium ${CONTACTO_CHROMIUM})
+  set_tests_properties(viewer.browser PROPERTIES TIMEOUT 300 LABELS viewer)
+endif()
+
 if(CONTACTO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -14,10 +14,13 @@
 
 #include "command.hpp"
 #include "output_folder_option.hpp"
+#include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/viewer/html_page.hpp"
+#include "contacto/viewer/view_data.hpp"
 
 namespace contacto::cli {
 namespace {
@@ -27,7 +30,7 @@ namespace fs = std::filesystem;
 struct SolveOptions {
   std::string scenario, out, formulation;
   double mu = 0.0;
-  bool quiet = false, verbose = false, no_figures = false;
+  bool quiet = false, verbose = false, no_figures = false, view = false;
 };
 
 fs::path plotScript() {
@@ -102,7 +105,22 @@ int runSolve(const SolveOptions& o) {
     ForceEvaluator evaluator(input, result.force_spline);
     run.dense = denseCheck(evaluator, input, result, run.times);
   }
-  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript());
+  // --view: the page is made from the files just written, inside the same atomic directory write.
+  // Like the figures, a page that cannot be made is a warning (in report.json), not a lost solve.
+  std::string view_note;
+  io::ExtraOutputs view_output;
+  if (o.view)
+    view_output = [&view_note](const std::filesystem::path& tmp, nlohmann::json& report) {
+      try {
+        const std::string html = viewer::viewerHtml(viewer::viewJson(viewer::loadViewData(tmp)));
+        writeFileAtomically(tmp / "view.html", [&](std::ostream& out) { out << html; });
+        report["view"] = {{"made", true}, {"file", "view.html"}, {"note", ""}};
+      } catch (const std::exception& e) {
+        view_note = e.what();
+        report["view"] = {{"made", false}, {"file", ""}, {"note", view_note}};
+      }
+    };
+  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript(), view_output);
 
   const int code = exitCodeFor(result.solver.status);
   const double weight = input.model->totalMass() * 9.81;
@@ -134,6 +152,10 @@ int runSolve(const SolveOptions& o) {
     std::printf("figures       not made: %s\n", figures.note.c_str());
     if (scenario.output.figures) std::fprintf(stderr, "contacto solve: warning: %s\n", figures.note.c_str());
   }
+  if (o.view) {
+    if (view_note.empty()) std::printf("view          %s/view.html\n", o.out.c_str());
+    else std::fprintf(stderr, "contacto solve: warning: view.html not made: %s\n", view_note.c_str());
+  }
   return code;
 }
 
@@ -149,6 +171,7 @@ const CommandRegistrar registrar{Command{
                      "Override constraints.formulation: continuous-min, continuous-critical, sampled, hull");
       sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
       sub.add_flag("--no-figures", o->no_figures, "Do not draw the figures");
+      sub.add_flag("--view", o->view, "Also write view.html, the run in 3D in the browser (as `contacto view DIR`)");
       return [o] { return runSolve(*o); };
     }}};
 

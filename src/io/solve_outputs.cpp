@@ -302,7 +302,8 @@ nlohmann::json makeSolution(const SolveRun& run) {
   return j;
 }
 
-FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const fs::path& plot_script) {
+FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const fs::path& plot_script,
+                               const ExtraOutputs& extra) {
   ForceEvaluator evaluator(run.problem->input, run.result->force_spline);
   const OutputTables tables = sampleOutputs(run.problem->input, evaluator, run.times);
   nlohmann::json report = makeReport(run, tables);
@@ -324,6 +325,7 @@ FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const f
       figures.note = "figures disabled (output.figures: false)";
     }
     report["figures"] = {{"made", figures.made}, {"files", figures.files}, {"note", figures.note}};
+    if (extra) extra(tmp, report);
     writeJson(tmp / "report.json", report);
   });
   return figures;

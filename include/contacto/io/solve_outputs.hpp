@@ -9,6 +9,7 @@
 //   cone_ratio.png, contact_forces.png   figures (scripts/plot_forces.py), unless disabled/unavailable
 // The whole directory is written atomically (writeDirectoryAtomically).
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,9 +70,14 @@ nlohmann::json makeSolution(const SolveRun& run);
 nlohmann::json splineToJson(const BSpline& spline);
 BSpline splineFromJson(const nlohmann::json& j, const std::string& what);
 
+/// More files written with the others, before the directory is renamed into place: called with
+/// the temporary directory (holding every other output) and report.json's content, which it may
+/// extend (e.g. `contacto solve --view`, which adds view.html and report.json's "view").
+using ExtraOutputs = std::function<void(const std::filesystem::path& tmp_dir, nlohmann::json& report)>;
+
 /// Writes every output file into `dir` atomically; figures with `plot_script` when
 /// scenario.output.figures (a failure to draw them is recorded in report.json, not thrown).
 FigureResult writeSolveOutputs(const std::filesystem::path& dir, const SolveRun& run,
-                               const std::filesystem::path& plot_script);
+                               const std::filesystem::path& plot_script, const ExtraOutputs& extra = {});
 
 }  // namespace contacto::io
