@@ -66,6 +66,7 @@ contacto_embed_assets(contacto_viewer
 
 add_library(contacto INTERFACE)
 target_link_libraries(contacto INTERFACE contacto_io contacto_study contacto_viewer)
+add_library(contacto::contacto ALIAS contacto)
 
 if(CONTACTO_BUILD_APPS)
   add_subdirectory(apps)
@@ -100,6 +101,13 @@ if(CONTACTO_TEST_VIEWER AND CONTACTO_BUILD_TESTS AND TARGET contacto_cli)
     COMMAND ${CONTACTO_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/tests/viewer/browser_test.py
             --contacto $<TARGET_FILE:contacto_cli> --examples ${PROJECT_SOURCE_DIR}/examples --chromium ${CONTACTO_CHROMIUM})
   set_tests_properties(viewer.browser PROPERTIES TIMEOUT 300 LABELS viewer)
+endif()
+
+# Install rules and the CMake package (find_package(contacto)); tests/package/ checks them.
+get_property(CONTACTO_LAYER_TARGETS GLOBAL PROPERTY CONTACTO_LAYER_TARGETS)
+include(cmake/ContactoInstall.cmake)
+if(CONTACTO_BUILD_TESTS AND TARGET contacto_cli)
+  include(cmake/ContactoPackageTest.cmake)
 endif()
 
 if(CONTACTO_BUILD_BENCHMARKS)

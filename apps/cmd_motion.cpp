@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/output_folder.hpp"
+#include "install_paths.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/motion/motion_csv.hpp"
 #include "contacto/motion/shipped_motions.hpp"
@@ -53,11 +54,11 @@ const CommandRegistrar registrar{Command{
     "motion", "Generate a shipped test motion (IK keyframes + B-spline), print its dense check, export CSV",
     [](CLI::App& sub) -> std::function<int()> {
       auto name = std::make_shared<std::string>();
-      auto data = std::make_shared<std::string>(CONTACTO_SOURCE_DATA_DIR);
+      auto data = std::make_shared<std::string>(shippedDataDir().string());
       auto csv = std::make_shared<std::string>();
       auto step = std::make_shared<double>(0.01);
       sub.add_option("name", *name, "Motion: <hrp2|jvrc1>_<lower_com|single_support_lower_com|sway_com>")->required();
-      sub.add_option("--data", *data, "Data folder holding robots/<robot>/ (default: the source tree's data/)");
+      sub.add_option("--data", *data, "Data folder holding robots/<robot>/ (default: the shipped data/)");
       CLI::Option* csv_option = sub.add_option("--csv", *csv, "Write the motion as CSV (t, joints, base pose) to this new file (never overwritten)");
       sub.add_option("--step", *step, "CSV sampling step [s]")->check(CLI::PositiveNumber);
       return [=] {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "install_paths.hpp"
 #include "output_folder_option.hpp"
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
@@ -35,7 +36,7 @@ struct SolveOptions {
 
 fs::path plotScript() {
   if (const char* d = std::getenv("CONTACTO_SCRIPTS_DIR"); d && *d) return fs::path(d) / "plot_forces.py";
-  return (fs::path(CONTACTO_SOURCE_DATA_DIR) / ".." / "scripts" / "plot_forces.py").lexically_normal();
+  return shippedScriptsDir() / "plot_forces.py";
 }
 
 int exitCodeFor(SolverStatus status) {
