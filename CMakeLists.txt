@@ -91,6 +91,16 @@ if(TARGET contacto_cli AND TARGET contacto_viewer_tests)
   add_dependencies(contacto_viewer_tests contacto_cli)
   target_compile_definitions(contacto_viewer_tests PRIVATE CONTACTO_CLI_PATH="$<TARGET_FILE:contacto_cli>")
 endif()
+# `contacto batch` (apps/cmd_batch.cpp) through the built CLI.
+if(CONTACTO_BUILD_TESTS AND TARGET contacto_cli)
+  add_executable(contacto_batch_tests tests/batch/test_batch.cpp)
+  target_link_libraries(contacto_batch_tests PRIVATE contacto_core contacto_testing nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_options(contacto_batch_tests PRIVATE ${CONTACTO_WARNINGS})
+  target_compile_definitions(contacto_batch_tests PRIVATE CONTACTO_CLI_PATH="$<TARGET_FILE:contacto_cli>")
+  add_dependencies(contacto_batch_tests contacto_cli)
+  gtest_discover_tests(contacto_batch_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "CONTACTO_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()
 # The viewer page in a real browser (tests/viewer/browser_test.py): Debian's headless Chromium,
 # installed by scripts/install-deps.sh when CONTACTO_TEST_VIEWER=ON (as .ci/run does).
 option(CONTACTO_TEST_VIEWER "Test the viewer page in headless Chromium (needs the chromium package)" OFF)
