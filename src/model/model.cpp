@@ -2,10 +2,11 @@
 // joints (urdfdom keeps them in name-sorted maps), then fixed joints are merged into bodies.
 #include "contacto/model/model.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -15,6 +16,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 
 namespace contacto {
 
@@ -123,14 +125,140 @@ std::string num(double v) {
   return s.str();
 }
 
+/// Bounds of a URDF's numbers: beyond them the numbers are not a robot's and would overflow later
+/// (an inertial origin of 1e308 m made the IK's minimizer meet infinities).
+constexpr double kMaxUrdfLength = 1e4;  ///< [m] joint and inertial origins
+constexpr double kMaxUrdfMass = 1e6;    ///< [kg] one link
+/// Element nesting a URDF may have (robot > link > visual > geometry > mesh is 5): deeper text is
+/// refused before tinyxml, whose recursive parser overflowed the stack on thousands of levels.
+constexpr int kMaxUrdfNesting = 64;
+
+bool withinLength(std::initializer_list<double> xyz) {
+  for (double v : xyz)
+    if (!(std::abs(v) <= kMaxUrdfLength)) return false;
+  return true;
+}
+
+/// Element nesting depth of XML text (comments, CDATA, declarations and quoted attribute values
+/// skipped); stops counting past `limit`.
+int xmlNestingDepth(const std::string& xml, int limit) {
+  int depth = 0, max_depth = 0;
+  std::size_t i = 0;
+  const auto skipTo = [&](const char* end) {
+    const std::size_t e = xml.find(end, i);
+    i = e == std::string::npos ? xml.size() : e + std::strlen(end);
+  };
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      skipTo("-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      skipTo("]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      skipTo("?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      skipTo(">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+      skipTo(">");
+    } else {
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < xml.size(); ++j) {
+        const char c = xml[j];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      const bool self_closing = j < xml.size() && xml[j - 1] == '/';
+      if (!self_closing && ++depth > max_depth) max_depth = depth;
+      if (max_depth > limit) return max_depth;
+      i = j + 1;
+    }
+  }
+  return max_depth;
+}
+
+/// Bounds what tinyxml is handed: size, encoding and nesting depth.
+void checkUrdfText(const std::string& xml, const std::string& source) {
+  if (xml.size() > kMaxUrdfBytes)
+    throw InputError(source + ": URDF text of " + std::to_string(xml.size()) + " bytes; at most " +
+                     std::to_string(kMaxUrdfBytes) + " accepted");
+  requireTextEncoding(xml, source);
+  if (xmlNestingDepth(xml, kMaxUrdfNesting) > kMaxUrdfNesting)
+    throw InputError(source + ": XML elements nested more than " + std::to_string(kMaxUrdfNesting) +
+                     " deep (a URDF needs about 5)");
+}
+
+/// A link's inertia about its centre of mass must be that of a rigid body: symmetric positive
+/// semi-definite (a point mass has the zero matrix; a thin rod a zero eigenvalue) with principal
+/// moments obeying the triangle inequality I1 + I2 >= I3 (mass can only lie at a distance from an
+/// axis if it contributes to the two others). Tolerance relative to the largest moment.
+void checkInertia(const Eigen::Matrix3d& I, double mass, const std::string& where) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d e = eig.eigenvalues();  // ascending
+  const double scale = std::max(e.cwiseAbs().maxCoeff(), 0.0);
+  const double tol = 1e-9 * scale + 1e-15;
+  if (e[0] < -tol)
+    throw InputError(where + ": inertia is not positive semi-definite (smallest principal moment " + num(e[0]) +
+                     " kg m^2; expected >= 0" + (mass > 0 ? ", with a mass of " + num(mass) + " kg" : "") + ")");
+  if (e[0] + e[1] < e[2] - tol)
+    throw InputError(where + ": principal moments " + num(e[0]) + ", " + num(e[1]) + ", " + num(e[2]) +
+                     " kg m^2 violate the triangle inequality (I1 + I2 >= I3 for every rigid body)");
+}
+
 }  // namespace
 
+/// Builds a Model from URDF text in steps that each do one thing; the order matters (each step
+/// uses what the previous ones filled in). Every walk over the link tree is iterative: a chain of
+/// any length is fine (a recursive walk overflowed the stack on a 20,000-link chain).
 struct ModelBuilder {
   static Model build(const std::string& xml, const std::string& source);
+
+ private:
+  /// Per link: mass, centre of mass and inertia about it (link axes), validated.
+  struct LinkInertia {
+    double mass = 0;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  };
+
+  static urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source);
+  static void addLinks(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
+                       const std::string& source);
+  static void addJoints(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
+                        const std::string& source);
+  static JointInfo jointFromUrdf(const urdf::Joint& uj, const std::string& where);
+  static void assignCoordinates(Model& m, const std::string& source);
+  static void collectLimits(Model& m);
+  static std::vector<LinkInertia> readInertias(Model& m, const urdf::ModelInterface& urdf, const std::string& source);
+  static void buildBodies(Model& m, const urdf::ModelInterface& urdf, const std::string& source);
+  static void lumpInertias(Model& m, const std::vector<LinkInertia>& inertias);
 };
 
 Model ModelBuilder::build(const std::string& xml, const std::string& source) {
+  checkUrdfText(xml, source);
   checkInertialNumbers(xml, source);
+  const urdf::ModelInterfaceSharedPtr urdf = parse(xml, source);
+  std::vector<std::string> link_order, joint_order;
+  documentOrder(xml, source, link_order, joint_order);
+  Model m;
+  m.name_ = urdf->getName();
+  m.source_ = source;
+  addLinks(m, link_order, *urdf, source);
+  addJoints(m, joint_order, *urdf, source);
+  assignCoordinates(m, source);
+  collectLimits(m);
+  const std::vector<LinkInertia> inertias = readInertias(m, *urdf, source);
+  buildBodies(m, *urdf, source);
+  lumpInertias(m, inertias);
+  return m;
+}
+
+urdf::ModelInterfaceSharedPtr ModelBuilder::parse(const std::string& xml, const std::string& source) {
   CapturingHandler handler;
   urdf::ModelInterfaceSharedPtr urdf;
   {
@@ -143,108 +271,120 @@ Model ModelBuilder::build(const std::string& xml, const std::string& source) {
     documentOrder(xml, source, l, j);
     throw InputError(source + ": invalid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
   }
-  std::vector<std::string> link_order, joint_order;
-  documentOrder(xml, source, link_order, joint_order);
+  return urdf;
+}
 
-  Model m;
-  m.name_ = urdf->getName();
-  m.source_ = source;
-
-  // ---- links (frames) in document order ----
-  for (const std::string& name : link_order) {
+void ModelBuilder::addLinks(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
+                            const std::string& source) {
+  for (const std::string& name : order) {
     if (m.linkIndex_.count(name)) continue;
     m.linkIndex_[name] = m.links_.size();
     LinkInfo info;
     info.name = name;
     m.links_.push_back(info);
   }
-  for (const auto& [name, link] : urdf->links_)
+  for (const auto& [name, link] : urdf.links_)
     if (!m.linkIndex_.count(name)) throw InputError(source + ": link '" + name + "' not found in the document");
+}
 
-  // ---- joints in document order ----
-  for (const std::string& name : joint_order) {
-    if (m.jointIndex_.count(name)) continue;
-    auto it = urdf->joints_.find(name);
-    if (it == urdf->joints_.end()) continue;
-    const urdf::Joint& uj = *it->second;
-    const std::string where = source + ": joint '" + name + "'";
-    JointInfo j;
-    j.name = name;
-    switch (uj.type) {
-      case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
-      case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
-      case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
-      default:
-        throw InputError(where + ": unsupported joint type (expected revolute, continuous, prismatic or fixed)");
+JointInfo ModelBuilder::jointFromUrdf(const urdf::Joint& uj, const std::string& where) {
+  JointInfo j;
+  j.name = uj.name;
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
+    case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
+    case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
+    case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
+    default: throw InputError(where + ": unsupported joint type (expected revolute, continuous, prismatic or fixed)");
+  }
+  j.parentLink = uj.parent_link_name;
+  j.childLink = uj.child_link_name;
+  const auto& pp = uj.parent_to_joint_origin_transform;
+  if (!finiteAll({pp.position.x, pp.position.y, pp.position.z, pp.rotation.x, pp.rotation.y, pp.rotation.z,
+                  pp.rotation.w}))
+    throw InputError(where + ": non-finite <origin>");
+  if (!withinLength({pp.position.x, pp.position.y, pp.position.z}))
+    throw InputError(where + ": <origin xyz> farther than " + num(kMaxUrdfLength) + " m (expected a robot's size)");
+  j.origin = toIsometry(pp);
+  if (j.type == JointType::Fixed) return j;
+  const Eigen::Vector3d a(uj.axis.x, uj.axis.y, uj.axis.z);
+  if (!finiteAll({a.x(), a.y(), a.z()}) || a.norm() < 1e-12)
+    throw InputError(where + ": <axis> must be a finite non-zero vector");
+  j.axis = a.normalized();
+  if (uj.limits) {
+    const auto& lim = *uj.limits;
+    if (!finiteAll({lim.lower, lim.upper, lim.velocity, lim.effort})) throw InputError(where + ": non-finite <limit>");
+    if (j.type != JointType::Continuous) {
+      if (lim.lower > lim.upper)
+        throw InputError(where + ": <limit> lower " + num(lim.lower) + " > upper " + num(lim.upper));
+      j.lower = lim.lower;
+      j.upper = lim.upper;
     }
-    j.parentLink = uj.parent_link_name;
-    j.childLink = uj.child_link_name;
+    if (lim.velocity < 0 || lim.effort < 0)
+      throw InputError(where + ": negative velocity or effort <limit> (expected >= 0)");
+    j.velocity = lim.velocity;
+    j.effort = lim.effort;
+  }
+  if (uj.mimic) {
+    j.isMimic = true;
+    j.mimicJoint = uj.mimic->joint_name;
+    j.multiplier = uj.mimic->multiplier;
+    j.offset = uj.mimic->offset;
+    if (!finiteAll({j.multiplier, j.offset})) throw InputError(where + ": non-finite <mimic> multiplier/offset");
+  }
+  return j;
+}
+
+void ModelBuilder::addJoints(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
+                             const std::string& source) {
+  for (const std::string& name : order) {
+    if (m.jointIndex_.count(name)) continue;
+    const auto it = urdf.joints_.find(name);
+    if (it == urdf.joints_.end()) continue;
+    const std::string where = source + ": joint '" + name + "'";
+    JointInfo j = jointFromUrdf(*it->second, where);
     if (!m.linkIndex_.count(j.parentLink)) throw InputError(where + ": unknown parent link '" + j.parentLink + "'");
     if (!m.linkIndex_.count(j.childLink)) throw InputError(where + ": unknown child link '" + j.childLink + "'");
-    const auto& pp = uj.parent_to_joint_origin_transform;
-    if (!finiteAll({pp.position.x, pp.position.y, pp.position.z, pp.rotation.x, pp.rotation.y, pp.rotation.z,
-                    pp.rotation.w}))
-      throw InputError(where + ": non-finite <origin>");
-    j.origin = toIsometry(pp);
-    if (j.type != JointType::Fixed) {
-      Eigen::Vector3d a(uj.axis.x, uj.axis.y, uj.axis.z);
-      if (!finiteAll({a.x(), a.y(), a.z()}) || a.norm() < 1e-12)
-        throw InputError(where + ": <axis> must be a finite non-zero vector");
-      j.axis = a.normalized();
-      if (uj.limits) {
-        const auto& lim = *uj.limits;
-        if (!finiteAll({lim.lower, lim.upper, lim.velocity, lim.effort}))
-          throw InputError(where + ": non-finite <limit>");
-        if (j.type != JointType::Continuous) {
-          if (lim.lower > lim.upper)
-            throw InputError(where + ": <limit> lower " + num(lim.lower) + " > upper " + num(lim.upper));
-          j.lower = lim.lower;
-          j.upper = lim.upper;
-        }
-        if (lim.velocity < 0 || lim.effort < 0)
-          throw InputError(where + ": negative velocity or effort <limit> (expected >= 0)");
-        j.velocity = lim.velocity;
-        j.effort = lim.effort;
-      }
-      if (uj.mimic) {
-        j.isMimic = true;
-        j.mimicJoint = uj.mimic->joint_name;
-        j.multiplier = uj.mimic->multiplier;
-        j.offset = uj.mimic->offset;
-        if (!finiteAll({j.multiplier, j.offset})) throw InputError(where + ": non-finite <mimic> multiplier/offset");
-      }
-    }
     m.jointIndex_[name] = m.joints_.size();
-    m.joints_.push_back(j);
+    m.joints_.push_back(std::move(j));
   }
-  if (m.joints_.size() != urdf->joints_.size())
+  if (m.joints_.size() != urdf.joints_.size())
     throw InputError(source + ": some <joint> elements are not top-level children of <robot>");
+}
 
-  // ---- independent coordinates (URDF order), then mimic resolution ----
+void ModelBuilder::assignCoordinates(Model& m, const std::string& source) {
+  // Independent coordinates in URDF order, then every mimic joint takes its master's, following the
+  // mimic chain iteratively (a chain longer than the joint count is a cycle).
   for (JointInfo& j : m.joints_) {
     if (j.type == JointType::Fixed || j.isMimic) continue;
     j.coordinate = static_cast<int>(m.coordinateNames_.size());
     m.coordinateIndex_[j.name] = j.coordinate;
     m.coordinateNames_.push_back(j.name);
   }
-  std::function<void(std::size_t, int)> resolve = [&](std::size_t ji, int depth) {
-    JointInfo& j = m.joints_[ji];
-    if (j.coordinate >= 0 || j.type == JointType::Fixed) return;
-    const std::string where = source + ": joint '" + j.name + "'";
-    if (depth > static_cast<int>(m.joints_.size())) throw InputError(where + ": cyclic <mimic> chain");
-    auto it = m.jointIndex_.find(j.mimicJoint);
-    if (it == m.jointIndex_.end()) throw InputError(where + ": <mimic> of unknown joint '" + j.mimicJoint + "'");
-    JointInfo& master = m.joints_[it->second];
-    if (master.type == JointType::Fixed)
-      throw InputError(where + ": <mimic> of fixed joint '" + j.mimicJoint + "' (expected a moving joint)");
-    resolve(it->second, depth + 1);
-    j.coordinate = master.coordinate;
-    j.coordinateScale = j.multiplier * master.coordinateScale;
-    j.coordinateBias = j.multiplier * master.coordinateBias + j.offset;
-  };
-  for (std::size_t ji = 0; ji < m.joints_.size(); ++ji) resolve(ji, 0);
+  for (std::size_t start = 0; start < m.joints_.size(); ++start) {
+    std::vector<std::size_t> chain;  // unresolved mimic joints, each mimicking the next
+    for (std::size_t ji = start; m.joints_[ji].coordinate < 0 && m.joints_[ji].type != JointType::Fixed;) {
+      const JointInfo& j = m.joints_[ji];
+      const std::string where = source + ": joint '" + j.name + "'";
+      if (chain.size() > m.joints_.size()) throw InputError(where + ": cyclic <mimic> chain");
+      const auto it = m.jointIndex_.find(j.mimicJoint);
+      if (it == m.jointIndex_.end()) throw InputError(where + ": <mimic> of unknown joint '" + j.mimicJoint + "'");
+      if (m.joints_[it->second].type == JointType::Fixed)
+        throw InputError(where + ": <mimic> of fixed joint '" + j.mimicJoint + "' (expected a moving joint)");
+      chain.push_back(ji);
+      ji = it->second;
+    }
+    for (auto c = chain.rbegin(); c != chain.rend(); ++c) {
+      JointInfo& j = m.joints_[*c];
+      const JointInfo& master = m.joints_[m.jointIndex_.at(j.mimicJoint)];
+      j.coordinate = master.coordinate;
+      j.coordinateScale = j.multiplier * master.coordinateScale;
+      j.coordinateBias = j.multiplier * master.coordinateBias + j.offset;
+    }
+  }
+}
 
+void ModelBuilder::collectLimits(Model& m) {
   const int nq = m.nq();
   m.lower_.resize(nq);
   m.upper_.resize(nq);
@@ -257,51 +397,46 @@ Model ModelBuilder::build(const std::string& xml, const std::string& source) {
     m.velocity_[j.coordinate] = j.velocity;
     m.effort_[j.coordinate] = j.effort;
   }
+}
 
-  // ---- link inertias (link frame), validated ----
-  struct LinkInertia {
-    double mass = 0;
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, link axes
-  };
+std::vector<ModelBuilder::LinkInertia> ModelBuilder::readInertias(Model& m, const urdf::ModelInterface& urdf,
+                                                                 const std::string& source) {
   std::vector<LinkInertia> inertias(m.links_.size());
   for (std::size_t li = 0; li < m.links_.size(); ++li) {
     const std::string& name = m.links_[li].name;
-    const urdf::LinkConstSharedPtr ul = urdf->getLink(name);
+    const urdf::LinkConstSharedPtr ul = urdf.getLink(name);
     if (!ul || !ul->inertial) continue;
     const urdf::Inertial& in = *ul->inertial;
-    const std::string where = source + ": link '" + name + "'";
+    const std::string where = source + ": link '" + name + "': <inertial>";
     if (!finiteAll({in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz, in.origin.position.x,
                     in.origin.position.y, in.origin.position.z}))
-      throw InputError(where + ": non-finite <inertial> value");
+      throw InputError(where + ": non-finite value");
     if (in.mass < 0) throw InputError(where + ": negative mass " + num(in.mass) + " (expected >= 0)");
+    if (in.mass > kMaxUrdfMass)
+      throw InputError(where + ": mass " + num(in.mass) + " kg (expected at most " + num(kMaxUrdfMass) + " kg)");
+    if (!withinLength({in.origin.position.x, in.origin.position.y, in.origin.position.z}))
+      throw InputError(where + ": <origin xyz> farther than " + num(kMaxUrdfLength) + " m (expected a robot's size)");
     Eigen::Matrix3d I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
-    const double min_eig = eig.eigenvalues().minCoeff();
-    if (in.mass > 0 && !(min_eig > 0))
-      throw InputError(where + ": inertia is not positive definite (smallest eigenvalue " + num(min_eig) +
-                       "; expected > 0 for a link with mass " + num(in.mass) + ")");
-    if (in.mass == 0 && min_eig < -1e-12)
-      throw InputError(where + ": inertia is not positive semi-definite (smallest eigenvalue " + num(min_eig) + ")");
+    checkInertia(I, in.mass, where);
     const Eigen::Isometry3d T = toIsometry(in.origin);
     inertias[li].mass = in.mass;
     inertias[li].com = T.translation();
     inertias[li].inertia = T.linear() * I * T.linear().transpose();
     m.links_[li].mass = in.mass;
   }
+  return inertias;
+}
 
-  // ---- bodies: walk the link tree from the root, merging fixed joints ----
-  const urdf::LinkConstSharedPtr root = urdf->getRoot();
+void ModelBuilder::buildBodies(Model& m, const urdf::ModelInterface& urdf, const std::string& source) {
+  // Walk the link tree from the root (an explicit stack), merging links joined by fixed joints into
+  // one rigid body and making an edge of every moving joint.
+  const urdf::LinkConstSharedPtr root = urdf.getRoot();
   if (!root) throw InputError(source + ": no root link");
   m.urdfRoot_ = m.linkIndex_.at(root->name);
   std::vector<std::vector<std::size_t>> child_joints(m.links_.size());
-  std::vector<int> parent_joint(m.links_.size(), -1);
-  for (std::size_t ji = 0; ji < m.joints_.size(); ++ji) {
-    const std::size_t p = m.linkIndex_.at(m.joints_[ji].parentLink), c = m.linkIndex_.at(m.joints_[ji].childLink);
-    child_joints[p].push_back(ji);
-    parent_joint[c] = static_cast<int>(ji);
-  }
+  for (std::size_t ji = 0; ji < m.joints_.size(); ++ji)
+    child_joints[m.linkIndex_.at(m.joints_[ji].parentLink)].push_back(ji);
   m.bodies_.clear();
   Body root_body;
   root_body.name = m.links_[m.urdfRoot_].name;
@@ -309,42 +444,51 @@ Model ModelBuilder::build(const std::string& xml, const std::string& source) {
   m.links_[m.urdfRoot_].body = 0;
   m.links_[m.urdfRoot_].placement = Eigen::Isometry3d::Identity();
   std::vector<bool> visited(m.links_.size(), false);
-  std::function<void(std::size_t)> walk = [&](std::size_t li) {
-    visited[li] = true;
-    for (std::size_t ji : child_joints[li]) {
-      const JointInfo& j = m.joints_[ji];
-      const std::size_t ci = m.linkIndex_.at(j.childLink);
-      const LinkInfo& parent = m.links_[li];
-      LinkInfo& child = m.links_[ci];
-      if (j.type == JointType::Fixed) {
-        child.body = parent.body;
-        child.placement = parent.placement * j.origin;
-      } else {
-        Body b;
-        b.name = child.name;
-        child.body = m.bodies_.size();
-        child.placement = Eigen::Isometry3d::Identity();
-        m.bodies_.push_back(b);
-        Edge e;
-        e.parentBody = parent.body;
-        e.childBody = child.body;
-        e.joint = ji;
-        e.prismatic = j.type == JointType::Prismatic;
-        e.placement = parent.placement * j.origin;
-        e.axis = j.axis;
-        e.coordinate = j.coordinate;
-        e.scale = j.coordinateScale;
-        e.bias = j.coordinateBias;
-        m.edges_.push_back(e);
-      }
-      walk(ci);
+  visited[m.urdfRoot_] = true;
+  // Depth-first, children in document order (the order a recursive walk had): (link, next child).
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{m.urdfRoot_, 0}};
+  while (!stack.empty()) {
+    const std::size_t li = stack.back().first;
+    if (stack.back().second == child_joints[li].size()) {
+      stack.pop_back();
+      continue;
     }
-  };
-  walk(m.urdfRoot_);
+    const std::size_t ji = child_joints[li][stack.back().second++];
+    const JointInfo& j = m.joints_[ji];
+    const std::size_t ci = m.linkIndex_.at(j.childLink);
+    if (visited[ci]) throw InputError(source + ": link '" + j.childLink + "' is reached twice (a kinematic loop)");
+    visited[ci] = true;
+    const LinkInfo& parent = m.links_[li];
+    LinkInfo& child = m.links_[ci];
+    if (j.type == JointType::Fixed) {
+      child.body = parent.body;
+      child.placement = parent.placement * j.origin;
+    } else {
+      Body b;
+      b.name = child.name;
+      child.body = m.bodies_.size();
+      child.placement = Eigen::Isometry3d::Identity();
+      m.bodies_.push_back(b);
+      Edge e;
+      e.parentBody = parent.body;
+      e.childBody = child.body;
+      e.joint = ji;
+      e.prismatic = j.type == JointType::Prismatic;
+      e.placement = parent.placement * j.origin;
+      e.axis = j.axis;
+      e.coordinate = j.coordinate;
+      e.scale = j.coordinateScale;
+      e.bias = j.coordinateBias;
+      m.edges_.push_back(e);
+    }
+    stack.emplace_back(ci, 0);
+  }
   for (std::size_t li = 0; li < m.links_.size(); ++li)
     if (!visited[li]) throw InputError(source + ": link '" + m.links_[li].name + "' is not connected to the root link");
+}
 
-  // ---- lump inertias into bodies (parallel-axis theorem) ----
+void ModelBuilder::lumpInertias(Model& m, const std::vector<LinkInertia>& inertias) {
+  // Parallel-axis theorem: each body's mass, centre of mass and inertia from its links'.
   std::vector<double> mass(m.bodies_.size(), 0.0);
   std::vector<Eigen::Vector3d> first(m.bodies_.size(), Eigen::Vector3d::Zero());
   for (std::size_t li = 0; li < m.links_.size(); ++li) {
@@ -369,7 +513,6 @@ Model ModelBuilder::build(const std::string& xml, const std::string& source) {
   for (Body& b : m.bodies_) b.inertia = 0.5 * (b.inertia + b.inertia.transpose());
   m.totalMass_ = 0;
   for (const Body& b : m.bodies_) m.totalMass_ += b.mass;
-  return m;
 }
 
 Model Model::fromUrdfString(const std::string& xml, const std::string& source_name) {
@@ -377,12 +520,7 @@ Model Model::fromUrdfString(const std::string& xml, const std::string& source_na
 }
 
 Model Model::fromUrdfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open URDF file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read URDF file '" + path + "'");
-  return ModelBuilder::build(ss.str(), path);
+  return ModelBuilder::build(readInputFile(path, "URDF file", kMaxUrdfBytes), path);
 }
 
 int Model::jointIndex(const std::string& name) const {

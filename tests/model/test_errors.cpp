@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "testing/temp_dir.hpp"
+
 #include "contacto/core/error.hpp"
 #include "contacto/model/fixed_root.hpp"
 #include "contacto/model/model.hpp"
@@ -16,24 +18,7 @@ using namespace contacto;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("contacto_model_errors_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-             std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using contacto::testing::TempDir;
 
 std::string robot(const std::string& body_inertial, const std::string& extra = "") {
   return R"(<robot name="r">
@@ -137,7 +122,7 @@ TEST(Errors, NonPositiveDefiniteInertia) {
   const std::string p = dir.write(
       "bad_inertia.urdf",
       robot(R"(<inertial><mass value="1"/><inertia ixx="0.1" ixy="0.2" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)"));
-  expectInputError([&] { Model::fromUrdfFile(p); }, {p, "arm", "positive definite"});
+  expectInputError([&] { Model::fromUrdfFile(p); }, {p, "arm", "positive semi-definite"});
 }
 
 TEST(Errors, MimicOfUnknownJoint) {

@@ -33,7 +33,8 @@ std::string inertiaXml(const Eigen::Matrix3d& I) {
          s(I(1, 1)) + "\" iyz=\"" + s(I(1, 2)) + "\" izz=\"" + s(I(2, 2)) + "\"/>";
 }
 
-const Eigen::Matrix3d kIb = (Eigen::Matrix3d() << 0.05, 0.004, -0.002, 0.004, 0.03, 0.001, -0.002, 0.001, 0.02).finished();
+// Principal moments about 0.050, 0.034, 0.025 kg m^2: a rigid body's (each <= the sum of the others).
+const Eigen::Matrix3d kIb = (Eigen::Matrix3d() << 0.05, 0.004, -0.002, 0.004, 0.035, 0.001, -0.002, 0.001, 0.025).finished();
 
 // A -(revolute j0)- B -(fixed, rotated origin)- C -(revolute j1)- D, all with mass.
 std::string chain(const std::string& c_rpy, const Eigen::Matrix3d& Ic) {
