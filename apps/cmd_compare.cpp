@@ -10,6 +10,7 @@
 #include "output_folder_option.hpp"
 #include "study_limits.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/io/input_limits.hpp"
 #include "contacto/study/formulation_comparison.hpp"
 #include "contacto/study/frontier.hpp"
 #include "contacto/study/scenario_input.hpp"
@@ -20,6 +21,7 @@ namespace {
 struct CompareOptions {
   std::string scenario, out, formulations;
   double rate = 1000.0, mu = 0.0;
+  bool mu_given = false;
   bool quiet = false;
   StudyLimitOptions limits;
 };
@@ -29,8 +31,9 @@ int runCompare(const CompareOptions& o) {
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   if (!o.quiet) std::fprintf(stderr, "contacto compare: %s: building the problem\n", o.scenario.c_str());
   study::StudyProblem p = study::loadStudyProblem(o.scenario);
-  if (o.mu != 0.0) {
-    if (!(o.mu > 0.0)) throw InputError("--mu: expected a friction coefficient > 0, got " + std::to_string(o.mu));
+  if (o.mu_given) {
+    if (!(o.mu >= io::kMinFriction && o.mu <= io::kMaxFriction))
+      throw InputError("--mu: expected a friction coefficient in [1e-6, 1000], got " + std::to_string(o.mu));
     p.input = study::withFriction(p.input, o.mu);
   }
   study::Comparison cmp;
@@ -57,12 +60,15 @@ const CommandRegistrar registrar{Command{
       sub.add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
       sub.add_option("--out,-o", o->out, "Output directory (compare.md, compare.csv, compare.json)")->required();
       sub.add_option("--rate", o->rate, "Dense check rate [Hz] (plus the intervals' critical points)");
-      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      CLI::Option* mu = sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
       sub.add_option("--formulations", o->formulations,
                      "Comma-separated subset of continuous-min, continuous-critical, sampled-x1, sampled-x4, hull");
       sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
       o->limits.add(sub, 0, 0.0);
-      return [o] { return runCompare(*o); };
+      return [o, mu] {
+        o->mu_given = mu->count() > 0;
+        return runCompare(*o);
+      };
     }}};
 
 }  // namespace

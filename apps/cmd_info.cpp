@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "contacto/core/error.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/model/posture.hpp"
@@ -22,10 +24,12 @@ std::string limit(double v) {
   return buf;
 }
 
-int runInfo(const std::string& urdf, const std::string& posture, const std::string& root_link) {
+int runInfo(const std::string& urdf, const std::optional<std::string>& posture,
+            const std::optional<std::string>& root_link) {
   const Model m = Model::fromUrdfFile(urdf);
-  const Eigen::VectorXd q = posture.empty() ? m.neutral() : loadPosture(m, posture);
-  const std::string root = root_link.empty() ? m.urdfRootLink() : root_link;
+  const Eigen::VectorXd q = posture ? loadPosture(m, *posture) : m.neutral();
+  const std::string root = root_link ? *root_link : m.urdfRootLink();
+  if (root.empty()) throw InputError("--root: empty link name (expected a link of " + urdf + ")");
   const FixedRoot fixed(m, root, Eigen::Isometry3d::Identity());
   Data<double> data(m);
   forwardKinematics(m, fixed, data, q);
@@ -71,7 +75,7 @@ int runInfo(const std::string& urdf, const std::string& posture, const std::stri
     std::printf("%-*s %10.4f  %s\n", wk, l.name.c_str(), l.mass, m.bodies()[l.body].name.c_str());
 
   const Eigen::Vector3d c = centerOfMass(m, data);
-  std::printf("\nposture      %s\n", posture.empty() ? "zero (all joints at 0)" : posture.c_str());
+  std::printf("\nposture      %s\n", posture ? posture->c_str() : "zero (all joints at 0)");
   std::printf("CoM          (%.4f, %.4f, %.4f) m in the frame of %s\n", c.x(), c.y(), c.z(), root.c_str());
   if (root != m.urdfRootLink()) {
     const Pose<double> base = urdfRootPose(m, data);
@@ -88,9 +92,12 @@ const CommandRegistrar registrar{Command{
       auto posture = std::make_shared<std::string>();
       auto root = std::make_shared<std::string>();
       sub.add_option("urdf", *urdf, "Robot URDF file")->required();
-      sub.add_option("--posture", *posture, "Posture YAML (flat map joint: angle [rad]); default: all zero");
-      sub.add_option("--root", *root, "Link whose frame the CoM is expressed in (default: the URDF root link)");
-      return [urdf, posture, root] { return runInfo(*urdf, *posture, *root); };
+      CLI::Option* posture_option = sub.add_option("--posture", *posture, "Posture YAML (flat map joint: angle [rad]); default: all zero");
+      CLI::Option* root_option = sub.add_option("--root", *root, "Link whose frame the CoM is expressed in (default: the URDF root link)");
+      return [urdf, posture, root, posture_option, root_option] {
+        return runInfo(*urdf, posture_option->count() ? std::optional<std::string>(*posture) : std::nullopt,
+                       root_option->count() ? std::optional<std::string>(*root) : std::nullopt);
+      };
     }}};
 
 }  // namespace

@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 struct SolveOptions {
   std::string scenario, out, formulation;
   double mu = 0.0;
+  bool mu_given = false, formulation_given = false;  // given on the command line (even as 0 or "")
   bool quiet = false, verbose = false, no_figures = false;
 };
 
@@ -53,8 +54,8 @@ int exitCodeFor(SolverStatus status) {
 int runSolve(const SolveOptions& o) {
   validateOutOption(o.out, {o.scenario});
   io::ScenarioOverrides overrides;
-  if (!o.formulation.empty()) overrides.formulation = o.formulation;
-  if (o.mu != 0.0) overrides.mu = o.mu;
+  if (o.formulation_given) overrides.formulation = o.formulation;
+  if (o.mu_given) overrides.mu = o.mu;
   io::Scenario scenario = io::applyOverrides(io::loadScenario(o.scenario), overrides);
   if (o.no_figures) scenario.output.figures = false;
   if (o.verbose && scenario.solver.print_level == 0) scenario.solver.print_level = 5;
@@ -90,7 +91,15 @@ int runSolve(const SolveOptions& o) {
       return true;
     };
   }
-  const ForceOptimizationResult result = optimizeForces(input, progress);
+  const ForceOptimizationResult result = [&] {
+    try {
+      return optimizeForces(input, progress);
+    } catch (const InputError& e) {
+      // The force layer sees contact points and a motion, not the file: say which fields made them.
+      throw InputError(scenario.path.string() + ": contacts (contacts.file, contacts.root, contacts.scale) and " +
+                       "robot.base_pose: " + e.what());
+    }
+  }();
 
   io::SolveRun run;
   run.scenario = &scenario;
@@ -145,11 +154,15 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--out,-o", o->out, "Output directory (replaced atomically when the run completes)")->required();
       auto* quiet = sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
       sub.add_flag("--verbose,-v", o->verbose, "Show IPOPT's own output (print level 5)")->excludes(quiet);
-      sub.add_option("--formulation", o->formulation,
+      CLI::Option* formulation = sub.add_option("--formulation", o->formulation,
                      "Override constraints.formulation: continuous-min, continuous-critical, sampled, hull");
-      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      CLI::Option* mu = sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
       sub.add_flag("--no-figures", o->no_figures, "Do not draw the figures");
-      return [o] { return runSolve(*o); };
+      return [o, formulation, mu] {
+        o->formulation_given = formulation->count() > 0;
+        o->mu_given = mu->count() > 0;
+        return runSolve(*o);
+      };
     }}};
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 
 namespace contacto {
 
@@ -31,6 +32,9 @@ double readNumber(const std::string& path, const std::string& field, const YAML:
     fail(path, field, node, "expected a number, got '" + node.Scalar() + "'");
   }
   if (!std::isfinite(v)) fail(path, field, node, "expected a finite number, got '" + node.Scalar() + "'");
+  // Points, normals and origins are in metres in a link frame: beyond 1 km they are not a robot's
+  // and the FED parametrization's rank test loses its precision.
+  if (!(std::abs(v) <= 1e3)) fail(path, field, node, "expected a number in [-1000, 1000], got '" + node.Scalar() + "'");
   return v;
 }
 
@@ -52,15 +56,20 @@ YAML::Node requireField(const std::string& path, const std::string& surface, con
 }  // namespace
 
 std::vector<ContactSurface> loadContactSurfaces(const std::string& path, double mu) {
+  return parseContactSurfaces(readInputFile(path, "contacts file", kMaxYamlBytes), path, mu);
+}
+
+std::vector<ContactSurface> parseContactSurfaces(const std::string& text, const std::string& path, double mu) {
   if (!std::isfinite(mu) || !(mu > 0.0))
     throw InputError(path + ": mu: expected a finite friction coefficient > 0, got " + std::to_string(mu));
+  requireTextEncoding(text, path);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open the contacts file");
+    root = YAML::Load(withoutUtf8Bom(text));
   } catch (const YAML::ParserException& e) {
     throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap() || root.size() == 0)
     throw InputError(path + ": expected a map of contact surfaces (name: {link, surface_origin, outward_normal, corners})");
@@ -73,8 +82,11 @@ std::vector<ContactSurface> loadContactSurfaces(const std::string& path, double 
     const YAML::Node& s = entry.second;
     if (!names.insert(name).second) fail(path, name, entry.first, "duplicate surface name");
     if (!s.IsMap()) fail(path, name, s, "expected a map with link, surface_origin, outward_normal, corners");
+    std::set<std::string> keys;
     for (const auto& kv : s) {
+      if (!kv.first.IsScalar()) fail(path, name + ".<key>", kv.first, "expected a field name");
       const std::string key = kv.first.Scalar();
+      if (!keys.insert(key).second) fail(path, name + "." + key, kv.first, "duplicate field");
       if (key != "link" && key != "surface_origin" && key != "outward_normal" && key != "corners")
         fail(path, name + "." + key, kv.first,
              "unknown field (expected link, surface_origin, outward_normal, corners)");

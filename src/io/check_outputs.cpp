@@ -1,9 +1,11 @@
 #include "contacto/io/check_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_optimization.hpp"
@@ -12,6 +14,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/nlp/solver_status.hpp"
 
 namespace contacto::io {
 
@@ -22,150 +25,205 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kGravity = 9.81;
+/// Tolerances of the comparisons with the recomputation: the files hold 17 significant digits, so
+/// what is written equals what is recomputed up to a few ulps of the values' scale.
+constexpr double kGeometryTolerance = 1e-10;   ///< [m] positions, base pose, joints [rad]
+constexpr double kUnitVectorTolerance = 1e-12; ///< normals
+constexpr double kRelativeTolerance = 1e-9;    ///< forces and dense-check values, relative to the weight
+constexpr double kExactTolerance = 1e-12;      ///< relative: numbers copied from the model or scenario
 
-/// report.json numbers: null stands for a non-finite value (JSON has none), +inf for ratios.
-double reportNumber(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
-  const nlohmann::json& v = requireField(obj, key, file, path);
-  if (v.is_null()) return kInf;
-  if (!v.is_number()) throw InputError(file + ": " + path + "." + key + ": expected a number");
+/// The keys solution.json has (makeSolution); any other is a file contacto did not write.
+const std::set<std::string>& solutionKeys() {
+  static const std::set<std::string> keys{"format",      "scenario_file", "scenario_dir",  "scenario_yaml",
+                                          "overrides",   "root_link",     "root_pose",     "joint_names",
+                                          "motion_spline", "force_spline", "intervals",    "output_rate_hz"};
+  return keys;
+}
+
+// ---- typed access to the JSON files: a wrong type or a missing key is a malformed file (InputError) ----
+
+std::string where(const std::string& file, const std::string& path) { return file + ": " + path; }
+
+const nlohmann::json& field(const nlohmann::json& obj, const std::string& key, const std::string& file,
+                            const std::string& path) {
+  return requireField(obj, key, file, path);
+}
+
+double numberField(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
+  const nlohmann::json& v = field(obj, key, file, path);
+  if (!v.is_number()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a number");
   return v.get<double>();
 }
 
+/// report.json numbers: null stands for a non-finite value (JSON has none), +inf for ratios.
+double reportNumber(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
+  const nlohmann::json& v = field(obj, key, file, path);
+  if (v.is_null()) return kInf;
+  return numberField(obj, key, file, path);
+}
+
+std::string stringField(const nlohmann::json& obj, const std::string& key, const std::string& file,
+                        const std::string& path) {
+  const nlohmann::json& v = field(obj, key, file, path);
+  if (!v.is_string()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a string");
+  return v.get<std::string>();
+}
+
+bool boolField(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
+  const nlohmann::json& v = field(obj, key, file, path);
+  if (!v.is_boolean()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected true or false");
+  return v.get<bool>();
+}
+
+const nlohmann::json& arrayField(const nlohmann::json& obj, const std::string& key, const std::string& file,
+                                 const std::string& path) {
+  const nlohmann::json& v = field(obj, key, file, path);
+  if (!v.is_array()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a list");
+  return v;
+}
+
+Eigen::Vector3d vector3(const nlohmann::json& v, const std::string& what) {
+  if (!v.is_array() || v.size() != 3) throw InputError(what + ": expected a list of 3 numbers");
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number()) throw InputError(what + ": expected a list of 3 numbers");
+    out(static_cast<Eigen::Index>(i)) = v[i].get<double>();
+  }
+  return out;
+}
+
 Eigen::Isometry3d poseFromJson(const nlohmann::json& j, const std::string& file) {
+  if (!j.is_object()) throw InputError(file + ": root_pose: expected {rotation, translation}");
+  const nlohmann::json& R = arrayField(j, "rotation", file, "root_pose");
+  if (R.size() != 3) throw InputError(file + ": root_pose.rotation: expected 3 rows");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    T.linear().row(r) = vector3(R[static_cast<std::size_t>(r)], file + ": root_pose.rotation").transpose();
+  T.translation() = vector3(field(j, "translation", file, "root_pose"), file + ": root_pose.translation");
+  if (!T.matrix().allFinite() || (T.linear() * T.linear().transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9)
+    throw InputError(file + ": root_pose.rotation: expected a rotation matrix");
+  return T;
+}
+
+nlp::SolverStatus statusFromString(const std::string& name, const std::string& file) {
+  using S = nlp::SolverStatus;
+  for (S s : {S::Solved, S::SolvedToAcceptableLevel, S::Infeasible, S::IterationLimit, S::TimeLimit, S::Diverging,
+              S::RestorationFailed, S::InvalidNumber, S::UserStop, S::Error})
+    if (nlp::toString(s) == name) return s;
+  throw InputError(file + ": status: unknown solver status '" + name + "'");
+}
+
+// ---- the steps of the check ----
+
+/// The files of an output folder, parsed.
+struct OutputFiles {
+  fs::path dir;
+  std::string report_file, solution_file;
+  nlohmann::json report, solution;
+  CsvTable forces, trajectory, surface_forces;
+};
+
+OutputFiles readOutputFiles(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a `contacto solve` output)");
+  OutputFiles f;
+  f.dir = dir;
+  f.report_file = (dir / "report.json").string();
+  f.solution_file = (dir / "solution.json").string();
+  f.report = readJson(f.report_file);
+  f.solution = readJson(f.solution_file);
+  if (!f.report.is_object()) throw InputError(f.report_file + ": expected a JSON object");
+  if (!f.solution.is_object()) throw InputError(f.solution_file + ": expected a JSON object");
+  if (stringField(f.solution, "format", f.solution_file, "") != "contacto-solution-1")
+    throw InputError(f.solution_file + ": format: expected contacto-solution-1");
+  for (auto it = f.solution.begin(); it != f.solution.end(); ++it)
+    if (!solutionKeys().count(it.key()))
+      throw InputError(f.solution_file + ": " + it.key() + ": unknown field (contacto does not write it)");
+  f.forces = readCsv(dir / "forces.csv");
+  f.trajectory = readCsv(dir / "trajectory.csv");
+  f.surface_forces = readCsv(dir / "surface_forces.csv");
+  return f;
+}
+
+/// The problem rebuilt from solution.json and the scenario it embeds.
+struct RebuiltRun {
+  Scenario scenario;
+  ForceOptimizationInput input;
+  BSpline force_spline;
+  std::vector<std::pair<double, double>> intervals;
+};
+
+RebuiltRun rebuildRunFromFiles(const OutputFiles& f);
+
+/// A numerical precondition that fails on the files' numbers (knots out of order, a non-finite
+/// control point) is a malformed file, not a bug.
+RebuiltRun rebuildRun(const OutputFiles& f) {
   try {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    const auto& R = j.at("rotation");
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) T.linear()(r, c) = R.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
-    for (int i = 0; i < 3; ++i) T.translation()(i) = j.at("translation").at(static_cast<std::size_t>(i)).get<double>();
-    return T;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": root_pose: " + e.what());
+    return rebuildRunFromFiles(f);
+  } catch (const NumericError& e) {
+    throw InputError(f.solution_file + ": " + e.what());
   }
 }
 
-}  // namespace
-
-OutputCheck checkOutputDirectory(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a `contacto solve` output)");
-  const fs::path report_path = dir / "report.json", solution_path = dir / "solution.json";
-  const fs::path forces_path = dir / "forces.csv", trajectory_path = dir / "trajectory.csv";
-  const nlohmann::json report = readJson(report_path);
-  const nlohmann::json solution = readJson(solution_path);
-  const std::string rp = report_path.string(), sp = solution_path.string();
-  if (requireField(solution, "format", sp) != "contacto-solution-1")
-    throw InputError(sp + ": format: expected contacto-solution-1");
-  const CsvTable forces = readCsv(forces_path);
-  const CsvTable trajectory = readCsv(trajectory_path);
-
-  // Rebuild the problem: the embedded scenario (paths resolved against its original folder), the
-  // overrides of the run, the stored motion spline and root pose.
-  Scenario scenario;
+RebuiltRun rebuildRunFromFiles(const OutputFiles& f) {
+  const nlohmann::json& sol = f.solution;
+  const std::string& sp = f.solution_file;
+  Scenario scenario = parseScenario(stringField(sol, "scenario_yaml", sp, ""), stringField(sol, "scenario_file", sp, ""),
+                                    stringField(sol, "scenario_dir", sp, ""));
   ScenarioOverrides overrides;
-  try {
-    scenario = parseScenario(solution.at("scenario_yaml").get<std::string>(), solution.at("scenario_file").get<std::string>(),
-                             solution.at("scenario_dir").get<std::string>());
-    const auto& ov = solution.at("overrides");
-    if (ov.contains("formulation")) overrides.formulation = ov.at("formulation").get<std::string>();
-    if (ov.contains("mu")) overrides.mu = ov.at("mu").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(sp + ": " + e.what());
-  }
+  const nlohmann::json& ov = field(sol, "overrides", sp, "");
+  if (!ov.is_object()) throw InputError(sp + ": overrides: expected a map");
+  for (auto it = ov.begin(); it != ov.end(); ++it)
+    if (it.key() != "formulation" && it.key() != "mu") throw InputError(sp + ": overrides." + it.key() + ": unknown field");
+  if (ov.contains("formulation")) overrides.formulation = stringField(ov, "formulation", sp, "overrides");
+  if (ov.contains("mu")) overrides.mu = numberField(ov, "mu", sp, "overrides");
   scenario = applyOverrides(scenario, overrides);
   ScenarioSetup setup = buildScenarioSetup(scenario);
-  const std::string root_link = requireField(solution, "root_link", sp).get<std::string>();
-  const Eigen::Isometry3d root_pose = poseFromJson(requireField(solution, "root_pose", sp), sp);
-  BSpline motion = splineFromJson(requireField(solution, "motion_spline", sp), sp + ": motion_spline");
-  const BSpline force_spline = splineFromJson(requireField(solution, "force_spline", sp), sp + ": force_spline");
-  const ForceOptimizationInput input = assembleInput(scenario, std::move(setup), std::move(motion), root_link, root_pose);
+  const std::string root_link = stringField(sol, "root_link", sp, "");
+  if (!setup.model->hasLink(root_link)) throw InputError(sp + ": root_link: not a link of the robot: '" + root_link + "'");
+  const Eigen::Isometry3d root_pose = poseFromJson(field(sol, "root_pose", sp, ""), sp);
+  BSpline motion = splineFromJson(field(sol, "motion_spline", sp, ""), sp + ": motion_spline");
+  BSpline force_spline = splineFromJson(field(sol, "force_spline", sp, ""), sp + ": force_spline");
+  if (motion.dimension() != setup.model->nq())
+    throw InputError(sp + ": motion_spline: dimension " + std::to_string(motion.dimension()) + ", expected nq = " +
+                     std::to_string(setup.model->nq()));
+  if (field(sol, "joint_names", sp, "") != nlohmann::json(setup.model->jointNames()))
+    throw InputError(sp + ": joint_names: not the joints of " + scenario.robot.urdf.string());
+  checkScenarioSizes(scenario, motion.t1() - motion.t0());
+  ForceOptimizationInput input = assembleInput(scenario, std::move(setup), std::move(motion), root_link, root_pose);
   if (force_spline.dimension() != input.contacts.reducedDimension())
     throw InputError(sp + ": force_spline: dimension " + std::to_string(force_spline.dimension()) + ", expected 3k - 6 = " +
                      std::to_string(input.contacts.reducedDimension()));
+  if (force_spline.t0() != input.motion.t0() || force_spline.t1() != input.motion.t1())
+    throw InputError(sp + ": force_spline: its time range is not the motion's");
   std::vector<std::pair<double, double>> intervals;
-  try {
-    for (const auto& iv : solution.at("intervals")) intervals.emplace_back(iv.at(0).get<double>(), iv.at(1).get<double>());
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(sp + ": intervals: " + e.what());
+  for (const nlohmann::json& iv : arrayField(sol, "intervals", sp, "")) {
+    if (!iv.is_array() || iv.size() != 2 || !iv[0].is_number() || !iv[1].is_number())
+      throw InputError(sp + ": intervals: expected a list of [t0, t1] pairs");
+    const double a = iv[0].get<double>(), b = iv[1].get<double>();
+    if (!(a >= input.motion.t0() && a < b && b <= input.motion.t1()))
+      throw InputError(sp + ": intervals: [" + std::to_string(a) + ", " + std::to_string(b) +
+                       "] is not an interval of the motion's time range");
+    intervals.emplace_back(a, b);
   }
-  const Model& model = *input.model;
-  const double weight = model.totalMass() * kGravity;
-  ForceEvaluator evaluator(input, force_spline);
+  return RebuiltRun{std::move(scenario), std::move(input), std::move(force_spline), std::move(intervals)};
+}
 
-  OutputCheck out;
-  out.status = requireField(report, "status", rp).get<std::string>();
-  auto add = [&](CheckRow row, bool agreement) {
+/// Collects the table rows and the verdicts.
+class CheckBuilder {
+ public:
+  explicit CheckBuilder(OutputCheck& out) : out_(out) {}
+
+  /// A row that must hold for the files to agree with the recomputation (agreement) or for the
+  /// solution to be valid.
+  void add(CheckRow row, bool agreement) {
     if (!row.ok) {
-      (agreement ? out.agrees : out.valid) = false;
-      out.problems.push_back(row.quantity + ": " + row.verdict);
+      (agreement ? out_.agrees : out_.valid) = false;
+      out_.problems.push_back(row.quantity + ": " + row.verdict);
     }
-    out.rows.push_back(std::move(row));
-  };
-
-  // --- The CSV files against the exact functions. ---
-  ForceSample s;
-  evaluator.evaluate(evaluator.t0(), s);
-  std::vector<std::pair<std::string, int>> points;
-  for (const PointSample& p : s.points) points.emplace_back(p.contact, p.index);
-  if (forces.columns != forceColumns(points))
-    throw InputError(forces_path.string() + ": the columns do not match the contact points of the scenario (expected t, " +
-                     forceColumns(points)[1] + ", ...; " + std::to_string(forceColumns(points).size()) + " columns)");
-  if (trajectory.columns != trajectoryColumns(model))
-    throw InputError(trajectory_path.string() + ": the columns do not match the robot's joints");
-  const std::vector<double> times = outputTimes(evaluator.t0(), evaluator.t1(), scenario.output.rate);
-  if (forces.values.rows() != static_cast<Eigen::Index>(times.size()) || trajectory.values.rows() != forces.values.rows())
-    throw InputError(dir.string() + ": forces.csv / trajectory.csv have " + std::to_string(forces.values.rows()) + " / " +
-                     std::to_string(trajectory.values.rows()) + " rows, expected " + std::to_string(times.size()) +
-                     " (output rate " + std::to_string(scenario.output.rate) + " Hz)");
-  out.csv_samples = static_cast<int>(times.size());
-
-  std::map<std::string, double> mu_reported;
-  for (const auto& c : requireField(report, "contacts", rp))
-    mu_reported[c.at("name").get<std::string>()] = c.at("mu").get<double>();
-  double mu_diff = 0.0;
-  for (const auto& [name, i] : points) {
-    if (!mu_reported.count(name)) throw InputError(rp + ": contacts: no entry for contact '" + name + "'");
-    mu_diff = std::max(mu_diff, std::abs(mu_reported[name] - input.contacts.surface(input.contacts.find(name)).mu));
+    out_.rows.push_back(std::move(row));
   }
-
-  double time_diff = 0, force_diff = 0, position_diff = 0, normal_diff = 0, joint_diff = 0, base_diff = 0;
-  double csv_fed = 0, csv_min_fn = kInf, csv_min_margin = kInf, csv_max_ratio = 0;
-  for (Eigen::Index r = 0; r < forces.values.rows(); ++r) {
-    const double t = times[static_cast<std::size_t>(r)];
-    time_diff = std::max({time_diff, std::abs(forces.values(r, 0) - t), std::abs(trajectory.values(r, 0) - t)});
-    evaluator.evaluate(t, s);
-    Eigen::Matrix<double, 6, 1> wrench = -s.wrench_df;  // FED residual from the file's p and f
-    for (std::size_t k = 0; k < s.points.size(); ++k) {
-      const auto o = static_cast<Eigen::Index>(1 + 9 * k);
-      const Eigen::Vector3d p = forces.values.row(r).segment<3>(o).transpose();
-      const Eigen::Vector3d f = forces.values.row(r).segment<3>(o + 3).transpose();
-      const Eigen::Vector3d n = forces.values.row(r).segment<3>(o + 6).transpose();
-      position_diff = std::max(position_diff, (p - s.points[k].position).cwiseAbs().maxCoeff());
-      force_diff = std::max(force_diff, (f - s.points[k].force).cwiseAbs().maxCoeff());
-      normal_diff = std::max(normal_diff, (n - s.points[k].normal_inward).cwiseAbs().maxCoeff());
-      wrench.head<3>() += f;
-      wrench.tail<3>() += p.cross(f);
-      const double mu = mu_reported[s.points[k].contact];
-      const double fn = n.dot(f);
-      const double ft = (f - fn * n).norm();
-      csv_min_fn = std::min(csv_min_fn, fn);
-      csv_min_margin = std::min(csv_min_margin, mu * fn - ft);
-      csv_max_ratio = std::max(csv_max_ratio, fn > 0 ? ft / (mu * fn) : kInf);
-    }
-    csv_fed = std::max(csv_fed, wrench.cwiseAbs().maxCoeff());
-    // trajectory.csv
-    const Eigen::Vector3d base = trajectory.values.row(r).segment<3>(1).transpose();
-    const Eigen::Quaterniond qf(trajectory.values(r, 4), trajectory.values(r, 5), trajectory.values(r, 6), trajectory.values(r, 7));
-    Eigen::Quaterniond qe(s.urdf_root_pose.linear());
-    qe.normalize();
-    const double qdiff = std::min((qf.coeffs() - qe.coeffs()).cwiseAbs().maxCoeff(), (qf.coeffs() + qe.coeffs()).cwiseAbs().maxCoeff());
-    base_diff = std::max({base_diff, (base - s.urdf_root_pose.translation()).cwiseAbs().maxCoeff(), qdiff});
-    Eigen::Index c = 8;
-    for (const JointInfo& j : model.joints())
-      if (j.type != JointType::Fixed)
-        joint_diff = std::max(joint_diff, std::abs(trajectory.values(r, c++) - (j.coordinateScale * s.q(j.coordinate) + j.coordinateBias)));
-  }
-
-  auto agreement = [&](const std::string& what, double diff, double limit) {
+  /// |file - recomputation| <= limit.
+  void agreement(const std::string& what, double diff, double limit) {
     CheckRow row{what, kNaN, kNaN, diff, limit, "ok", diff <= limit};
     if (!row.ok) {
       char buf[160];
@@ -173,22 +231,172 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
       row.verdict = buf;
     }
     add(row, true);
-  };
-  agreement("sample times [s]", time_diff, 1e-12 * std::max(1.0, evaluator.t1()));
-  agreement("report.json mu vs scenario", mu_diff, 0.0);
-  agreement("forces.csv positions [m]", position_diff, 1e-10);
-  agreement("forces.csv forces [N]", force_diff, 1e-9 * weight);
-  agreement("forces.csv normals", normal_diff, 1e-12);
-  agreement("trajectory.csv base pose", base_diff, 1e-10);
-  agreement("trajectory.csv joints [rad]", joint_diff, 1e-10);
+  }
+  /// A report.json fact (no tolerance beyond rounding) against the recomputation.
+  void fact(const std::string& what, double reported, double recomputed) {
+    const double diff = std::abs(reported - recomputed);
+    CheckRow row{what, reported, recomputed, kNaN, kNaN, "ok",
+                 diff <= kExactTolerance * std::max(1.0, std::abs(recomputed))};
+    if (!row.ok) row.verdict = "report.json disagrees with the recomputation";
+    add(row, true);
+  }
 
-  // --- The dense check: recomputed, compared with report.json, and within its limits. ---
-  ForceOptimizationResult result{SolverResults{}, force_spline};
-  result.intervals = intervals;
-  const DenseCheck dc = denseCheck(evaluator, input, result, times);
-  out.dense_samples = dc.samples;
-  const nlohmann::json& rdc = requireField(report, "dense_check", rp);
+ private:
+  OutputCheck& out_;
+};
+
+/// Extremes of the dense-check quantities computed from forces.csv itself.
+struct CsvExtremes {
+  double fed = 0, min_fn = kInf, min_margin = kInf, max_ratio = 0;
+};
+
+/// forces.csv, trajectory.csv and surface_forces.csv against the recomputed tables, and the
+/// Newton-Euler residual and cone margins from forces.csv's own numbers.
+CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEvaluator& evaluator,
+                            const std::vector<double>& times, const std::map<std::string, double>& mu, double weight,
+                            CheckBuilder& check) {
+  const OutputTables expected = sampleOutputs(run.input, evaluator, times);
+  const auto requireShape = [&](const CsvTable& file, const CsvTable& want, const char* name) {
+    if (file.columns != want.columns)
+      throw InputError((f.dir / name).string() + ": the columns are not those of the scenario's contact points and joints (expected " +
+                       std::to_string(want.columns.size()) + " columns: " + want.columns.front() + ", " +
+                       want.columns[std::min<std::size_t>(1, want.columns.size() - 1)] + ", ...)");
+    if (file.values.rows() != want.values.rows())
+      throw InputError((f.dir / name).string() + ": " + std::to_string(file.values.rows()) + " rows, expected " +
+                       std::to_string(want.values.rows()) + " (output rate " +
+                       std::to_string(run.scenario.output.rate) + " Hz)");
+  };
+  requireShape(f.forces, expected.forces, "forces.csv");
+  requireShape(f.trajectory, expected.trajectory, "trajectory.csv");
+  requireShape(f.surface_forces, expected.surface_forces, "surface_forces.csv");
+
+  double time_diff = 0, force_diff = 0, position_diff = 0, normal_diff = 0, joint_diff = 0, base_diff = 0;
+  double surface_diff = 0, surface_invariant = 0;
+  CsvExtremes x;
+  ForceSample s;
+  const std::size_t npoints = expected.points.size();
+  for (Eigen::Index r = 0; r < f.forces.values.rows(); ++r) {
+    const double t = times[static_cast<std::size_t>(r)];
+    time_diff = std::max({time_diff, std::abs(f.forces.values(r, 0) - t), std::abs(f.trajectory.values(r, 0) - t),
+                          std::abs(f.surface_forces.values(r, 0) - t)});
+    evaluator.evaluate(t, s);
+    Eigen::Matrix<double, 6, 1> wrench = -s.wrench_df;  // FED residual from the file's p and f
+    for (std::size_t k = 0; k < npoints; ++k) {
+      const auto o = static_cast<Eigen::Index>(1 + 9 * k);
+      const Eigen::Vector3d p = f.forces.values.row(r).segment<3>(o).transpose();
+      const Eigen::Vector3d fw = f.forces.values.row(r).segment<3>(o + 3).transpose();
+      const Eigen::Vector3d n = f.forces.values.row(r).segment<3>(o + 6).transpose();
+      position_diff = std::max(position_diff, (p - s.points[k].position).cwiseAbs().maxCoeff());
+      force_diff = std::max(force_diff, (fw - s.points[k].force).cwiseAbs().maxCoeff());
+      normal_diff = std::max(normal_diff, (n - s.points[k].normal_inward).cwiseAbs().maxCoeff());
+      wrench.head<3>() += fw;
+      wrench.tail<3>() += p.cross(fw);
+      const double m = mu.at(s.points[k].contact);
+      const double fn = n.dot(fw);
+      const double ft = (fw - fn * n).norm();
+      x.min_fn = std::min(x.min_fn, fn);
+      x.min_margin = std::min(x.min_margin, m * fn - ft);
+      x.max_ratio = std::max(x.max_ratio, fn > 0 ? ft / (m * fn) : kInf);
+      // surface_forces.csv: the same force in the surface frame (t1, t2, n): equal to the
+      // recomputation, and (a rotation keeps lengths, n is the frame's third axis) of the same
+      // length and normal component as forces.csv's.
+      const Eigen::Vector3d fs = f.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
+      const Eigen::Vector3d fs_expected =
+          expected.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
+      surface_diff = std::max(surface_diff, (fs - fs_expected).cwiseAbs().maxCoeff());
+      surface_invariant = std::max({surface_invariant, std::abs(fs.norm() - fw.norm()), std::abs(fs.z() - fn)});
+    }
+    x.fed = std::max(x.fed, wrench.cwiseAbs().maxCoeff());
+    base_diff = std::max(base_diff, (f.trajectory.values.row(r).segment<7>(1) - expected.trajectory.values.row(r).segment<7>(1))
+                                        .cwiseAbs()
+                                        .maxCoeff());
+    const Eigen::Index nj = f.trajectory.values.cols() - 8;
+    if (nj > 0)
+      joint_diff = std::max(joint_diff, (f.trajectory.values.row(r).tail(nj) - expected.trajectory.values.row(r).tail(nj))
+                                            .cwiseAbs()
+                                            .maxCoeff());
+  }
+  check.agreement("sample times [s]", time_diff, 1e-12 * std::max(1.0, evaluator.t1()));
+  check.agreement("forces.csv positions [m]", position_diff, kGeometryTolerance);
+  check.agreement("forces.csv forces [N]", force_diff, kRelativeTolerance * weight);
+  check.agreement("forces.csv normals", normal_diff, kUnitVectorTolerance);
+  check.agreement("surface_forces.csv forces [N]", surface_diff, kRelativeTolerance * weight);
+  check.agreement("surface_forces.csv vs forces.csv [N]", surface_invariant, kRelativeTolerance * weight);
+  check.agreement("trajectory.csv base pose", base_diff, kGeometryTolerance);
+  check.agreement("trajectory.csv joints [rad]", joint_diff, kGeometryTolerance);
+  return x;
+}
+
+/// report.json's numbers that are facts of the model and the scenario, and the contacts it lists.
+std::map<std::string, double> compareReportFacts(const OutputFiles& f, const RebuiltRun& run, double weight,
+                                                 CheckBuilder& check) {
+  const std::string& rp = f.report_file;
+  const ContactSet& contacts = run.input.contacts;
+  check.fact("report.json mass_kg", numberField(f.report, "mass_kg", rp, ""), run.input.model->totalMass());
+  check.fact("report.json weight_n", numberField(f.report, "weight_n", rp, ""), weight);
+  check.fact("solution.json output_rate_hz", numberField(f.solution, "output_rate_hz", f.solution_file, ""),
+             run.scenario.output.rate);
+  std::map<std::string, double> mu;
+  double mu_diff = 0, point_diff = 0, normal_diff = 0;
+  bool same_links = true;
+  const nlohmann::json& listed = arrayField(f.report, "contacts", rp, "");
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    const std::string path = "contacts[" + std::to_string(i) + "]";
+    const nlohmann::json& c = listed[i];
+    if (!c.is_object()) throw InputError(rp + ": " + path + ": expected a map");
+    const std::string name = stringField(c, "name", rp, path);
+    const Eigen::Index si = contacts.find(name);
+    if (si < 0) throw InputError(rp + ": " + path + ".name: no contact '" + name + "' in the scenario");
+    if (mu.count(name)) throw InputError(rp + ": " + path + ".name: contact '" + name + "' listed twice");
+    const ContactSurface& surface = contacts.surface(si);
+    mu[name] = numberField(c, "mu", rp, path);
+    mu_diff = std::max(mu_diff, std::abs(mu[name] - surface.mu));
+    same_links = same_links && stringField(c, "link", rp, path) == surface.link &&
+                 boolField(c, "root", rp, path) == (surface.name == contacts.root().name);
+    const nlohmann::json& points = arrayField(c, "points", rp, path);
+    if (static_cast<Eigen::Index>(points.size()) != surface.points.cols())
+      throw InputError(rp + ": " + path + ".points: " + std::to_string(points.size()) + " points, the surface has " +
+                       std::to_string(surface.points.cols()));
+    for (std::size_t k = 0; k < points.size(); ++k)
+      point_diff = std::max(point_diff, (vector3(points[k], rp + ": " + path + ".points") -
+                                         surface.points.col(static_cast<Eigen::Index>(k)))
+                                            .cwiseAbs()
+                                            .maxCoeff());
+    normal_diff = std::max(normal_diff, (vector3(field(c, "inward_normal", rp, path), rp + ": " + path + ".inward_normal") -
+                                         surface.inwardNormal())
+                                            .cwiseAbs()
+                                            .maxCoeff());
+  }
+  for (Eigen::Index si = 0; si < static_cast<Eigen::Index>(contacts.surfaces().size()); ++si)
+    if (!mu.count(contacts.surface(si).name))
+      throw InputError(rp + ": contacts: no entry for contact '" + contacts.surface(si).name + "'");
+  check.agreement("report.json mu vs scenario", mu_diff, 0.0);
+  check.agreement("report.json contact points [m]", point_diff, kGeometryTolerance);
+  check.agreement("report.json contact normals", normal_diff, kUnitVectorTolerance);
+  check.add(CheckRow{"report.json contact links and root", kNaN, kNaN, kNaN, kNaN,
+                     same_links ? "ok" : "report.json disagrees with the scenario", same_links},
+            true);
+  return mu;
+}
+
+/// The dense check recomputed, compared with report.json's, and within its limits.
+void compareDenseCheck(const OutputFiles& f, const DenseCheck& dc, const CsvExtremes& csv, double weight,
+                       CheckBuilder& check) {
+  const std::string& rp = f.report_file;
+  const nlohmann::json& rdc = field(f.report, "dense_check", rp, "");
+  if (!rdc.is_object()) throw InputError(rp + ": dense_check: expected a map");
   const DenseCheckLimits limits;
+  check.fact("report.json dense_check.fed_residual_limit", numberField(rdc, "fed_residual_limit", rp, "dense_check"),
+             limits.fed_relative * weight);
+  check.fact("report.json dense_check.margin_limit", numberField(rdc, "margin_limit", rp, "dense_check"),
+             limits.min_margin);
+  check.fact("report.json dense_check.samples", numberField(rdc, "samples", rp, "dense_check"), dc.samples);
+  const bool passes = denseCheckPasses(dc, weight, limits);
+  const bool reported_pass = boolField(rdc, "passed", rp, "dense_check");
+  check.add(CheckRow{"report.json dense_check.passed", reported_pass ? 1.0 : 0.0, passes ? 1.0 : 0.0, kNaN, kNaN,
+                     reported_pass == passes ? "ok" : "report.json disagrees with the recomputation",
+                     reported_pass == passes},
+            true);
   struct Quantity {
     const char* name;
     const char* key;
@@ -197,12 +405,13 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
     double tolerance;
   };
   const Quantity quantities[] = {
-      {"max FED residual [N, N m]", "max_fed_residual", dc.max_fed_residual, csv_fed, limits.fed_relative * weight, true,
-       1e-9 * weight},
-      {"min normal force [N]", "min_normal_force", dc.min_normal_force, csv_min_fn, limits.min_margin, false, 1e-9 * weight},
-      {"min cone margin mu f_n - |f_t| [N]", "min_cone_margin", dc.min_cone_margin, csv_min_margin, limits.min_margin, false,
-       1e-9 * weight},
-      {"max cone ratio |f_t| / (mu f_n)", "max_cone_ratio", dc.max_cone_ratio, csv_max_ratio, kNaN, true, 1e-9},
+      {"max FED residual [N, N m]", "max_fed_residual", dc.max_fed_residual, csv.fed, limits.fed_relative * weight, true,
+       kRelativeTolerance * weight},
+      {"min normal force [N]", "min_normal_force", dc.min_normal_force, csv.min_fn, limits.min_margin, false,
+       kRelativeTolerance * weight},
+      {"min cone margin mu f_n - |f_t| [N]", "min_cone_margin", dc.min_cone_margin, csv.min_margin, limits.min_margin,
+       false, kRelativeTolerance * weight},
+      {"max cone ratio |f_t| / (mu f_n)", "max_cone_ratio", dc.max_cone_ratio, csv.max_ratio, kNaN, true, 1e-9},
   };
   for (const Quantity& q : quantities) {
     CheckRow row{q.name, reportNumber(rdc, q.key, rp, "dense_check"), q.recomputed, q.csv, q.limit, "ok", true};
@@ -212,7 +421,7 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
     if (!same || !csv_inside) {
       row.ok = false;
       row.verdict = !same ? "report.json disagrees with the recomputation" : "forces.csv is more extreme than the dense check";
-      add(row, true);
+      check.add(row, true);
       continue;
     }
     if (!std::isnan(q.limit)) {
@@ -223,12 +432,37 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
         row.verdict = "violates the limit";
       }
     }
-    add(row, false);
+    check.add(row, false);
   }
-  CheckRow status_row{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, out.status,
-                      out.status == "solved" || out.status == "solved_to_acceptable_level"};
-  if (!status_row.ok) status_row.verdict = "not solved: " + out.status;
-  add(status_row, false);
+}
+
+}  // namespace
+
+OutputCheck checkOutputDirectory(const fs::path& dir) {
+  const OutputFiles files = readOutputFiles(dir);
+  const RebuiltRun run = rebuildRun(files);
+  const double weight = run.input.model->totalMass() * kGravity;
+  ForceEvaluator evaluator(run.input, run.force_spline);
+
+  OutputCheck out;
+  out.status = stringField(files.report, "status", files.report_file, "");
+  const nlp::SolverStatus status = statusFromString(out.status, files.report_file);
+  CheckBuilder check(out);
+  const std::map<std::string, double> mu = compareReportFacts(files, run, weight, check);
+  const std::vector<double> times = outputTimes(evaluator.t0(), evaluator.t1(), run.scenario.output.rate);
+  out.csv_samples = static_cast<int>(times.size());
+  const CsvExtremes csv = compareCsvFiles(files, run, evaluator, times, mu, weight, check);
+
+  ForceOptimizationResult result{SolverResults{}, run.force_spline};
+  result.intervals = run.intervals;
+  const DenseCheck dc = denseCheck(evaluator, run.input, result, times);
+  out.dense_samples = dc.samples;
+  compareDenseCheck(files, dc, csv, weight, check);
+
+  const bool solved = nlp::isSolved(status);
+  check.add(CheckRow{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, solved ? out.status : "not solved: " + out.status,
+                     solved},
+            false);
   return out;
 }
 
@@ -241,11 +475,11 @@ std::string formatCheckTable(const OutputCheck& c) {
     std::snprintf(b, sizeof b, "%.6g", v);
     return std::string(b);
   };
-  std::snprintf(line, sizeof line, "%-36s %14s %14s %14s %14s  %s\n", "quantity", "report.json", "recomputed", "from CSV",
+  std::snprintf(line, sizeof line, "%-42s %14s %14s %14s %14s  %s\n", "quantity", "report.json", "recomputed", "from CSV",
                 "limit", "verdict");
   s += line;
   for (const CheckRow& r : c.rows) {
-    std::snprintf(line, sizeof line, "%-36s %14s %14s %14s %14s  %s\n", r.quantity.c_str(), num(r.reported).c_str(),
+    std::snprintf(line, sizeof line, "%-42s %14s %14s %14s %14s  %s\n", r.quantity.c_str(), num(r.reported).c_str(),
                   num(r.recomputed).c_str(), num(r.from_csv).c_str(), num(r.limit).c_str(), r.verdict.c_str());
     s += line;
   }

@@ -8,8 +8,10 @@
 #include <istream>
 #include <ostream>
 #include <set>
+#include <sstream>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 
 namespace contacto::io {
 
@@ -115,8 +117,7 @@ CsvTable parseCsv(std::istream& in, const std::string& source) {
 }
 
 CsvTable readCsv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the CSV file");
+  std::istringstream in(withoutUtf8Bom(readInputFile(path.string(), "CSV file", kMaxCsvBytes)));
   return parseCsv(in, path.string());
 }
 

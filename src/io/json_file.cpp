@@ -5,15 +5,41 @@
 
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 
 namespace contacto::io {
 
+namespace {
+constexpr int kMaxJsonNesting = 256;
+}  // namespace
+
 nlohmann::json readJson(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the JSON file");
+  const std::string text = readInputFile(path.string(), "JSON file", kMaxJsonBytes);
+  // nlohmann's parser recurses per nesting level: deep text is refused first (contacto's JSON files
+  // nest 5 levels).
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonNesting)
+        throw InputError(path.string() + ": malformed JSON: nested more than " + std::to_string(kMaxJsonNesting) +
+                         " levels deep");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": malformed JSON: " + e.what());
   }
 }

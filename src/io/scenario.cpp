@@ -1,10 +1,11 @@
 #include "contacto/io/scenario.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
+#include "contacto/core/output_folder.hpp"
+#include "contacto/io/input_limits.hpp"
 #include "contacto/io/yaml_field.hpp"
 
 namespace contacto::io {
@@ -33,15 +34,25 @@ namespace {
 fs::path existingFile(const YamlField& f, const fs::path& base_dir) {
   const fs::path p = fs::path(f.string());
   const fs::path resolved = (p.is_absolute() ? p : base_dir / p).lexically_normal();
-  if (!fs::is_regular_file(resolved))
-    f.fail("file '" + p.string() + "' not found (looked for " + resolved.string() + ")");
+  if (resolved.string().size() > kMaxPathLength)
+    f.fail("path of " + std::to_string(resolved.string().size()) + " characters; at most " +
+           std::to_string(kMaxPathLength) + " accepted");
+  std::error_code ec;
+  const fs::file_status st = fs::status(resolved, ec);
+  if (fs::is_directory(st)) f.fail("'" + p.string() + "' is a folder, expected a file");
+  if (!fs::exists(st)) f.fail("file '" + displayPath(p) + "' not found (looked for " + displayPath(resolved) + ")");
+  if (!fs::is_regular_file(st)) f.fail("'" + p.string() + "' is not a regular file (a device, a pipe or a socket)");
   return resolved;
 }
 
 Eigen::Isometry3d readPose(const YamlField& f) {
   f.requireMap({"position", "orientation", "rpy"});
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = f.required("position").vector(3);
+  const YamlField position = f.required("position");
+  T.translation() = position.vector(3);
+  if (!(T.translation().norm() <= kMaxBaseDistance))
+    position.fail("expected a position within " + std::to_string(static_cast<int>(kMaxBaseDistance)) +
+                  " m of the origin (the FED parametrization loses precision far from it)");
   const YamlField q = f.child("orientation"), rpy = f.child("rpy");
   if (q.present() && rpy.present()) rpy.fail("give either orientation (quaternion w, x, y, z) or rpy, not both");
   if (q.present()) {
@@ -56,6 +67,14 @@ Eigen::Isometry3d readPose(const YamlField& f) {
                      .toRotationMatrix();
   }
   return T;
+}
+
+/// A friction coefficient: > 0, and within the bounds the force layer computes with (mu^2 must not
+/// overflow or underflow).
+double frictionCoefficient(const YamlField& f) {
+  const double mu = f.positive();
+  if (!(mu >= kMinFriction && mu <= kMaxFriction)) f.expected("a friction coefficient in [1e-06, 1000]");
+  return mu;
 }
 
 void readRobot(const YamlField& f, const fs::path& base, ScenarioRobot& r) {
@@ -83,14 +102,14 @@ void readContacts(const YamlField& f, const fs::path& base, ScenarioContacts& c)
         for (const auto& s : c.surfaces) used = used || s == name;
         if (!used) value.fail("surface '" + name + "' is not in contacts.surfaces");
       }
-      c.surface_mu[name] = value.positive();
+      c.surface_mu[name] = frictionCoefficient(value);
     }
     for (const auto& s : c.surfaces)
       if (!c.surface_mu.count(s)) mu.fail("no friction coefficient for surface '" + s + "'");
   } else {
-    c.mu = mu.positive();
+    c.mu = frictionCoefficient(mu);
   }
-  c.scale = f.child("scale").positive(1.0);
+  c.scale = f.child("scale").present() ? f.child("scale").numberIn(kMinScale, kMaxScale) : 1.0;
 }
 
 void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
@@ -105,6 +124,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
                   "posture_weights"});
     p.kind = g.required("kind").oneOf({"lower_com", "single_support_lower_com", "sway_com"});
     p.duration = g.required("duration").positive();
+    if (!(p.duration <= kMaxMotionDuration))
+      g.child("duration").expected("a duration <= " + std::to_string(static_cast<int>(kMaxMotionDuration)) + " s");
     p.com_offset = g.child("com_offset").number(p.com_offset);
     p.sway_frequency = g.child("sway_frequency").positive(p.sway_frequency);
     p.sway_ramp = g.child("sway_ramp").positive(p.sway_ramp);
@@ -117,10 +138,14 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     p.foot_lift = g.child("foot_lift").nonNegative(p.foot_lift);
     if (g.child("support_point").present()) p.support_point = Eigen::Vector3d(g.child("support_point").vector(3));
     p.degree = g.child("degree").integer(3, 9, p.degree);
-    p.control_points = g.child("control_points").integer(p.degree + 1, 10000, p.control_points);
+    p.control_points = g.child("control_points").integer(p.degree + 1, kMaxMotionControlPoints, p.control_points);
     p.keyframe_step = g.child("keyframe_step").positive(p.keyframe_step);
     if (!(p.keyframe_step <= p.duration / 4))
       g.child("keyframe_step").fail("expected a step <= duration / 4");
+    if (!(p.duration / p.keyframe_step <= kMaxKeyframes))
+      g.child("keyframe_step").fail("expected a step >= duration / " + std::to_string(kMaxKeyframes) + " = " +
+                                    std::to_string(p.duration / kMaxKeyframes) + " s (at most " +
+                                    std::to_string(kMaxKeyframes) + " IK keyframes)");
     p.posture_weight = g.child("posture_weight").nonNegative(p.posture_weight);
     if (const YamlField w = g.child("posture_weights"); w.present())
       for (const auto& [joint, value] : w.entries()) p.posture_weights.emplace_back(joint, value.nonNegative());
@@ -130,11 +155,26 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     csv.requireMap({"file", "degree", "control_points", "span_duration"});
     p.file = existingFile(csv.required("file"), base);
     p.degree = csv.child("degree").integer(3, 9, p.degree);
-    p.control_points = csv.child("control_points").integer(0, 100000, p.control_points);
+    p.control_points = csv.child("control_points").integer(0, kMaxMotionControlPoints, p.control_points);
     if (p.control_points != 0 && p.control_points < p.degree + 1)
       csv.child("control_points").expected("0 (automatic) or an integer >= degree + 1 = " + std::to_string(p.degree + 1));
     p.span_duration = csv.child("span_duration").positive(p.span_duration);
+    if (!(p.span_duration >= kMaxMotionDuration / kMaxMotionControlPoints))
+      csv.child("span_duration").expected("a span >= " + std::to_string(kMaxMotionDuration / kMaxMotionControlPoints) + " s");
   }
+}
+
+/// Sizes that follow from the motion's duration: interval count, output samples.
+void checkSizes(const YamlField& root, const Scenario& s, double duration) {
+  const YamlField intervals = root.child("intervals").child("max_length");
+  if (s.intervals.boundaries.empty() && !(duration / s.intervals.max_length <= kMaxIntervals))
+    intervals.fail("expected a length >= duration / " + std::to_string(kMaxIntervals) + " = " +
+                   std::to_string(duration / kMaxIntervals) + " s (at most " + std::to_string(kMaxIntervals) +
+                   " constraint intervals), got " + std::to_string(s.intervals.max_length));
+  if (!(s.output.rate * duration <= kMaxOutputSamples))
+    root.child("output").child("rate").fail("rate x duration = " + std::to_string(s.output.rate * duration) +
+                                            " output samples; at most " +
+                                            std::to_string(static_cast<long long>(kMaxOutputSamples)) + " accepted");
 }
 
 }  // namespace
@@ -156,7 +196,8 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
   if (const YamlField f = root.child("forces"); f.present()) {
     f.requireMap({"degree", "control_points", "regularization"});
     s.forces.degree = f.child("degree").integer(1, 7, s.forces.degree);
-    s.forces.control_points = f.child("control_points").integer(s.forces.degree + 1, 100000, s.forces.control_points);
+    s.forces.control_points =
+        f.child("control_points").integer(s.forces.degree + 1, kMaxForceControlPoints, s.forces.control_points);
     s.forces.regularization = f.child("regularization").nonNegative(s.forces.regularization);
   }
   if (const YamlField f = root.child("constraints"); f.present()) {
@@ -164,7 +205,7 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
     if (f.child("formulation").present())
       s.constraints.formulation =
           f.child("formulation").oneOf({"continuous-min", "continuous-critical", "sampled", "hull"});
-    s.constraints.samples_per_interval = f.child("samples_per_interval").integer(1, 1000, 1);
+    s.constraints.samples_per_interval = f.child("samples_per_interval").integer(1, kMaxSamplesPerInterval, 1);
     if (f.child("friction").present()) s.constraints.friction = f.child("friction").oneOf({"cone", "pyramid"});
     s.constraints.taylor_order = f.child("taylor_order").integer(3, 7, s.constraints.taylor_order);
     if (f.child("strategy").present()) s.constraints.strategy = f.child("strategy").oneOf({"exchange", "direct"});
@@ -175,6 +216,8 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
     s.intervals.max_length = f.child("max_length").positive(s.intervals.max_length);
     if (const YamlField b = f.child("boundaries"); b.present()) {
       const auto items = b.items(2);
+      if (items.size() > static_cast<std::size_t>(kMaxIntervals) + 1)
+        b.expected("at most " + std::to_string(kMaxIntervals + 1) + " boundaries");
       for (std::size_t i = 0; i < items.size(); ++i) {
         const double t = items[i].number();
         if (i == 0 && t != 0.0) items[i].expected("0 (intervals start at t = 0)");
@@ -190,14 +233,17 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
     s.solver.acceptable_tolerance = f.child("acceptable_tolerance").positive(s.solver.acceptable_tolerance);
     s.solver.max_iterations = f.child("max_iterations").integer(0, 1000000, s.solver.max_iterations);
     s.solver.time_limit = f.child("time_limit").positive(s.solver.time_limit);
+    if (!(s.solver.time_limit <= kMaxSolverTime)) f.child("time_limit").expected("a limit <= 1e6 s");
     s.solver.print_level = f.child("print_level").integer(0, 12, s.solver.print_level);
     if (f.child("hessian").present()) s.solver.hessian = f.child("hessian").oneOf({"exact", "limited-memory"});
   }
   if (const YamlField f = root.child("output"); f.present()) {
     f.requireMap({"rate", "figures"});
     s.output.rate = f.child("rate").positive(s.output.rate);
+    if (!(s.output.rate <= kMaxRate)) f.child("rate").expected("a rate <= 100000 Hz");
     s.output.figures = f.child("figures").boolean(s.output.figures);
   }
+  if (s.motion.source == MotionSource::Generated) checkSizes(root, s, s.motion.generated.duration);
   if (s.motion.source == MotionSource::Generated && !s.intervals.boundaries.empty() &&
       std::abs(s.intervals.boundaries.back() - s.motion.generated.duration) > 1e-12)
     root.child("intervals").child("boundaries").fail("the last boundary must be the motion's duration " +
@@ -206,11 +252,13 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
 }
 
 Scenario loadScenario(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path.string(), path.has_parent_path() ? path.parent_path() : fs::path("."));
+  const std::string text = readInputFile(path.string(), "scenario file", kMaxYamlBytes);
+  return parseScenario(text, path.string(), path.has_parent_path() ? path.parent_path() : fs::path("."));
+}
+
+void checkScenarioSizes(const Scenario& s, double duration) {
+  const YamlField root(YAML::Node(), s.path.string(), "");
+  checkSizes(root, s, duration);
 }
 
 }  // namespace contacto::io

@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "contacto/contact/contacts_yaml.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/io/input_limits.hpp"
 #include "contacto/model/posture.hpp"
 #include "contacto/motion/joint_motion.hpp"
 #include "contacto/motion/motion_csv.hpp"
@@ -29,6 +31,13 @@ auto underField(const Scenario& s, const std::string& field, F&& f) -> decltype(
   }
 }
 
+/// A number as typed ("1e+308", "0"), not std::to_string's fixed notation.
+std::string formatForMessage(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace
 
 Scenario applyOverrides(Scenario s, const ScenarioOverrides& o) {
@@ -39,12 +48,13 @@ Scenario applyOverrides(Scenario s, const ScenarioOverrides& o) {
       known = known || n == *o.formulation;
       names += (names.empty() ? "" : ", ") + n;
     }
-    if (!known) throw InputError("--formulation: expected one of " + names + ", got " + *o.formulation);
+    if (!known) throw InputError("--formulation: expected one of " + names + ", got '" + *o.formulation + "'");
     s.constraints.formulation = *o.formulation;
   }
   if (o.mu) {
-    if (!std::isfinite(*o.mu) || !(*o.mu > 0.0))
-      throw InputError("--mu: expected a number > 0, got " + std::to_string(*o.mu));
+    if (!(*o.mu >= kMinFriction && *o.mu <= kMaxFriction))
+      throw InputError("--mu: expected a number > 0 (a friction coefficient in [1e-6, 1000]), got " +
+                       formatForMessage(*o.mu));
     s.contacts.mu = *o.mu;
     s.contacts.surface_mu.clear();
   }
@@ -90,7 +100,7 @@ ScenarioSetup buildScenarioSetup(const Scenario& s) {
   }
   if (!root_found)
     fail(s, "contacts.root", "no surface '" + s.contacts.root + "' among the contact surfaces (" + available + ")");
-  ContactSet contacts = underField(s, "contacts", [&] {
+  ContactSet contacts = underField(s, s.contacts.scale == 1.0 ? "contacts.root" : "contacts.root, contacts.scale", [&] {
     ContactSet set(chosen, s.contacts.root, s.contacts.file.string());
     return s.contacts.scale == 1.0 ? set : set.scaled(s.contacts.scale);
   });
@@ -217,6 +227,7 @@ ScenarioProblem buildScenarioProblem(const Scenario& s) {
   }();
   const double motion_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  checkScenarioSizes(s, motion.trajectory.t1() - motion.trajectory.t0());
   Eigen::VectorXd q_ref = setup.reference_posture;
   ForceOptimizationInput input =
       assembleInput(s, std::move(setup), motion.trajectory, motion.root_link, motion.root_pose);

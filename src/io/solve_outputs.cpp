@@ -316,7 +316,7 @@ FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const f
     for (const auto& [name, table] : {std::pair<const char*, const CsvTable*>{"trajectory.csv", &tables.trajectory},
                                       std::pair<const char*, const CsvTable*>{"forces.csv", &tables.forces},
                                       std::pair<const char*, const CsvTable*>{"surface_forces.csv", &tables.surface_forces}})
-      writeFileAtomically(tmp / name, [&](std::ostream& out) { writeCsv(out, *table); });
+      writeFileAtomically(tmp / name, [t = table](std::ostream& out) { writeCsv(out, *t); });  // clang 14: no binding captures
     fs::copy_file(run.scenario->path, tmp / "scenario.yaml");
     if (run.scenario->output.figures) {
       figures = makeFigures(plot_script, tmp);

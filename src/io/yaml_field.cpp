@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
+#include <yaml-cpp/depthguard.h>
 
 namespace contacto::io {
 
@@ -15,9 +17,16 @@ YamlField::YamlField(YAML::Node node, std::string file, std::string path, int li
 }
 
 YamlField YamlField::parse(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxYamlBytes)
+    throw InputError(file + ": YAML text of " + std::to_string(text.size()) + " bytes; at most " +
+                     std::to_string(kMaxYamlBytes) + " accepted");
+  requireTextEncoding(text, file);
   try {
-    YAML::Node root = YAML::Load(text);
+    YAML::Node root = YAML::Load(withoutUtf8Bom(text));
     return YamlField(root, file, "", 0);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: nested deeper than the parser's " +
+                     "limit (" + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::ParserException& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": malformed YAML: " + e.msg);
@@ -27,11 +36,7 @@ YamlField YamlField::parse(const std::string& text, const std::string& file) {
 }
 
 YamlField YamlField::loadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(readInputFile(path, "YAML file", kMaxYamlBytes), path);
 }
 
 std::string YamlField::where() const {
@@ -81,9 +86,12 @@ void YamlField::requireMap(std::initializer_list<const char*> allowed) const {
 
 YamlField YamlField::child(const std::string& key) const {
   const std::string p = path_.empty() ? key : path_ + "." + key;
-  if (!node_.IsMap()) return YamlField(YAML::Node(YAML::NodeType::Undefined), file_, p, line_);
+  // A missing key of a const node is an invalid ("zombie") node whose IsMap() throws: use a plain
+  // undefined node instead, so that absent fields chain (child("a").child("b")).
+  if (!node_.IsDefined() || !node_.IsMap()) return YamlField(YAML::Node(YAML::NodeType::Undefined), file_, p, line_);
   YAML::Node c = node_[key];
-  return YamlField(c, file_, p, c.IsDefined() ? -1 : line_);
+  if (!c.IsDefined()) return YamlField(YAML::Node(YAML::NodeType::Undefined), file_, p, line_);
+  return YamlField(c, file_, p, -1);
 }
 
 YamlField YamlField::required(const std::string& key) const {

@@ -1,12 +1,12 @@
 #include "contacto/model/posture.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <map>
 
 #include <yaml-cpp/yaml.h>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 
 namespace contacto {
 
@@ -15,9 +15,11 @@ std::string lineOf(const YAML::Node& n) { return "line " + std::to_string(n.Mark
 }  // namespace
 
 Eigen::VectorXd parsePosture(const Model& model, const std::string& yaml, const std::string& source) {
+  if (yaml.size() > kMaxYamlBytes) throw InputError(source + ": posture text larger than " + std::to_string(kMaxYamlBytes) + " bytes");
+  requireTextEncoding(yaml, source);
   YAML::Node doc;
   try {
-    doc = YAML::Load(yaml);
+    doc = YAML::Load(withoutUtf8Bom(yaml));
   } catch (const YAML::Exception& e) {
     throw InputError(source + ": malformed YAML: " + e.what());
   }
@@ -30,6 +32,7 @@ Eigen::VectorXd parsePosture(const Model& model, const std::string& yaml, const 
     std::string line;
   };
   std::vector<MimicValue> mimics;
+  std::map<std::string, std::string> seen;  // joint -> line of its first value
   for (const auto& kv : doc) {
     std::string name;
     try {
@@ -38,6 +41,8 @@ Eigen::VectorXd parsePosture(const Model& model, const std::string& yaml, const 
       throw InputError(source + ": " + lineOf(kv.first) + ": expected a joint name as key");
     }
     const std::string where = source + ": " + lineOf(kv.first) + ": joint '" + name + "'";
+    if (const auto [it, inserted] = seen.emplace(name, lineOf(kv.first)); !inserted)
+      throw InputError(where + ": duplicate key (first given on " + it->second + ")");
     double value = 0;
     if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
     try {
@@ -70,11 +75,7 @@ Eigen::VectorXd parsePosture(const Model& model, const std::string& yaml, const 
 }
 
 Eigen::VectorXd loadPosture(const Model& model, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open posture file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parsePosture(model, ss.str(), path);
+  return parsePosture(model, readInputFile(path, "posture file", kMaxYamlBytes), path);
 }
 
 }  // namespace contacto

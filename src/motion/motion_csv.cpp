@@ -10,6 +10,7 @@
 
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/whole_body_ik.hpp"
@@ -61,13 +62,24 @@ std::string shortNumber(double v) {
 
 }  // namespace
 
+namespace {
+// Bounds of a CSV motion (the scenario's own bounds: io/input_limits.hpp): beyond them the fit and
+// the force problem would run out of memory or time instead of failing with a message.
+constexpr double kMaxCsvTime = 1e6;           ///< [s] |t| of any sample
+constexpr double kMaxCsvDuration = 600.0;     ///< [s] last - first sample time
+constexpr double kMaxCsvBaseDistance = 1e3;   ///< [m] base.x, base.y, base.z
+}  // namespace
+
 MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const std::string& source,
                              const MotionCsvReadOptions& options) {
   const int nq = model.nq();
   if (options.default_posture.size() != 0 && options.default_posture.size() != nq)
     throw InputError(source + ": default posture has " + std::to_string(options.default_posture.size()) +
                      " entries, the model has nq = " + std::to_string(nq));
-  std::istringstream in(text);
+  if (text.size() > kMaxCsvBytes)
+    throw InputError(source + ": motion CSV larger than " + std::to_string(kMaxCsvBytes) + " bytes");
+  requireTextEncoding(text, source);
+  std::istringstream in(withoutUtf8Bom(text));
   std::string line;
   int line_no = 0;
   // Header: first non-empty line.
@@ -154,6 +166,11 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
       if (!std::isfinite(v)) fail(source, line_no, col, "column '" + header[c] + "': non-finite value '" + cell + "'");
       if (c == 0) {
         t = v;
+        if (!(std::abs(t) <= kMaxCsvTime))
+          fail(source, line_no, col, "time " + cell + " s: expected |t| <= 1e6 s");
+        if (!times.empty() && t - times.front() > kMaxCsvDuration)
+          fail(source, line_no, col, "time " + cell + " s: the motion would last more than " +
+                                         shortNumber(kMaxCsvDuration) + " s (at most 600 s accepted)");
         if (!times.empty() && !(t > times.back()))
           fail(source, line_no, col, "time " + cell + " is not greater than the previous time " +
                                          shortNumber(times.back()) + " (times must increase strictly)");
@@ -166,6 +183,8 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
                                          shortNumber(lo[j]) + ", " + shortNumber(hi[j]) + "]");
         q[j] = v;
       } else {
+        if (-2 - j < 3 && !(std::abs(v) <= kMaxCsvBaseDistance))
+          fail(source, line_no, col, "column '" + header[c] + "' = " + cell + ": expected a position within 1000 m of the origin");
         base[-2 - j] = v;
       }
     }
@@ -197,11 +216,7 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
 }
 
 MotionCsvData readMotionCsv(const Model& model, const std::string& path, const MotionCsvReadOptions& options) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot open motion CSV");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parseMotionCsv(model, ss.str(), path, options);
+  return parseMotionCsv(model, readInputFile(path, "motion CSV", kMaxCsvBytes), path, options);
 }
 
 namespace {

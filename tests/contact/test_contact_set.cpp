@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "testing/temp_dir.hpp"
+
 #include "contacto/contact/contact_set.hpp"
 #include "contacto/contact/contacts_yaml.hpp"
 #include "contacto/core/error.hpp"
@@ -28,24 +30,7 @@ void expectInputError(Fn fn, std::initializer_list<std::string> fragments) {
   }
 }
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("contacto_contact_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-             std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using contacto::testing::TempDir;
 
 const char* kGood = R"(LeftFoot:
   link: LLEG_LINK5

@@ -124,7 +124,7 @@ TEST(Cli, CollinearRootPointsExitTwo) {
   write(dir.path / "contacts.yaml", contacts);
   const std::string text = replaced(flagshipAbsolute(), contacto::testing::robotFile("hrp2", "contacts.yaml"),
                                     (dir.path / "contacts.yaml").string());
-  expectBadInput(text, {"bad.yaml: contacts:", "collinear"});
+  expectBadInput(text, {"bad.yaml: contacts.root:", "collinear"});
 }
 
 TEST(Cli, CsvMotionMovingTheRootExitsTwo) {

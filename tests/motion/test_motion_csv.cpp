@@ -13,6 +13,7 @@
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/motion_csv.hpp"
 #include "robot_fixture.hpp"
+#include "testing/temp_dir.hpp"
 
 using namespace contacto;
 using contacto::motion_testing::robot;
@@ -21,8 +22,10 @@ using contacto::motion_testing::shippedMotion;
 
 namespace {
 
+/// A file name in this test program's own temporary folder.
 std::filesystem::path tempPath(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("contacto_motion_" + std::to_string(::getpid()) + "_" + name);
+  static const contacto::testing::TempDir dir("motion_csv");
+  return dir / name;
 }
 
 /// Max joint difference of two motions over a dense grid (2 kHz).

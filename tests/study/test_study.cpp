@@ -20,6 +20,7 @@
 #include "contacto/study/scenario_input.hpp"
 #include "contacto/study/study_tables.hpp"
 #include "testing/data.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace contacto::study {
 namespace {
@@ -96,7 +97,8 @@ TEST(StudyOutputs, ComparisonFilesParseAndCarryTheValues) {
   b.dense.min_cone_margin = -0.25;
   b.violation_between_samples = 0.25;
   cmp.rows = {a, b};
-  const fs::path dir = fs::temp_directory_path() / ("contacto_study_cmp_" + std::to_string(::getpid()));
+  const contacto::testing::TempDir tmp("study_cmp");
+  const fs::path dir = tmp / "compare";
   writeComparison(cmp, dir);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "compare.json"));
   ASSERT_EQ(j["rows"].size(), 2u);
@@ -114,7 +116,6 @@ TEST(StudyOutputs, ComparisonFilesParseAndCarryTheValues) {
   std::stringstream mds;
   mds << md.rdbuf();
   EXPECT_NE(mds.str().find("| sampled-x1 | solved |"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 // The uniform-interval construction gives exactly N intervals (counted by the forces layer's own

@@ -37,6 +37,13 @@ class TempDir {
 
   std::filesystem::path operator/(const std::string& name) const { return path / name; }
 
+  /// Writes `text` to the file `name` in the folder; returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path / name;
+    std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
+    return p.string();
+  }
+
   /// When running as root: hands the folder and everything in it to the unprivileged user, so a
   /// CLI run as that user may write and delete there (and nowhere else).
   void handToUnprivilegedUser() const {

@@ -21,6 +21,8 @@ namespace contacto {
 /// file, YAML syntax error, missing/unknown field, non-numeric or non-finite entry, wrong vector
 /// length, zero-length normal, mu <= 0 or non-finite, duplicate surface names.
 std::vector<ContactSurface> loadContactSurfaces(const std::string& path, double mu);
+/// The same from the file's text (`path` names it in messages).
+std::vector<ContactSurface> parseContactSurfaces(const std::string& text, const std::string& path, double mu);
 
 /// Options to build a ContactSet from a contacts.yaml file.
 struct ContactSetOptions {

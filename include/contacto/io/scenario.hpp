@@ -129,6 +129,10 @@ Scenario loadScenario(const std::filesystem::path& path);
 
 /// Same from YAML text; relative paths are resolved against `base_dir`; `file` names it in messages.
 Scenario parseScenario(const std::string& yaml, const std::string& file, const std::filesystem::path& base_dir);
+/// The sizes that follow from the motion's duration (interval count = duration / intervals.max_length,
+/// output samples = output.rate x duration) within io/input_limits.hpp; InputError naming the field.
+/// parseScenario checks them for generated motions; CSV motions once their duration is known.
+void checkScenarioSizes(const Scenario& scenario, double duration);
 
 /// Accepted values (for docs and the CLI's --formulation).
 const std::vector<std::string>& formulationNames();
