@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages contacto needs (only those missing). Uses sudo when not root.
+#   bash scripts/install-deps.sh            the build, the tests, the figures
+#   bash scripts/install-deps.sh --fuzz     also clang and its compiler-rt (libFuzzer, sanitizers) for
+#                                           -DCONTACTO_FUZZ=ON (same with CONTACTO_FUZZ=1 in the environment)
 # libopenblas0-serial replaces the reference BLAS/LAPACK behind IPOPT's MUMPS through Debian's
 # alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS").
 set -euo pipefail
@@ -8,6 +11,9 @@ packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev lib
           python3-matplotlib libopenblas0-serial)
 # Headless Chromium only for the viewer's browser test (CONTACTO_TEST_VIEWER=ON, as in .ci/run).
 [[ "${CONTACTO_TEST_VIEWER:-OFF}" == ON ]] && packages+=(chromium)
+if [[ "${1:-}" == "--fuzz" || "${CONTACTO_FUZZ:-0}" == "1" ]]; then
+  packages+=(clang libclang-rt-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
