@@ -252,6 +252,8 @@ TEST(OutputFolders, EmptyOutNameIsRefused) {
 
 TEST(OutputFolders, UnwritableParentIsRefusedBeforeSolving) {
   CONTACTO_REQUIRE_CLI();
+  if (contacto::testing::runningAsRoot() && !contacto::testing::unprivilegedUserCanRunCli())
+    GTEST_SKIP() << "the CLI runs as root here, and root writes anywhere";
   Fixture f;
   fs::create_directories(f.tmp / "locked");
   const auto before = snapshot(f.tmp.path);

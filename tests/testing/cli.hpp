@@ -4,9 +4,12 @@
 // CONTACTO_REQUIRE_CLI() skips the test.
 #include <sys/wait.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "testing/data.hpp"
 #include "testing/temp_dir.hpp"
 
 namespace contacto::testing {
@@ -34,6 +37,25 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
+/// True when the unprivileged user can run the CLI and read the shipped data (a checkout under a
+/// private folder, e.g. /root, cannot be reached by it: the tests then run the CLI as themselves,
+/// still only in their temporary folders, and say so once).
+inline bool unprivilegedUserCanRunCli() {
+  static const bool ok = [] {
+    const std::string probe = "test -x " + shellQuote(cliPath()) + " && test -r " +
+                              shellQuote(dataDir() + "/robots/hrp2/hrp2.urdf");
+    const std::string cmd = "setpriv --reuid=" + std::to_string(kUnprivilegedId) + " --regid=" +
+                            std::to_string(kUnprivilegedId) + " --clear-groups sh -c " + shellQuote(probe) +
+                            " > /dev/null 2>&1";
+    const bool can = std::system(cmd.c_str()) == 0;
+    if (!can)
+      std::fprintf(stderr, "testing: uid %d cannot reach %s or the data folder: the CLI runs as root\n",
+                   kUnprivilegedId, cliPath().c_str());
+    return can;
+  }();
+  return ok;
+}
+
 struct CliResult {
   int code = -1;     ///< exit code; -1 when killed by a signal (a crash)
   int signal = 0;    ///< the signal, when killed
@@ -55,7 +77,7 @@ inline CliResult runCli(const std::string& args, const CliOptions& options = {})
   std::string prefix;
   if (options.unprivileged_in != nullptr) {
     options.unprivileged_in->handToUnprivilegedUser();
-    if (runningAsRoot())
+    if (runningAsRoot() && unprivilegedUserCanRunCli())
       prefix = "setpriv --reuid=" + std::to_string(kUnprivilegedId) + " --regid=" + std::to_string(kUnprivilegedId) +
                " --clear-groups ";
   }
