@@ -62,6 +62,7 @@ contacto_add_layer(motion      DEPS contacto_model contacto_spline)
 contacto_add_layer(contact     DEPS contacto_model yaml-cpp)
 contacto_add_layer(nlp         DEPS contacto_core PkgConfig::IPOPT)
 contacto_add_layer(forces      DEPS contacto_contact contacto_constraints contacto_nlp contacto_motion)
+contacto_add_layer(trajectory  DEPS contacto_model contacto_spline contacto_motion)
 contacto_add_layer(io          DEPS contacto_forces yaml-cpp nlohmann_json::nlohmann_json)
 contacto_add_layer(study       DEPS contacto_io)
 contacto_add_layer(viewer      DEPS contacto_io urdfdom::urdfdom_model)
@@ -73,7 +74,7 @@ contacto_embed_assets(contacto_viewer
   viewer_js=${PROJECT_SOURCE_DIR}/src/viewer/assets/viewer.js)
 
 add_library(contacto INTERFACE)
-target_link_libraries(contacto INTERFACE contacto_io contacto_study contacto_viewer)
+target_link_libraries(contacto INTERFACE contacto_io contacto_study contacto_viewer contacto_trajectory)
 add_library(contacto::contacto ALIAS contacto)
 
 if(CONTACTO_BUILD_APPS)
