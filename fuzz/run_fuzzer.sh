@@ -5,16 +5,20 @@
 #   fuzz/run_fuzzer.sh FUZZER SECONDS [SEED...]
 # A crash leaves its input in the corpus folder's parent, named crash-*; the folder is kept then.
 set -euo pipefail
-fuzzer=$1 seconds=$2
+fuzzer=$(realpath "$1") seconds=$2
 shift 2
 work=$(mktemp -d "${TMPDIR:-/tmp}/contacto_fuzz_XXXXXX")
 mkdir "$work/corpus"
 # Seeds longer than the inputs' maximum length (64 KiB) are cut after their last whole line within it.
+# Each seed gets its own name (the shipped robots' files share names: contacts.yaml).
+i=0
 for seed in "$@"; do
+  i=$((i + 1))
+  name="seed$i-$(basename "$seed")"
   if [ "$(stat -c %s "$seed")" -le 65536 ]; then
-    cp -- "$seed" "$work/corpus/"
+    cp -- "$seed" "$work/corpus/$name"
   else
-    head -c 65536 "$seed" | sed '$d' > "$work/corpus/$(basename "$seed")"
+    head -c 65536 "$seed" | sed '$d' > "$work/corpus/$name"
   fi
 done
 as_user=()
