@@ -34,9 +34,10 @@ struct Arm {
 };
 
 std::string inertial(double m, double cx, double iyy) {
-  // ixx, izz arbitrary: the motion is planar about y, they do not enter.
+  // ixx, izz arbitrary (the motion is planar about y, they do not enter), chosen so that the body
+  // is a rigid body's: every principal moment <= the sum of the two others.
   return "<inertial><origin xyz=\"" + std::to_string(cx) + " 0 0\"/><mass value=\"" + std::to_string(m) +
-         "\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"" + std::to_string(iyy) +
+         "\"/><inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"" + std::to_string(iyy) +
          "\" iyz=\"0\" izz=\"0.02\"/></inertial>";
 }
 
