@@ -295,3 +295,77 @@ TEST(IntervalJet, DoubleJetsAreUnchangedByTheCoefficientTemplate) {
   static_assert(std::is_same_v<Jet<5>, Jet<5, double>>);
   static_assert(std::is_same_v<decltype(g[0]), const double&>);
 }
+
+TEST(IntervalJet, MidpointRadiusProductsContainEveryProductAndStayWithin1Point5OfInfSup) {
+  // Jet<K, Interval> products (cauchyProduct / cauchySquare in interval.hpp: midpoint-radius, one
+  // rounding per coefficient) against (1) long double Cauchy products of points drawn from the
+  // operands (corners and random points; long double is 2^11 times finer than the widening) and
+  // (2) the inf-sup loop: never more than 1.5 times as wide where the operands are wide, and at
+  // the rounding level (a few 1e-16 of the magnitudes) where they are points.
+  constexpr int K = 6;
+  std::mt19937_64 rng(151);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), half(0.0, 1.0);
+  std::uniform_int_distribution<int> expo(-30, 30), width_expo(0, 55);
+  double worst_wide = 0.0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    Jet<K, Interval> a, b;
+    const double w = std::ldexp(1.0, -width_expo(rng));
+    for (int j = 0; j <= K; ++j) {
+      const double ca = std::ldexp(unit(rng), expo(rng)), cb = std::ldexp(unit(rng), expo(rng));
+      const double ra = trial % 3 == 0 ? 0.0 : std::fabs(ca) * w * half(rng), rb = std::fabs(cb) * w * half(rng);
+      a[j] = Interval(ca - ra, ca + ra);
+      b[j] = Interval(cb - rb, cb + rb);
+    }
+    const Jet<K, Interval> p = a * b, sq = square(a);
+    Jet<K, Interval> reference;  // inf-sup loop
+    for (int k = 0; k <= K; ++k) {
+      Interval s(0.0);
+      for (int i = 0; i <= k; ++i) s += a[i] * b[k - i];
+      reference[k] = s;
+    }
+    for (int k = 0; k <= K; ++k) {
+      const double wp = p[k].upper() - p[k].lower(), wr = reference[k].upper() - reference[k].lower();
+      if (wr > 1e-10 * reference[k].mag()) worst_wide = std::max(worst_wide, wp / wr);
+      double magnitude = 0.0;
+      for (int i = 0; i <= k; ++i) magnitude += a[i].mag() * b[k - i].mag();
+      EXPECT_LE(wp, 1.5 * wr + 1e-14 * magnitude) << "coefficient " << k;
+    }
+    for (int s = 0; s < 12; ++s) {
+      long double x[K + 1], y[K + 1];
+      for (int j = 0; j <= K; ++j) {
+        const double tx = s < 4 ? (s & 1) : half(rng), ty = s < 4 ? ((s >> 1) & 1) : half(rng);
+        x[j] = a[j].lower() + (static_cast<long double>(a[j].upper()) - a[j].lower()) * tx;
+        y[j] = b[j].lower() + (static_cast<long double>(b[j].upper()) - b[j].lower()) * ty;
+      }
+      for (int k = 0; k <= K; ++k) {
+        long double c = 0.0L, c2 = 0.0L;
+        for (int i = 0; i <= k; ++i) {
+          c += x[i] * y[k - i];
+          c2 += x[i] * x[k - i];
+        }
+        ASSERT_TRUE(containsLong(p[k], c)) << "trial " << trial << " coefficient " << k << " " << p[k];
+        ASSERT_TRUE(containsLong(sq[k], c2)) << "trial " << trial << " coefficient " << k << " " << sq[k];
+      }
+    }
+  }
+  EXPECT_LE(worst_wide, 1.5);
+  RecordProperty("worst_width_ratio_wide", std::to_string(worst_wide));
+  // Non-finite operands fall back to the inf-sup loop: unbounded coefficients stay unbounded, the
+  // others exact-or-enclosed, nothing NaN.
+  Jet<2, Interval> u, v;
+  u[0] = Interval(1.0, kInf);
+  u[1] = Interval(2.0);
+  v[0] = Interval(3.0);
+  v[1] = Interval(-1.0, 1.0);
+  const auto uv = u * v;
+  EXPECT_TRUE(uv[0].contains(3.0) && uv[0].upper() == kInf && uv[0].lower() <= 3.0);
+  EXPECT_TRUE(uv[1].isValid() && uv[1].lower() == -kInf && uv[1].upper() == kInf);
+  const auto uu = square(u);
+  EXPECT_TRUE(uu[0].isValid() && uu[0].lower() <= 1.0 && uu[0].upper() == kInf);
+  // Products that overflow: the fallback's bounds, not a NaN.
+  Jet<1, Interval> big;
+  big[0] = Interval(1e200, 2e200);
+  big[1] = Interval(1e200);
+  const auto bb = big * big;
+  EXPECT_FALSE(isfinite(bb[0]));  // [x, inf] or invalid (an overflowed bound), never finite
+}

@@ -21,7 +21,9 @@
 /// a bound): they propagate, and `isValid()` / `isfinite()` tell. Interval has no <, ==, ...:
 /// a comparison of intervals has no single meaning; ask certainlyPositive() or the bounds.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <ostream>
 
@@ -225,6 +227,116 @@ Interval cos(const Interval& x);
 
 /// An enclosure of pi.
 Interval piInterval();
+
+// ---- Cauchy products of interval coefficient arrays (the products of Jet<K, Interval>) --------
+// jet.hpp's operator* and square call cauchyProduct / cauchySquare unqualified; these overloads
+// (more specialized than jet.hpp's generic loops) are found by ADL. Each coefficient
+// c_k = sum_{i<=k} a_i b_{k-i} is computed in midpoint-radius form, in round-to-nearest, with the
+// rounding errors bounded once per coefficient instead of per operation (about 1.5x fewer flops
+// and no four-product min / max per term). With u = 2^-53, eta = 2^-1075 (underflow), n = k + 1:
+//  - a_i is in m_i +- r_i with m_i = RN(lo/2 + hi/2) (any double) and r_i the computed
+//    max(hi - m_i, m_i - lo): the exact maximum is <= r_i / (1 - u) (a subtraction underflows exactly).
+//  - a_i b_j - m_i n_j = m_i (b_j - n_j) + (a_i - m_i) b_j, so the exact c_k lies in M +- R with
+//    M = sum m_i n_j, R = sum (|m_i| s_j + r_i (|n_j| + s_j)) (exact reals of the exact radii).
+//  - M computed, m: |m - M| <= gamma_n S + n eta, S = sum |m_i| |n_j|, gamma_n = n u / (1 - n u) <=
+//    (n + 1) u (Higham, Accuracy and Stability, 2nd ed., eq. (3.5); with or without FMA contraction).
+//  - R, S computed from non-negative doubles, each term at most 4 roundings deep plus n - 1
+//    additions, and the radii's own (1 - u)^-1 twice: R <= R^ (1 + (n + 10) u) + 3 n eta,
+//    S <= S^ (1 + (n + 1) u) + n eta.
+//  - T = RN(RN(R^ c1 + S^ c2) + 2^-1060) with c1 = 1 + 2 (n + 13) u, c2 = 2 (n + 6) u (any
+//    contraction: at most 2 roundings of non-negative terms) satisfies T (1 - u) >= R + gamma_n S +
+//    u |m| + 6 n eta, so RN(m - T) <= M - R and RN(m + T) >= M + R (the final rounding, u |m - T|
+//    <= u (|m| + T), is included: no rounding::down / up needed).
+// Against the inf-sup product the radius of one term is at most 1.5 times as wide (Rump 1999;
+// equal when one factor is a point): nothing on the point expansions (radii ~1e-16 relative),
+// little on the hull ones. Non-finite inputs or results (inf bounds, overflow, NaN) fall back to
+// the inf-sup loop, which handles them.
+namespace detail {
+/// m +- r / (1 - u) encloses x; |m| too.
+struct MidRad {
+  double m, abs_m, r;
+};
+inline MidRad midRad(const Interval& x) {
+  const double m = 0.5 * x.lower() + 0.5 * x.upper();
+  return {m, std::fabs(m), std::max(x.upper() - m, m - x.lower())};
+}
+/// The enclosure m -+ T of c_k from the computed sums of its n terms (see above); `check`
+/// accumulates T + |m| to detect a non-finite result.
+inline Interval midRadCoefficient(double m, double s, double rad, std::size_t n, double& check) {
+  const double nd = static_cast<double>(n);
+  const double t = (rad * (1.0 + (nd + 13.0) * 0x1p-52) + s * ((nd + 6.0) * 0x1p-52)) + 0x1p-1060;
+  check += t + std::fabs(m);
+  return {m - t, m + t};
+}
+}  // namespace detail
+
+template <std::size_t N>
+void cauchyProduct(const std::array<Interval, N>& a, const std::array<Interval, N>& b, std::array<Interval, N>& out) {
+  detail::MidRad x[N], y[N];
+  double y_mag[N];  // |n_j| + s_j
+  for (std::size_t i = 0; i < N; ++i) {
+    x[i] = detail::midRad(a[i]);
+    y[i] = detail::midRad(b[i]);
+    y_mag[i] = y[i].abs_m + y[i].r;
+  }
+  double check = 0.0;
+  for (std::size_t k = 0; k < N; ++k) {
+    double m = 0.0, s = 0.0, rad = 0.0;
+    for (std::size_t i = 0; i <= k; ++i) {
+      m += x[i].m * y[k - i].m;
+      s += x[i].abs_m * y[k - i].abs_m;
+      rad += x[i].abs_m * y[k - i].r + x[i].r * y_mag[k - i];
+    }
+    out[k] = detail::midRadCoefficient(m, s, rad, k + 1, check);
+  }
+  if (std::isfinite(check)) [[likely]]
+    return;
+  for (std::size_t k = 0; k < N; ++k) {  // inf-sup fallback
+    Interval c(0.0);
+    for (std::size_t i = 0; i <= k; ++i) c += a[i] * b[k - i];
+    out[k] = c;
+  }
+}
+
+template <std::size_t N>
+void cauchySquare(const std::array<Interval, N>& a, std::array<Interval, N>& out) {
+  detail::MidRad x[N];
+  double x_mag[N];
+  for (std::size_t i = 0; i < N; ++i) {
+    x[i] = detail::midRad(a[i]);
+    x_mag[i] = x[i].abs_m + x[i].r;
+  }
+  double check = 0.0;
+  for (std::size_t k = 0; k < N; ++k) {
+    // The symmetric half doubled (exact) plus the middle term: no deeper than the full sum, so
+    // the same bound holds with n = k + 1.
+    double m = 0.0, s = 0.0, rad = 0.0;
+    for (std::size_t i = 0; 2 * i < k; ++i) {
+      m += x[i].m * x[k - i].m;
+      s += x[i].abs_m * x[k - i].abs_m;
+      rad += x[i].abs_m * x[k - i].r + x[i].r * x_mag[k - i];
+    }
+    m *= 2.0;
+    s *= 2.0;
+    rad *= 2.0;
+    if (k % 2 == 0) {
+      const detail::MidRad& h = x[k / 2];
+      m += h.m * h.m;
+      s += h.abs_m * h.abs_m;
+      rad += h.abs_m * h.r + h.r * x_mag[k / 2];
+    }
+    out[k] = detail::midRadCoefficient(m, s, rad, k + 1, check);
+  }
+  if (std::isfinite(check)) [[likely]]
+    return;
+  for (std::size_t k = 0; k < N; ++k) {  // inf-sup fallback
+    Interval c(0.0);
+    for (std::size_t i = 0; 2 * i < k; ++i) c += a[i] * a[k - i];
+    c *= 2.0;
+    if (k % 2 == 0) c += square(a[k / 2]);
+    out[k] = c;
+  }
+}
 
 /// Hooks of the jet functions (taylor/jet.hpp) and of Eigen.
 inline bool isExactZero(const Interval& x) { return x.lower() == 0.0 && x.upper() == 0.0; }

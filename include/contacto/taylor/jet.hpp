@@ -30,6 +30,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <ostream>
 #include <type_traits>
@@ -41,6 +42,28 @@ namespace contacto {
 
 template <int K, class T>
 class Jet;
+
+/// r_k = sum_{i=0..k} a_i b_{k-i}, k < N (the truncated Cauchy product of two coefficient arrays).
+/// The generic loop; interval.hpp overloads it for Interval (one rounding per coefficient).
+template <class T, std::size_t N>
+constexpr void cauchyProduct(const std::array<T, N>& a, const std::array<T, N>& b, std::array<T, N>& r) {
+  for (std::size_t k = 0; k < N; ++k) {
+    T s(0.0);
+    for (std::size_t i = 0; i <= k; ++i) s += a[i] * b[k - i];
+    r[k] = s;
+  }
+}
+/// r_k = sum_{i=0..k} x_i x_{k-i}, k < N, from its symmetric half (half the multiplications).
+template <class T, std::size_t N>
+constexpr void cauchySquare(const std::array<T, N>& x, std::array<T, N>& r) {
+  for (std::size_t k = 0; k < N; ++k) {
+    T s(0.0);
+    for (std::size_t i = 0; 2 * i < k; ++i) s += x[i] * x[k - i];
+    s *= 2.0;
+    if (k % 2 == 0) s += x[k / 2] * x[k / 2];
+    r[k] = s;
+  }
+}
 
 namespace detail {
 /// A plain number that mixes with a jet of coefficient type T: T itself or an arithmetic type
@@ -149,14 +172,11 @@ class Jet {
     return r;
   }
 
-  /// Cauchy product truncated at tau^K: c_k = sum_{i=0..k} a_i b_{k-i}.
+  /// Cauchy product truncated at tau^K: c_k = sum_{i=0..k} a_i b_{k-i} (cauchyProduct: a
+  /// coefficient type may overload it, e.g. Interval's midpoint-radius form, found by ADL).
   friend constexpr Jet operator*(const Jet& a, const Jet& b) {
     Jet r;
-    for (int k = 0; k <= K; ++k) {
-      T s(0.0);
-      for (int i = 0; i <= k; ++i) s += a.c_[i] * b.c_[k - i];
-      r.c_[k] = s;
-    }
+    cauchyProduct(a.c_, b.c_, r.c_);
     return r;
   }
   template <class U>
@@ -367,13 +387,7 @@ template <int K, class T>
 constexpr Jet<K, T> square(const Jet<K, T>& x) {
   // Symmetric Cauchy product: half the multiplications of x * x.
   Jet<K, T> r;
-  for (int k = 0; k <= K; ++k) {
-    T s(0.0);
-    for (int i = 0; 2 * i < k; ++i) s += x[i] * x[k - i];
-    s *= 2.0;
-    if (k % 2 == 0) s += x[k / 2] * x[k / 2];
-    r[k] = s;
-  }
+  cauchySquare(x.coeffs(), r.coeffs());
   return r;
 }
 
