@@ -1,9 +1,10 @@
-// `contacto certify DIR [--order K] [--max-depth D]`: a rigorous proof that the solution of a
-// `contacto solve` output satisfies every constraint for all t (docs/certificate.md): interval
-// Taylor models of the exact cone margin, normal force and Newton–Euler residual on every
-// interval, bisected where needed. Prints the verdict and the figures; writes nothing unless
-// --json NEW_FILE (never overwritten; `--json -` prints the JSON instead of the summary).
-// Exit codes: 0 certified, 6 not certified or violated, 2 bad or missing files.
+// `contacto certify DIR [--order K] [--max-depth D] [--split N] [--tightness R]`: a rigorous
+// proof that the solution of a `contacto solve` output satisfies every constraint for all t
+// (docs/certificate.md): interval Taylor models of the exact cone margin, normal force and
+// Newton–Euler residual on every interval, bisected where needed. Prints the verdict and the
+// figures; writes nothing unless --json NEW_FILE (never overwritten; `--json -` prints the JSON
+// instead of the summary). Exit codes: 0 certified, 6 not certified or violated, 2 bad or
+// missing files.
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -22,6 +23,7 @@ namespace {
 struct CertifyOptions {
   std::string dir;
   int order = 0, max_depth = -1, split = 1;
+  double tightness = 0.0;
   std::string json;
 };
 
@@ -33,6 +35,7 @@ int runCertify(const CertifyOptions& o) {
   if (o.max_depth >= 0) sc.max_depth = o.max_depth;
   certify::ContactCertificateSettings settings = io::certifySettings(sc);
   settings.certify.initial_split = o.split;
+  settings.certify.tightness = o.tightness;
   const certify::ContactCertificate c =
       certify::certifyContactForces(loaded.input, loaded.force_spline, loaded.intervals, settings);
   if (o.json == "-") {  // the certificate as JSON on stdout, nothing else (for scripts)
@@ -65,6 +68,10 @@ const CommandRegistrar registrar{Command{
           ->check(CLI::Range(0, 20));
       sub.add_option("--split", o->split, "Cut every interval into N equal pieces first (tightness study; default 1)")
           ->check(CLI::Range(1, 1000));
+      sub.add_option("--tightness", o->tightness,
+                     "Also bisect (up to --max-depth) while a proven bound is below R x its smallest sample on the interval, "
+                     "0 < R <= 1 (tightness study; default 0: stop once certified)")
+          ->check(CLI::Range(0.0, 1.0));
       sub.add_option("--json", o->json, "Also write the certificate (report.json's `certificate`) to this new file; - : print only that JSON");
       return [o] { return runCertify(*o); };
     }}};

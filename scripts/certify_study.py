@@ -5,18 +5,24 @@
 
 For every shipped scenario: solve it (contacto solve --out OUT/<name>/solve), certify it with
 K = 3, 5, 7 and, at K = 5, with every interval cut into 2 and 4 pieces first (tightness against
-the piece length). At continuous-min's smallest solved mu of the frontier study (FRONTIER_CSV),
-the sway scenarios are solved again with constraint margins 1e-3 (the default), 3e-4, 1e-4 and 0
-and certified: which margin does the certificate need? Writes OUT/summary.json. Output goes only
-under OUT (created here; results.sh removes docs/results before a run).
+the piece length), with bisection only where a bound is below 0 (the default) and with
+--tightness 0.9 (bisect until every proven bound reaches 0.9 x its smallest sample, depth 6).
+At continuous-min's smallest solved mu of the frontier study (FRONTIER_CSV), every scenario is
+solved again with constraint margins 1e-3 (the default), 3e-4, 1e-4 and 0 and certified: does
+the certificate hold at the frontier, and which margin does it need? Writes OUT/summary.json.
+Output goes only under OUT: a new or empty folder, or one this script wrote before (marker
+.certify-study); the solve folders inside are contacto's own (it replaces only what it wrote).
 """
 import csv
+import datetime
 import json
 import os
 import re
 import subprocess
 import sys
 import time
+
+MARKER = ".certify-study"
 
 
 def run(cmd):
@@ -59,10 +65,19 @@ def scenario_with_margin(src, dst, margin, mu):
 def main():
     cli, examples, out = sys.argv[1], sys.argv[2], sys.argv[3]
     frontier_csv = sys.argv[4] if len(sys.argv) > 4 else None
+    marker = os.path.join(out, MARKER)
+    if os.path.isdir(out) and os.listdir(out) and not os.path.isfile(marker):
+        sys.exit("certify_study.py: %s exists, is not empty and was not written by this script; "
+                 "delete it yourself" % out)
     os.makedirs(out, exist_ok=True)
+    with open(marker, "w") as f:
+        f.write("written by scripts/certify_study.py\n")
     names = ["hrp2_double_support", "hrp2_single_support", "hrp2_sway", "jvrc1_double_support",
              "jvrc1_single_support", "jvrc1_sway"]
-    summary = {"scenarios": [], "frontier": []}
+    root = os.path.dirname(os.path.abspath(__file__))
+    commit = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    summary = {"commit": commit or "unknown", "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+               "scenarios": [], "frontier": []}
     for name in names:
         d = os.path.join(out, name)
         os.makedirs(d, exist_ok=True)
@@ -85,6 +100,10 @@ def main():
                     cli, solve_dir, os.path.join(d, "certificate_K5_split%d.json" % split), ["--order", "5", "--split", str(split)])
             entry["certificates"]["K5_depth0"] = certify(cli, solve_dir, os.path.join(d, "certificate_K5_depth0.json"),
                                                          ["--order", "5", "--max-depth", "0"])
+            for k in (5, 7):
+                entry["certificates"]["K%d_tight" % k] = certify(
+                    cli, solve_dir, os.path.join(d, "certificate_K%d_tightness0.9.json" % k),
+                    ["--order", str(k), "--tightness", "0.9"])
         summary["scenarios"].append(entry)
         print("certify study: %s done" % name, flush=True)
 
@@ -94,7 +113,7 @@ def main():
             for row in csv.DictReader(f):
                 if row["formulation"] == "continuous-min" and row["found"] == "true" and row["status"] == "solved":
                     smallest[row["problem"]] = float(row["value"])
-        for name in ("hrp2_sway", "jvrc1_sway"):
+        for name in names:
             if name not in smallest:
                 continue
             mu = smallest[name]

@@ -6,6 +6,11 @@
 #
 #   ./scripts/results.sh [BUILD_DIR]      (default: build; configured Release if missing)
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
+#   ONLY=certify ./scripts/results.sh     only the listed stages (comma-separated: sec2, compare,
+#                                         frontier_mu, frontier_scale, frontier_mu_rerun, scaling,
+#                                         certify), then the figures and docs/results.md from all
+#                                         the raw tables present; run.json keeps the other stages'
+#                                         entries and records which stages this run redid
 #
 # Raw tables go to docs/results/<study>/ (Markdown, CSV, JSON per study; one contacto output folder each). Every solve is bounded by an
 # iteration cap and a CPU / wall-clock limit (a solve reaching one is "not solved", with its
@@ -43,29 +48,40 @@ for s in "${SCENARIOS[@]}"; do FILES+=("$ROOT/examples/$s.yaml"); done
 
 STAGES=()
 T0=$SECONDS
+want() {  # want STAGE: true unless ONLY is set and does not list STAGE
+  [ -z "${ONLY:-}" ] || [[ ",$ONLY," == *",$1,"* ]]
+}
 stage() {  # stage NAME: records the time since the previous stage
   STAGES+=("\"$1\": $((SECONDS - T0))")
   T0=$SECONDS
 }
 
+if want sec2; then
 echo "== Sec. II two-link arm"
 "$BUILD/examples/example_sec2_two_link" > "$OUT/sec2_two_link.txt"
 stage sec2
+fi
 
+if want compare; then
 echo "== formulation comparison"
 for s in "${SCENARIOS[@]}"; do
   "$CLI" compare "$ROOT/examples/$s.yaml" --out "$OUT/compare/$s" --time-limit "$LIMIT" > /dev/null
 done
 stage compare
+fi
 
+if want frontier_mu; then
 echo "== feasibility frontier: mu"
 "$CLI" frontier "${FILES[@]}" --out "$OUT/frontier_mu" --parameter mu --lower 0.0005 --upper 0.7 \
   --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
 stage frontier_mu
+fi
+if want frontier_scale; then
 echo "== feasibility frontier: sole scale"
 "$CLI" frontier "${FILES[@]}" --out "$OUT/frontier_scale" --parameter scale --lower 0.02 --upper 1.0 \
   --tolerance 1e-6 --relative-tolerance "$REL" "${LIMITS[@]}" > /dev/null
 stage frontier_scale
+fi
 
 # Removes a folder contacto wrote (marker .contacto-output, nothing but the files it lists); refuses
 # anything else, like contacto itself.
@@ -89,7 +105,9 @@ remove_contacto_output() {
   rmdir -- "$dir"
 }
 
-if [ "$MODE" = full ]; then
+if ! want frontier_mu_rerun; then
+  :  # kept as it is
+elif [ "$MODE" = full ]; then
   # Near its frontier the exchange loop of continuous-min needs more than the common cap: the same
   # mu bisection with 3000 iterations / 150 s per solve (docs/results.md, Addendum).
   echo "== feasibility frontier: mu, continuous-min with a 3000-iteration cap"
@@ -101,25 +119,45 @@ else
   remove_contacto_output "$OUT/frontier_rerun"  # a full run's addendum does not belong to a quick run
 fi
 
+if want scaling; then
 echo "== scaling"
 "$CLI" scaling --out "$OUT/scaling" --intervals-scenario "$ROOT/examples/hrp2_double_support.yaml" \
   --points-scenarios "$ROOT/examples/hrp2_single_support.yaml" "$ROOT/examples/hrp2_double_support.yaml" \
   "$ROOT/data/study/hrp2_double_support_hand.yaml" --spans 5 --intervals 5,10,20,40,80 --points-intervals 20 \
   --repeats "$REPEATS" "${LIMITS[@]}" > /dev/null
 stage scaling
+fi
 
-echo "== certificate (contacto certify): every shipped scenario, K = 3 / 5 / 7, pieces, the mu frontier"
+if want certify; then
+echo "== certificate (contacto certify): every shipped scenario, K = 3 / 5 / 7, pieces, tightness, the mu frontier"
 "$PY" "$ROOT/scripts/certify_study.py" "$CLI" "$ROOT/examples" "$OUT/certify" "$OUT/frontier_mu/frontier_mu.csv" > /dev/null
 stage certify
+fi
 
 IFS=,
+if [ -z "${ONLY:-}" ]; then
 cat > "$OUT/run.json" <<JSON
 {"mode": "$MODE", "commit": "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)", "relative_tolerance": $REL, "max_iterations": $ITER, "time_limit_s": $LIMIT,
  "repeats": $REPEATS, "cores": $CORES, "stage_time_s": {${STAGES[*]}}}
 JSON
+else  # a partial run: the other stages' record stays, this run's stages are updated and listed
+  "$PY" - "$OUT/run.json" "{${STAGES[*]}}" "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)" "$ONLY" <<'PYEOF'
+import json, os, sys
+path, stages, commit, only = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3], sys.argv[4]
+run = json.load(open(path)) if os.path.exists(path) else {}
+run.setdefault("stage_time_s", {}).update(stages)
+run.setdefault("partial_runs", []).append({"stages": only.split(","), "commit": commit})
+tmp = path + ".tmp"
+with open(tmp, "w") as f:
+    json.dump(run, f)
+os.replace(tmp, path)
+PYEOF
+fi
 unset IFS
 
 echo "== figures and docs/results.md"
-"$PY" "$ROOT/scripts/plot_results.py" "$OUT" "$ROOT/docs/figures"
+if [ "${ONLY:-}" != certify ]; then  # the certificate section has no figures: a certify-only run leaves them
+  "$PY" "$ROOT/scripts/plot_results.py" "$OUT" "$ROOT/docs/figures"
+fi
 "$PY" "$ROOT/scripts/make_results_md.py" "$OUT" "$ROOT/docs/results.md"
 echo "done: docs/results.md, docs/figures/, docs/results/ (${SECONDS} s)"

@@ -89,6 +89,7 @@ nlohmann::json certificateJson(const certify::ContactCertificate& c) {
   j["certified"] = c.verdict == certify::Verdict::Certified;
   j["order"] = f.order;
   j["max_depth"] = f.max_depth;
+  j["tightness_target"] = f.tightness_target;
   j["depth_used"] = f.depth_used;
   j["intervals"] = f.intervals.size();
   j["pieces"] = f.pieces;

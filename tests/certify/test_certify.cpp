@@ -274,6 +274,42 @@ TEST(ContactCertificate, OrdersAndBisectionTightenTheBound) {
   EXPECT_GT(previous, 0.0);
 }
 
+TEST(ContactCertificate, TheTightnessTargetBisectsUntilTheBoundsReachItAndStaysSound) {
+  // K = 3 leaves the proven cone bounds of the test problem well below the samples (bisection
+  // stops once a piece is certified). With tightness 0.9 every interval is bisected on until each
+  // constraint's bound reaches 0.9 x its smallest sample there, or the depth runs out: more
+  // pieces, a higher proven minimum, and every bound still below an independent 5 kHz sampling.
+  const Solved& s = solvedHrp2();
+  certify::ContactCertificateSettings loose;
+  loose.certify.order = 3;
+  const auto c_loose = certify::certifyContactForces(s.input, s.result.force_spline, s.result.intervals, loose);
+  certify::ContactCertificateSettings tight = loose;
+  tight.certify.tightness = 0.9;
+  tight.certify.max_depth = 8;
+  const auto c_tight = certify::certifyContactForces(s.input, s.result.force_spline, s.result.intervals, tight);
+  EXPECT_EQ(c_tight.functions.tightness_target, 0.9);
+  EXPECT_EQ(c_tight.verdict, c_loose.verdict);
+  EXPECT_GT(c_tight.functions.pieces, c_loose.functions.pieces);
+  EXPECT_GE(c_tight.min_cone_margin_bound, c_loose.min_cone_margin_bound);
+  ForceEvaluator ev(s.input, s.result.force_spline);
+  for (const auto& ib : c_tight.functions.intervals) {
+    std::vector<double> cone, normal;
+    denseMinima(ev, ib.t_a, ib.t_b, 600, cone, normal);
+    for (std::size_t c = 0; c < c_tight.kinds.size(); ++c) {
+      const int p = static_cast<int>(c / 2);
+      if (c_tight.kinds[c] == certify::ContactConstraintKind::ConeMargin)
+        EXPECT_LE(ib.lower[c], cone[p] + 1e-12) << c_tight.constraint_names[c];
+      else if (c_tight.kinds[c] == certify::ContactConstraintKind::NormalForce)
+        EXPECT_LE(ib.lower[c], normal[p] + 1e-12) << c_tight.constraint_names[c];
+      // The target is met wherever the depth did not run out.
+      if (ib.depth < tight.certify.max_depth && ib.sampled[c] > 0.0)
+        EXPECT_GE(ib.lower[c], 0.9 * ib.sampled[c]) << c_tight.constraint_names[c] << " [" << ib.t_a << ", " << ib.t_b << "]";
+    }
+  }
+  RecordProperty("tightness_loose", std::to_string(c_loose.min_cone_margin_bound / c_loose.sampled_min_cone_margin));
+  RecordProperty("tightness_tight", std::to_string(c_tight.min_cone_margin_bound / c_tight.sampled_min_cone_margin));
+}
+
 TEST(ContactCertificate, RejectsMismatchedInput) {
   const Solved& s = solvedHrp2();
   const BSpline wrong(3, BSpline::clampedUniformKnots(3, 5, s.input.motion.t0(), s.input.motion.t1()),

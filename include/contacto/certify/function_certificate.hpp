@@ -20,7 +20,11 @@
 // (Taylor with the Lagrange remainder), so g_i(t) lies in the interval polynomial whose first
 // K + 1 coefficients are the point expansion's enclosures and whose last is the hull expansion's
 // enclosure of the (K+1)-th coefficient; polynomialBounds() bounds it rigorously. A piece whose
-// constraints are not all proven >= 0 is bisected, up to settings.max_depth.
+// constraints are not all proven >= 0 is bisected, up to settings.max_depth. With
+// settings.tightness = r > 0 a piece is also bisected while some constraint's proven bound is
+// below r times that constraint's smallest exact sample on the interval (the samples are taken
+// first): the proven bound then approaches the sampled one, at the cost of more pieces (the
+// tightness study; the verdict does not depend on it).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,6 +53,9 @@ struct CertifySettings {
   int max_depth = 6;      ///< bisection depth: at most 2^max_depth pieces per interval
   int samples = 32;       ///< exact evaluations per interval (uniform, ends included) + 1
   int initial_split = 1;  ///< each interval is first cut into this many equal pieces (tightness vs piece length)
+  /// 0: stop bisecting a piece once it is certified. r in (0, 1]: go on while a proven bound is
+  /// below r x the constraint's smallest sample on the interval (where that sample is > 0).
+  double tightness = 0.0;
   PolynomialBoundSettings bounds;
 };
 
@@ -75,6 +82,7 @@ struct IntervalBounds {
 struct FunctionCertificate {
   Verdict verdict = Verdict::NotCertified;
   int order = 0, max_depth = 0;
+  double tightness_target = 0.0;  ///< settings.tightness
   int depth_used = 0;      ///< deepest bisection over all intervals
   int pieces = 0;          ///< leaves over all intervals
   int expansions = 0;      ///< point + hull expansions run
@@ -98,6 +106,7 @@ FunctionCertificate certifyOrder(FunctionSet& fs, const std::vector<std::pair<do
   FunctionCertificate out;
   out.order = K;
   out.max_depth = settings.max_depth;
+  out.tightness_target = settings.tightness;
   bool any_violation = false, all_certified = true;
   struct Piece {
     double a, b;
@@ -112,6 +121,19 @@ FunctionCertificate certifyOrder(FunctionSet& fs, const std::vector<std::pair<do
     ib.sampled.assign(static_cast<std::size_t>(nc), std::numeric_limits<double>::infinity());
     ib.t_sampled.assign(static_cast<std::size_t>(nc), ta);
     ib.pieces = 0;
+    // Exact samples: uniform, both ends included (first: the tightness target needs them).
+    const int ns = std::max(1, settings.samples);
+    for (int s = 0; s <= ns; ++s) {
+      const double t = s == ns ? tb : ta + (tb - ta) * s / ns;
+      fs.sample(t, std::span<double>(values));
+      ++out.samples;
+      for (int k = 0; k < nc; ++k)
+        if (values[static_cast<std::size_t>(k)] < ib.sampled[static_cast<std::size_t>(k)] ||
+            std::isnan(values[static_cast<std::size_t>(k)])) {
+          ib.sampled[static_cast<std::size_t>(k)] = values[static_cast<std::size_t>(k)];
+          ib.t_sampled[static_cast<std::size_t>(k)] = t;
+        }
+    }
     // Initial pieces: the interval cut at every breakpoint strictly inside it (where a function
     // may not be smooth, e.g. a knot closer to an interval end than the interval code's merge
     // tolerance), in time order on the stack (last = first in time).
@@ -148,8 +170,14 @@ FunctionCertificate certifyOrder(FunctionSet& fs, const std::vector<std::pair<do
       double worst = std::numeric_limits<double>::infinity();
       for (int k = 0; k < nc; ++k) values[static_cast<std::size_t>(k)] = fs.constraintLowerBound(k, ranges);
       for (double v : values) worst = std::min(worst, std::isnan(v) ? -std::numeric_limits<double>::infinity() : v);
+      bool loose = false;  // some bound below the tightness target
+      if (settings.tightness > 0.0)
+        for (int k = 0; k < nc && !loose; ++k) {
+          const double smp = ib.sampled[static_cast<std::size_t>(k)];
+          loose = smp > 0.0 && !(values[static_cast<std::size_t>(k)] >= settings.tightness * smp);
+        }
       const double half = 0.5 * piece.a + 0.5 * piece.b;
-      if (!(worst >= 0.0) && piece.depth < settings.max_depth && half > piece.a && half < piece.b) {
+      if ((!(worst >= 0.0) || loose) && piece.depth < settings.max_depth && half > piece.a && half < piece.b) {
         stack.push_back(Piece{half, piece.b, piece.depth + 1});
         stack.push_back(Piece{piece.a, half, piece.depth + 1});
         continue;
@@ -161,19 +189,6 @@ FunctionCertificate certifyOrder(FunctionSet& fs, const std::vector<std::pair<do
                                                                            : values[static_cast<std::size_t>(k)];
         ib.lower[static_cast<std::size_t>(k)] = std::min(ib.lower[static_cast<std::size_t>(k)], v);
       }
-    }
-    // Exact samples: uniform, both ends included.
-    const int ns = std::max(1, settings.samples);
-    for (int s = 0; s <= ns; ++s) {
-      const double t = s == ns ? tb : ta + (tb - ta) * s / ns;
-      fs.sample(t, std::span<double>(values));
-      ++out.samples;
-      for (int k = 0; k < nc; ++k)
-        if (values[static_cast<std::size_t>(k)] < ib.sampled[static_cast<std::size_t>(k)] ||
-            std::isnan(values[static_cast<std::size_t>(k)])) {
-          ib.sampled[static_cast<std::size_t>(k)] = values[static_cast<std::size_t>(k)];
-          ib.t_sampled[static_cast<std::size_t>(k)] = t;
-        }
     }
     ib.certified = true;
     for (int k = 0; k < nc; ++k) {
