@@ -15,6 +15,21 @@ option(CONTACTO_BUILD_APPS "Build the contacto command-line tool" ON)
 option(CONTACTO_NATIVE "Compile with -march=native (benchmarks on this machine only)" OFF)
 
 set(CONTACTO_WARNINGS -Wall -Wextra -Wpedantic)
+
+# Python bindings (python/): on by default when pybind11 is found, for Debian's python3 (the first
+# python3 on PATH may be another one). The libraries are then position-independent (linked into
+# the extension module).
+set(CONTACTO_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings and their tests")
+set(PYBIND11_FINDPYTHON ON)
+set(Python_EXECUTABLE ${CONTACTO_PYTHON_EXECUTABLE})
+find_package(pybind11 2.6 CONFIG QUIET)
+option(CONTACTO_BUILD_PYTHON "Build the Python bindings (pybind11)" ${pybind11_FOUND})
+if(CONTACTO_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "CONTACTO_BUILD_PYTHON=ON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(CONTACTO_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -111,6 +126,10 @@ if(CONTACTO_TEST_VIEWER AND CONTACTO_BUILD_TESTS AND TARGET contacto_cli)
     COMMAND ${CONTACTO_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/tests/viewer/browser_test.py
             --contacto $<TARGET_FILE:contacto_cli> --examples ${PROJECT_SOURCE_DIR}/examples --chromium ${CONTACTO_CHROMIUM})
   set_tests_properties(viewer.browser PROPERTIES TIMEOUT 300 LABELS viewer)
+endif()
+
+if(CONTACTO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Install rules and the CMake package (find_package(contacto)); tests/package/ checks them.

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages contacto needs (only those missing). Uses sudo when not root.
 # libopenblas0-serial replaces the reference BLAS/LAPACK behind IPOPT's MUMPS through Debian's
-# alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS").
+# alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS"). pybind11 and
+# python3's numpy / pytest: the Python bindings and their tests (python/README.md).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev liburdfdom-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-          python3-matplotlib libopenblas0-serial)
+          python3-matplotlib libopenblas0-serial
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 # Headless Chromium only for the viewer's browser test (CONTACTO_TEST_VIEWER=ON, as in .ci/run).
 [[ "${CONTACTO_TEST_VIEWER:-OFF}" == ON ]] && packages+=(chromium)
 missing=()
