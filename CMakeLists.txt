@@ -17,14 +17,18 @@ option(CONTACTO_FUZZ "Build the libFuzzer harnesses (fuzz/; needs clang): every 
 
 set(CONTACTO_WARNINGS -Wall -Wextra -Wpedantic)
 
-# Python bindings (python/): on by default when pybind11 is found, for Debian's python3 (the first
-# python3 on PATH may be another one). The libraries are then position-independent (linked into
-# the extension module).
+# Python bindings (python/): on by default when pybind11 is found (not in the sanitized fuzz build:
+# an ASan extension does not load into python3), for Debian's python3 (the first python3 on PATH
+# may be another one). The libraries are then position-independent (linked into the module).
 set(CONTACTO_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings and their tests")
 set(PYBIND11_FINDPYTHON ON)
 set(Python_EXECUTABLE ${CONTACTO_PYTHON_EXECUTABLE})
 find_package(pybind11 2.6 CONFIG QUIET)
-option(CONTACTO_BUILD_PYTHON "Build the Python bindings (pybind11)" ${pybind11_FOUND})
+set(_contacto_python_default OFF)
+if(pybind11_FOUND AND NOT CONTACTO_FUZZ)
+  set(_contacto_python_default ON)
+endif()
+option(CONTACTO_BUILD_PYTHON "Build the Python bindings (pybind11)" ${_contacto_python_default})
 if(CONTACTO_BUILD_PYTHON)
   if(NOT pybind11_FOUND)
     message(FATAL_ERROR "CONTACTO_BUILD_PYTHON=ON needs pybind11 (Debian: pybind11-dev python3-dev)")

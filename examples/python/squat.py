@@ -5,12 +5,12 @@ print the dense check, plot every sole corner's force in its surface frame.
     PYTHONPATH=build/python /usr/bin/python3 examples/python/squat.py            # shows the figure
     PYTHONPATH=build/python /usr/bin/python3 examples/python/squat.py --save squat.png
 
-Exits 1 unless the solve succeeded and the dense check passed (it runs as a test: --save-in-temp).
+Exits 1 unless the solve succeeded and the dense check passed (python/tests/test_example.py runs
+it and compares what it prints and draws with the CLI's run of the same scenario).
 """
 import argparse
 import os
 import sys
-import tempfile
 
 import matplotlib.pyplot as plt
 
@@ -19,7 +19,6 @@ import contacto
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--save", help="write the figure to this PNG file instead of showing it")
-parser.add_argument("--save-in-temp", action="store_true", help="write it into a new temporary folder (tests)")
 args = parser.parse_args()
 
 scenario = contacto.load_scenario(os.path.join(here, "..", "hrp2_double_support.yaml"))
@@ -41,8 +40,6 @@ axes[-1].set_xlabel("t [s]")
 fig.suptitle(f"{scenario.name}: contact forces in the sole frames")
 fig.tight_layout()
 
-if args.save_in_temp:
-    args.save = os.path.join(tempfile.mkdtemp(prefix="contacto_squat_"), "squat.png")
 if args.save:
     fig.savefig(args.save, dpi=100)
     print("figure", args.save)
