@@ -72,6 +72,15 @@ int runSolve(const SolveOptions& o) {
                  static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
                  toString(input.settings.formulation).c_str());
 
+  if (problem->csv_fit && !o.quiet) {
+    const MotionFit& f = *problem->csv_fit;
+    std::fprintf(stderr,
+                 "contacto solve: CSV fit: max joint error %.3g rad (%s), base %.3g m / %.3g rad, %d control points "
+                 "(%d refinements; the requested knots gave %.3g rad, %.3g m)\n",
+                 f.error.max_joint_rad, f.error.joint.c_str(), f.error.max_base_m, f.error.max_base_rad,
+                 f.spline.numControlPoints(), f.refinements, f.initial_error.max_joint_rad, f.initial_error.max_base_m);
+  }
+
   ProgressCallback progress;
   if (!o.quiet && !o.verbose) {
     std::fprintf(stderr, "%5s %16s %10s %10s   (objective as scaled by the force layer; inf_pr, inf_du: IPOPT)\n", "iter",
@@ -116,6 +125,12 @@ int runSolve(const SolveOptions& o) {
     std::printf(")");
   }
   std::printf("\n");
+  if (problem->csv_fit) {
+    const MotionFit& f = *problem->csv_fit;
+    std::printf("motion fit    max joint error %.3g rad (%s, t = %.4f s), base %.3g m / %.3g rad, %d control points\n",
+                f.error.max_joint_rad, f.error.joint.c_str(), f.error.t_joint + problem->csv_time_offset,
+                f.error.max_base_m, f.error.max_base_rad, f.spline.numControlPoints());
+  }
   std::printf("solver        %d iterations, objective %.9g, setup %.4f s, solve %.4f s\n", result.solver.iterations,
               result.solver.objective, result.setup_time_s, result.solve_time_s);
   std::printf("dense check   %d samples: max FED residual %.3g (%.3g of the weight), min f_n %.6g N,\n",

@@ -127,13 +127,16 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
   } else {
     m.source = MotionSource::Csv;
     CsvMotionParams& p = m.csv;
-    csv.requireMap({"file", "degree", "control_points", "span_duration"});
+    csv.requireMap({"file", "degree", "control_points", "span_duration", "tolerance", "max_control_points"});
     p.file = existingFile(csv.required("file"), base);
     p.degree = csv.child("degree").integer(3, 9, p.degree);
     p.control_points = csv.child("control_points").integer(0, 100000, p.control_points);
     if (p.control_points != 0 && p.control_points < p.degree + 1)
       csv.child("control_points").expected("0 (automatic) or an integer >= degree + 1 = " + std::to_string(p.degree + 1));
     p.span_duration = csv.child("span_duration").positive(p.span_duration);
+    p.tolerance = csv.child("tolerance").positive(p.tolerance);
+    if (!(p.tolerance <= 1.0)) csv.child("tolerance").expected("a tolerance in (0, 1] (rad and m)");
+    p.max_control_points = csv.child("max_control_points").integer(p.degree + 1, 100000, p.max_control_points);
   }
 }
 

@@ -168,6 +168,8 @@ ScenarioProblem buildScenarioProblem(const Scenario& s) {
   const ContactSurface& root = setup.contacts.root();
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<GeneratedMotion> generated;
+  std::optional<MotionFit> csv_fit;
+  double csv_time_offset = 0.0;
   JointMotion motion = [&]() -> JointMotion {
     if (s.motion.source == MotionSource::Generated) {
       const GeneratedMotionParams& p = s.motion.generated;
@@ -213,14 +215,20 @@ ScenarioProblem buildScenarioProblem(const Scenario& s) {
     o.root_link = root.link;
     o.has_root_pose = true;  // used only when the file has no base columns
     o.root_pose = linkPoseFromUrdfRoot(model, root.link, setup.reference_posture, s.robot.base_pose);
-    return underField(s, "motion.csv.file", [&] { return loadMotionCsv(model, p.file.string(), o); });
+    o.fit.joint_rad = o.fit.base_m = o.fit.base_rad = p.tolerance;
+    o.fit.max_control_points = p.max_control_points;
+    FittedCsvMotion fitted = underField(s, "motion.csv.file", [&] { return loadFittedMotionCsv(model, p.file.string(), o); });
+    csv_fit = std::move(fitted.fit);
+    csv_time_offset = fitted.time_offset;
+    return std::move(fitted.motion);
   }();
   const double motion_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Eigen::VectorXd q_ref = setup.reference_posture;
   ForceOptimizationInput input =
       assembleInput(s, std::move(setup), motion.trajectory, motion.root_link, motion.root_pose);
-  return ScenarioProblem{std::move(input), std::move(q_ref), std::move(generated), motion_time};
+  return ScenarioProblem{std::move(input),   std::move(q_ref),   std::move(generated),
+                         std::move(csv_fit), csv_time_offset,    motion_time};
 }
 
 }  // namespace contacto::io

@@ -37,6 +37,29 @@ std::string readText(const fs::path& p) {
 }
 }  // namespace
 
+nlohmann::json fitErrorJson(const MotionFit& fit, double time_offset) {
+  auto one = [&](const MotionFitError& e) {
+    return nlohmann::json{{"max_joint_rad", number(e.max_joint_rad)},
+                          {"joint", e.joint},
+                          {"t_joint_s", number(e.t_joint + time_offset)},
+                          {"max_base_m", number(e.max_base_m)},
+                          {"t_base_m_s", number(e.t_base_m + time_offset)},
+                          {"max_base_rad", number(e.max_base_rad)},
+                          {"t_base_rad_s", number(e.t_base_rad + time_offset)},
+                          {"max_acceleration_error", number(e.max_acceleration_error)},
+                          {"acceleration_joint", e.acceleration_joint},
+                          {"t_acceleration_s", number(e.t_acceleration + time_offset)},
+                          {"max_data_acceleration", number(e.max_data_acceleration)},
+                          {"acceleration_samples", e.acceleration_samples}};
+  };
+  nlohmann::json j = one(fit.error);
+  j["control_points"] = fit.spline.numControlPoints();
+  j["refinements"] = fit.refinements;
+  j["initial"] = one(fit.initial_error);
+  j["initial"]["control_points"] = fit.initial_control_points;
+  return j;
+}
+
 std::vector<double> outputTimes(double t0, double t1, double rate) {
   if (!(std::isfinite(rate) && rate > 0.0)) throw NumericError("outputTimes: rate must be > 0");
   if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0)) throw NumericError("outputTimes: need t0 < t1");
@@ -265,6 +288,7 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
                        {"max_com_error_m", mc.max_com_error},
                        {"max_joint_limit_violation", mc.max_joint_limit_violation}};
   }
+  if (run.problem->csv_fit) motion["fit_error"] = fitErrorJson(*run.problem->csv_fit, run.problem->csv_time_offset);
   j["motion"] = motion;
   nlohmann::json ov = nlohmann::json::object();
   if (run.overrides.formulation) ov["formulation"] = *run.overrides.formulation;

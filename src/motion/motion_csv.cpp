@@ -212,7 +212,7 @@ std::string rowWhere(const MotionCsvData& data, std::size_t i) {
 }
 }  // namespace
 
-JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options) {
+FittedCsvMotion fitCsvMotion(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options) {
   if (options.root_link.empty() || !model.hasLink(options.root_link))
     throw InputError(data.source + ": root link '" + options.root_link + "' is not a link of model '" + model.name() + "'");
   Eigen::Isometry3d root_pose = options.root_pose;
@@ -249,18 +249,31 @@ JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, con
     throw InputError(data.source + ": no base columns and no root pose given: cannot place root link '" +
                      options.root_link + "' in the world");
   }
-  BSpline spline = [&] {
+  const FixedRoot root(model, options.root_link, root_pose);
+  MotionFit fit = [&] {
     try {
-      return fitJointSpline(data.times, data.q, options.spline);
+      return fitMotionSamples(model, root, data.times, data.q, options.spline, options.fit, data.source,
+                              data.time_offset);
     } catch (const InputError& e) {
-      throw InputError(data.source + ": " + e.what());
+      const std::string what = e.what();
+      if (what.rfind(data.source + ":", 0) == 0) throw;
+      throw InputError(data.source + ": " + what);
     }
   }();
-  return JointMotion{model.jointNames(), std::move(spline), options.root_link, root_pose};
+  JointMotion motion{model.jointNames(), fit.spline, options.root_link, root_pose};
+  return FittedCsvMotion{std::move(motion), std::move(fit), data.time_offset};
+}
+
+JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options) {
+  return fitCsvMotion(model, data, options).motion;
+}
+
+FittedCsvMotion loadFittedMotionCsv(const Model& model, const std::string& path, const MotionCsvLoadOptions& options) {
+  return fitCsvMotion(model, readMotionCsv(model, path, options.read), options);
 }
 
 JointMotion loadMotionCsv(const Model& model, const std::string& path, const MotionCsvLoadOptions& options) {
-  return motionFromCsvData(model, readMotionCsv(model, path, options.read), options);
+  return loadFittedMotionCsv(model, path, options).motion;
 }
 
 std::string formatMotionCsv(const Model& model, const JointMotion& motion, double step, bool with_base) {

@@ -8,6 +8,8 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/io/scenario.hpp"
+#include "contacto/io/scenario_problem.hpp"
+#include "contacto/io/solve_outputs.hpp"
 #include "io_test_paths.hpp"
 
 namespace {
@@ -201,3 +203,37 @@ TEST(Scenario, FixedIntervalBoundaries) {
 }
 
 }  // namespace
+
+namespace {
+std::string csvText() { return readText(examplesDir() / "hrp2_double_support_csv.yaml"); }
+}  // namespace
+
+// motion.csv.tolerance / max_control_points (issue 10 §3): parsed, defaulted, range-checked; the
+// shipped CSV scenario's motion reproduces its samples within the tolerance and says so.
+TEST(Scenario, CsvFitToleranceFieldsAndTheShippedCsvFit) {
+  const Scenario d = parseScenario(csvText(), "examples/x.yaml", examplesDir());
+  EXPECT_EQ(d.motion.csv.tolerance, 1e-4);
+  EXPECT_EQ(d.motion.csv.max_control_points, 2000);
+  const std::string with = replaced(csvText(), "control_points: 22", "control_points: 22\n    tolerance: 1.0e-5\n    max_control_points: 300");
+  const Scenario s = parseScenario(with, "examples/x.yaml", examplesDir());
+  EXPECT_EQ(s.motion.csv.tolerance, 1e-5);
+  EXPECT_EQ(s.motion.csv.max_control_points, 300);
+  expectError(replaced(csvText(), "control_points: 22", "control_points: 22\n    tolerance: 0"),
+              {"motion.csv.tolerance: expected a number > 0"});
+  expectError(replaced(csvText(), "control_points: 22", "control_points: 22\n    tolerance: 5"), {"motion.csv.tolerance"});
+  expectError(replaced(csvText(), "control_points: 22", "control_points: 22\n    max_control_points: 3"),
+              {"motion.csv.max_control_points: expected an integer in [6,"});
+  // The fit of the shipped CSV (10 ms samples of the generated motion): within the tolerance.
+  const contacto::io::ScenarioProblem p = contacto::io::buildScenarioProblem(d);
+  ASSERT_TRUE(p.csv_fit.has_value());
+  EXPECT_LE(p.csv_fit->error.max_joint_rad, 1e-4);
+  EXPECT_LE(p.csv_fit->error.max_base_m, 1e-4);
+  EXPECT_LE(p.csv_fit->error.max_base_rad, 1e-4);
+  EXPECT_FALSE(p.csv_fit->error.joint.empty());
+  const nlohmann::json j = contacto::io::fitErrorJson(*p.csv_fit, p.csv_time_offset);
+  for (const char* key : {"max_joint_rad", "joint", "max_base_m", "max_base_rad", "control_points", "initial"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["max_joint_rad"].get<double>(), p.csv_fit->error.max_joint_rad);
+  // A generated motion has no fit error.
+  EXPECT_FALSE(contacto::io::buildScenarioProblem(loadScenario(examplesDir() / "hrp2_double_support.yaml")).csv_fit);
+}

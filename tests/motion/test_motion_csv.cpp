@@ -12,6 +12,7 @@
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/motion_csv.hpp"
+#include "contacto/motion/min_jerk.hpp"
 #include "robot_fixture.hpp"
 
 using namespace contacto;
@@ -237,4 +238,147 @@ TEST(MotionCsv, BaseColumnsMustKeepTheRootFixedAndBeUnitQuaternions) {
     EXPECT_NE(std::string(e.what()).find("nb.csv: "), std::string::npos) << e.what();
   }
   EXPECT_THROW(readMotionCsv(r.model, "/nonexistent/motion.csv"), InputError);
+}
+
+// ---- Issue 10 §3: CSV motions are reproduced, not approximated silently.
+
+namespace {
+
+/// The issue's motion, built here: HRP-2, 2 s at 1 kHz, the waist swaying laterally +-4 cm at
+/// 1.5 Hz (both legs as a parallelogram: hip roll -a, ankle roll +a, so the feet stay flat),
+/// started smoothly from rest by a minimum-jerk window (0.5 s ramps). 17-digit CSV text.
+struct SwayCsv {
+  std::string text;
+  double amplitude = 0.0;  // roll amplitude [rad]
+};
+
+SwayCsv waistSwayCsv(const RobotSetup& r, double step_joint_jump = 0.0) {
+  SwayCsv out;
+  out.amplitude = 0.04 / 0.6;  // ~4 cm of waist motion for a ~0.6 m leg
+  std::ostringstream os;
+  os.precision(17);
+  os << "t";
+  for (const auto& n : r.model.jointNames()) os << "," << n;
+  os << "\n";
+  const double T = 2.0, f = 1.5;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = T * i / 2000.0;
+    const double a = out.amplitude * minimumJerkWindow(t, T, 0.5)[0] * std::sin(2 * M_PI * f * t);
+    Eigen::VectorXd q = r.half_sitting;
+    for (const char* leg : {"RLEG", "LLEG"}) {
+      q[r.model.jointIndex(std::string(leg) + "_JOINT1")] -= a;
+      q[r.model.jointIndex(std::string(leg) + "_JOINT5")] += a;
+    }
+    if (step_joint_jump != 0.0 && t >= 1.0) q[r.model.jointIndex("RLEG_JOINT3")] += step_joint_jump;
+    os << t;
+    for (int j = 0; j < r.model.nq(); ++j) os << "," << q[j];
+    os << "\n";
+  }
+  out.text = os.str();
+  return out;
+}
+
+MotionCsvLoadOptions swayOptions(const RobotSetup& r) {
+  MotionCsvLoadOptions o;
+  o.root_link = r.info.right_sole;
+  o.has_root_pose = true;
+  o.root_pose = r.right_sole_pose;
+  return o;  // default spline: degree 5, one span per 0.2 s; default tolerance 1e-4 rad / m
+}
+
+}  // namespace
+
+TEST(MotionCsvFit, RefinesTheKnotsUntilTheSamplesAreReproduced) {
+  const RobotSetup& r = robot("hrp2");
+  const MotionCsvData data = parseMotionCsv(r.model, waistSwayCsv(r).text, "sway.csv");
+  MotionCsvLoadOptions o = swayOptions(r);
+
+  // The waist really sways +-4 cm (so the fit problem is the issue's).
+  {
+    const FixedRoot root(r.model, o.root_link, o.root_pose);
+    Data<double> d(r.model);
+    double y_min = 1e9, y_max = -1e9;
+    for (Eigen::Index i = 0; i < data.q.cols(); ++i) {
+      forwardKinematics(r.model, root, d, data.q.col(i));
+      const double y = urdfRootPose(r.model, d).translation.y();
+      y_min = std::min(y_min, y);
+      y_max = std::max(y_max, y);
+    }
+    EXPECT_NEAR(0.5 * (y_max - y_min), 0.04, 0.008);
+  }
+
+  // Without refinement, the default 0.2 s spans do not reproduce it (the issue's silent error).
+  o.fit.refine = false;
+  const FittedCsvMotion coarse = fitCsvMotion(r.model, data, o);
+  std::printf("default knots (%d control points): joint %.3g rad (%s, t = %.3f s), base %.3g m / %.3g rad, "
+              "acceleration error %.3g rad/s^2 (data max %.3g)\n",
+              coarse.motion.trajectory.numControlPoints(), coarse.fit.error.max_joint_rad, coarse.fit.error.joint.c_str(),
+              coarse.fit.error.t_joint, coarse.fit.error.max_base_m, coarse.fit.error.max_base_rad,
+              coarse.fit.error.max_acceleration_error, coarse.fit.error.max_data_acceleration);
+  EXPECT_GT(coarse.fit.error.max_joint_rad, 1e-3);
+
+  // With refinement (the default): every sample within 1e-4 rad / 1e-4 m, measured here again
+  // independently of the loader's own figures.
+  o.fit.refine = true;
+  const FittedCsvMotion fine = fitCsvMotion(r.model, data, o);
+  std::printf("refined (%d rounds, %d control points): joint %.3g rad (%s), base %.3g m / %.3g rad, "
+              "acceleration error %.3g rad/s^2 on %d samples\n",
+              fine.fit.refinements, fine.motion.trajectory.numControlPoints(), fine.fit.error.max_joint_rad,
+              fine.fit.error.joint.c_str(), fine.fit.error.max_base_m, fine.fit.error.max_base_rad,
+              fine.fit.error.max_acceleration_error, fine.fit.error.acceleration_samples);
+  EXPECT_GT(fine.fit.refinements, 0);
+  EXPECT_EQ(fine.fit.initial_error.max_joint_rad, coarse.fit.error.max_joint_rad);
+  double max_err = 0;
+  for (Eigen::Index i = 0; i < data.q.cols(); ++i)
+    max_err = std::max(max_err, (fine.motion.position(data.times[static_cast<std::size_t>(i)]) - data.q.col(i))
+                                    .cwiseAbs()
+                                    .maxCoeff());
+  EXPECT_LE(max_err, 1e-4);
+  EXPECT_NEAR(max_err, fine.fit.error.max_joint_rad, 1e-15);
+  EXPECT_LE(fine.fit.error.max_base_m, 1e-4);
+  EXPECT_LE(fine.fit.error.max_base_rad, 1e-4);
+
+  // Boundary behaviour: the refined fit starts with the data's acceleration (second differences
+  // of the samples, step 1 ms), the coarse one does not.
+  const Eigen::Index hip = r.model.jointIndex("RLEG_JOINT1");
+  double data_scale = 0, fine_start = 0, coarse_start = 0;
+  for (std::size_t i = 1; i + 1 < data.times.size(); ++i) {
+    const double h = data.times[i + 1] - data.times[i];
+    const double fd = (data.q(hip, static_cast<Eigen::Index>(i + 1)) - 2 * data.q(hip, static_cast<Eigen::Index>(i)) +
+                       data.q(hip, static_cast<Eigen::Index>(i - 1))) / (h * h);
+    data_scale = std::max(data_scale, std::abs(fd));
+    if (data.times[i] > 0.05) continue;  // the first 50 ms
+    fine_start = std::max(fine_start, std::abs(fine.motion.acceleration(data.times[i])[hip] - fd));
+    coarse_start = std::max(coarse_start, std::abs(coarse.motion.acceleration(data.times[i])[hip] - fd));
+  }
+  std::printf("hip roll acceleration error in the first 50 ms: coarse %.3g, refined %.3g rad/s^2 (max |q''| %.3g)\n",
+              coarse_start, fine_start, data_scale);
+  EXPECT_LE(fine_start, 0.02 * data_scale);
+  EXPECT_GT(coarse_start, 5 * fine_start);
+}
+
+TEST(MotionCsvFit, FailsNamingTheJointAndTimeWhenTheSamplesCannotBeReproduced) {
+  const RobotSetup& r = robot("hrp2");
+  // A 2 mrad jump of the right knee at t = 1 s: no spline reproduces a discontinuity.
+  const MotionCsvData data = parseMotionCsv(r.model, waistSwayCsv(r, 2e-3).text, "jump.csv");
+  try {
+    fitCsvMotion(r.model, data, swayOptions(r));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("jump.csv: "), std::string::npos) << what;
+    EXPECT_NE(what.find("RLEG_JOINT3"), std::string::npos) << what;
+    // The worst sample is next to the jump (the last samples before t = 1 s).
+    EXPECT_TRUE(what.find("t = 0.99") != std::string::npos || what.find("t = 1.00") != std::string::npos) << what;
+  }
+  // The cap bounds the work, with its own message.
+  MotionCsvLoadOptions o = swayOptions(r);
+  o.fit.max_control_points = 20;
+  try {
+    fitCsvMotion(r.model, data, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cap of 20"), std::string::npos) << e.what();
+  }
 }

@@ -61,6 +61,8 @@ struct CsvMotionParams {
   int degree = 5;
   int control_points = 0;       ///< 0: one knot span per span_duration
   double span_duration = 0.2;
+  double tolerance = 1e-4;        ///< fit: max joint error [rad], base position [m] and orientation [rad]
+  int max_control_points = 2000;  ///< fit: cap of the automatic knot refinement
 };
 
 struct ScenarioMotion {

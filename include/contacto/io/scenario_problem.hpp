@@ -11,6 +11,7 @@
 
 #include "contacto/forces/force_optimization.hpp"
 #include "contacto/io/scenario.hpp"
+#include "contacto/motion/motion_fit.hpp"
 #include "contacto/motion/motion_generator.hpp"
 
 namespace contacto::io {
@@ -41,6 +42,8 @@ struct ScenarioProblem {
   ForceOptimizationInput input;
   Eigen::VectorXd reference_posture;
   std::optional<GeneratedMotion> generated;  ///< the generated motion (with its dense motion check)
+  std::optional<MotionFit> csv_fit;          ///< a CSV motion: its fit error before / after knot refinement
+  double csv_time_offset = 0.0;              ///< a CSV motion: the file's first time
   double motion_time_s = 0.0;                ///< time spent generating / fitting the motion
 };
 

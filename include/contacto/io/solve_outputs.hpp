@@ -22,6 +22,11 @@
 
 namespace contacto::io {
 
+/// report.json's motion.fit_error of a CSV motion: max_joint_rad, joint, max_base_m, max_base_rad
+/// (and when, in the file's clock), the acceleration check, the control points after refinement
+/// and the same figures for the requested knots under "initial".
+nlohmann::json fitErrorJson(const MotionFit& fit, double time_offset);
+
 /// Uniform times t0, t0 + 1/rate, ... and t1 itself (the last step may be shorter). Each time is
 /// computed as t0 + i / rate (no accumulated rounding). NumericError for rate <= 0 or t1 <= t0.
 std::vector<double> outputTimes(double t0, double t1, double rate);

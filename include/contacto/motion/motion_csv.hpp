@@ -12,6 +12,7 @@
 
 #include "contacto/model/model.hpp"
 #include "contacto/motion/joint_motion.hpp"
+#include "contacto/motion/motion_fit.hpp"
 
 namespace contacto {
 
@@ -59,14 +60,28 @@ struct MotionCsvLoadOptions {
   /// With base columns: how far the root link may move across rows (it must stay fixed).
   double root_position_tolerance = 1e-6;     ///< [m]
   double root_orientation_tolerance = 1e-6;  ///< [rad]
+  /// How closely the joint spline must reproduce the samples (knots refined until it does).
+  MotionFitTolerance fit;
 };
 
-/// Reads, validates and fits a CSV motion. Besides the parse errors: InputError when the base
-/// columns make the root link move (naming the line), or when neither base columns nor a root
-/// pose are given, or when the fit is ill-posed (too few samples for the control points).
+/// A CSV motion with the measured quality of its fit.
+struct FittedCsvMotion {
+  JointMotion motion;
+  MotionFit fit;  ///< fit error before / after refinement (times of the shifted clock, t = 0 first row)
+  double time_offset = 0.0;  ///< the file's first time
+};
+
+/// Reads, validates and fits a CSV motion (fitMotionSamples: knots refined until options.fit
+/// holds). Besides the parse errors: InputError when the base columns make the root link move
+/// (naming the line), or when neither base columns nor a root pose are given, or when the fit is
+/// ill-posed (too few samples for the control points) or cannot reach the tolerance (naming the
+/// worst joint and the file's time).
 JointMotion loadMotionCsv(const Model& model, const std::string& path, const MotionCsvLoadOptions& options);
 /// Same from parsed data.
 JointMotion motionFromCsvData(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options);
+/// Same, with the fit error.
+FittedCsvMotion fitCsvMotion(const Model& model, const MotionCsvData& data, const MotionCsvLoadOptions& options);
+FittedCsvMotion loadFittedMotionCsv(const Model& model, const std::string& path, const MotionCsvLoadOptions& options);
 
 /// Samples `motion` at t = 0, step, 2 step, ... (and T) and writes the CSV atomically, with the
 /// base columns (URDF root link pose from the fixed root) when with_base.
