@@ -111,11 +111,16 @@ BSpline BSpline::fit(int degree, std::vector<double> knots, const std::vector<do
       for (int k = 0; k <= std::min(i, p); ++k) A(i, i - k) = A(i - k, i) = band(i, k);
     const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues();
     const double rcond = eig.maxCoeff() > 0 ? eig.minCoeff() / eig.maxCoeff() : 0.0;
-    if (!(rcond > 1e-13)) throw illPosed(rcond);
+    const Eigen::LLT<Eigen::MatrixXd> llt(A);
+    if (llt.info() != Eigen::Success || !(rcond > 1e-13)) throw illPosed(rcond);
+    // The dense solve keeps the small fits (every generated motion) bit-identical to before.
+    const Eigen::MatrixXd X = llt.solve(rhs);
+    spline.setControlPoints(X.transpose());
+    return spline;
   }
-  // Banded Cholesky A = L L^T in place (L stored in the same band layout). A pivot that loses all
-  // but 1e-13 of its diagonal means a basis function the samples cannot tell from its neighbours
-  // (the large-n counterpart of the eigenvalue check above).
+  // Larger fits: banded Cholesky A = L L^T in place (L stored in the same band layout). A pivot
+  // that loses all but 1e-13 of its diagonal means a basis function the samples cannot tell from
+  // its neighbours (the large-n counterpart of the eigenvalue check above).
   for (int j = 0; j < n; ++j) {
     double pivot = band(j, 0);
     for (int k = std::max(0, j - p); k < j; ++k) pivot -= band(j, j - k) * band(j, j - k);

@@ -471,3 +471,27 @@ TEST(BSpline, FitRejectsIllPosedProblems) {
   expectThrowsWith([&] { BSpline::fit(p, knots, ok, sample(ok), 1.0, 4); }, "smoothing_derivative = 4");
   expectThrowsWith([&] { BSpline::fit(p, {0, 0, 1, 1}, ok, sample(ok)); }, "knots: 4 values");
 }
+
+// Large fits (more than 200 control points) use the banded Cholesky: a polynomial of the degree
+// is reproduced exactly, and samples missing from the last spans are still an ill-posed problem.
+TEST(BSpline, BandedFitOfManyControlPointsReproducesPolynomialsAndDetectsIllPosedness) {
+  const int p = 5, n = 400;
+  const auto knots = BSpline::clampedUniformKnots(p, n, 0.0, 2.0);
+  const auto times = linspace(0.0, 2.0, 3001);
+  Eigen::MatrixXd Y(2, static_cast<Eigen::Index>(times.size()));
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    Y(0, static_cast<Eigen::Index>(i)) = 1.0 - 2.0 * t + 0.5 * std::pow(t, 5);
+    Y(1, static_cast<Eigen::Index>(i)) = std::sin(3.0 * t);
+  }
+  const BSpline s = BSpline::fit(p, knots, times, Y);
+  double err0 = 0, err1 = 0;
+  for (const double t : linspace(0.0, 2.0, 7777)) {
+    err0 = std::max(err0, std::abs(s.evaluate(t)[0] - (1.0 - 2.0 * t + 0.5 * std::pow(t, 5))));
+    err1 = std::max(err1, std::abs(s.evaluate(t)[1] - std::sin(3.0 * t)));
+  }
+  EXPECT_LE(err0, 1e-10);
+  EXPECT_LE(err1, 1e-10);  // sin on 0.005 s spans: the degree-5 fit error is ~1e-15
+  const auto clustered = linspace(0.0, 1.5, 3001);
+  expectThrowsWith([&] { BSpline::fit(p, knots, clustered, Eigen::MatrixXd::Ones(1, 3001)); }, "ill-posed");
+}
