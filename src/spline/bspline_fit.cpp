@@ -8,6 +8,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/spline/bspline.hpp"
+#include "contacto/spline/gauss_legendre.hpp"
 
 namespace contacto {
 
@@ -16,19 +17,6 @@ namespace {
 /// Up to this many control points the fit also checks the rank on the eigenvalues of the normal
 /// matrix (O(n^3)); above it the banded Cholesky's pivots alone decide.
 constexpr int kDenseRankCheckLimit = 200;
-
-/// Gauss–Legendre nodes and weights on [-1, 1] (Golub–Welsch: eigen-decomposition of the
-/// Jacobi matrix of the Legendre polynomials); exact for polynomials of degree <= 2g - 1.
-void gaussLegendre(int g, Eigen::VectorXd& nodes, Eigen::VectorXd& weights) {
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(g, g);
-  for (int k = 1; k < g; ++k) {
-    const double beta = k / std::sqrt(4.0 * k * k - 1.0);
-    J(k, k - 1) = J(k - 1, k) = beta;
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(J);
-  nodes = es.eigenvalues();
-  weights = 2.0 * es.eigenvectors().row(0).transpose().array().square();
-}
 
 }  // namespace
 
