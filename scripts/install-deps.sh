@@ -4,11 +4,13 @@
 #   bash scripts/install-deps.sh --fuzz     also clang and its compiler-rt (libFuzzer, sanitizers) for
 #                                           -DCONTACTO_FUZZ=ON (same with CONTACTO_FUZZ=1 in the environment)
 # libopenblas0-serial replaces the reference BLAS/LAPACK behind IPOPT's MUMPS through Debian's
-# alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS").
+# alternatives: about 20 % less CPU per force solve (docs/benchmarks.md, "BLAS"). pybind11 and
+# python3's numpy / pytest: the Python bindings and their tests (python/README.md).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev liburdfdom-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-          python3-matplotlib libopenblas0-serial)
+          python3-matplotlib libopenblas0-serial
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 # Headless Chromium only for the viewer's browser test (CONTACTO_TEST_VIEWER=ON, as in .ci/run).
 [[ "${CONTACTO_TEST_VIEWER:-OFF}" == ON ]] && packages+=(chromium)
 if [[ "${1:-}" == "--fuzz" || "${CONTACTO_FUZZ:-0}" == "1" ]]; then
