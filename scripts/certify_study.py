@@ -72,6 +72,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     with open(marker, "w") as f:
         f.write("written by scripts/certify_study.py\n")
+    with open(os.path.join(out, ".gitignore"), "w") as f:  # the solve folders (~200 MB) stay local
+        f.write("solve/\n")
     names = ["hrp2_double_support", "hrp2_single_support", "hrp2_sway", "jvrc1_double_support",
              "jvrc1_single_support", "jvrc1_sway"]
     root = os.path.dirname(os.path.abspath(__file__))

@@ -115,9 +115,10 @@ def certificate_section(res):
             if "error" in c:
                 notes.append("%s %s: error: %s" % (e["name"], key, c["error"]))
             elif c["verdict"] != "certified":
-                notes.append("%s %s: %s after bisection to depth %d; uncertified intervals %s" % (
-                    e["name"], key, c["verdict"], c["depth_used"],
-                    ", ".join("[%g, %g]" % tuple(i) for i in c["uncertified_intervals"])))
+                bad = ["[%g, %g]" % tuple(i) for i in c["uncertified_intervals"]]
+                notes.append("%s %s: %s after bisection to depth %d; %d of %s intervals uncertified: %s" % (
+                    e["name"], key, c["verdict"], c["depth_used"], len(bad), c["intervals"],
+                    ", ".join(bad) if len(bad) <= 4 else ", ".join(bad[:3]) + ", ..."))
     if notes:
         L.append("Not certified (or errors), with where:\n")
         L.extend("- " + n for n in notes)
