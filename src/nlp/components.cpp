@@ -39,10 +39,10 @@ SparsityPattern::SparsityPattern(std::string owner, Eigen::Index rows, Eigen::In
 
 void SparsityPattern::add(Eigen::Index row, Eigen::Index col) {
   if (row < 0 || row >= rows_ || col < 0 || col >= cols_)
-    throw InputError(owner_ + ": sparsity entry (" + str(row) + ", " + str(col) + ") outside the " + str(rows_) +
+    throw LogicError(owner_ + ": sparsity entry (" + str(row) + ", " + str(col) + ") outside the " + str(rows_) +
                      " x " + str(cols_) + " block");
   if (lower_triangular_ && row < col)
-    throw InputError(owner_ + ": Hessian entry (" + str(row) + ", " + str(col) +
+    throw LogicError(owner_ + ": Hessian entry (" + str(row) + ", " + str(col) +
                      ") is above the diagonal; declare the lower triangle only (row >= col)");
   entries_.push_back({row, col});
 }
@@ -51,7 +51,7 @@ SparseVectorPattern::SparseVectorPattern(std::string owner, Eigen::Index size) :
 
 void SparseVectorPattern::add(Eigen::Index i) {
   if (i < 0 || i >= size_)
-    throw InputError(owner_ + ": gradient index " + str(i) + " outside 0.." + str(size_ - 1));
+    throw LogicError(owner_ + ": gradient index " + str(i) + " outside 0.." + str(size_ - 1));
   indices_.push_back(i);
 }
 
@@ -96,7 +96,7 @@ void VariableSet::setInitial(const Eigen::VectorXd& initial) {
 // ---- VariableLayout ----
 const VariableBlock& VariableLayout::append(const std::string& name, Eigen::Index size) {
   for (const auto& b : blocks_)
-    if (b.name == name) throw InputError("variable set '" + name + "' added twice");
+    if (b.name == name) throw LogicError("variable set '" + name + "' added twice");
   blocks_.push_back({name, size_, size});
   size_ += size;
   return blocks_.back();
@@ -107,7 +107,7 @@ const VariableBlock& VariableLayout::block(const std::string& name) const {
     if (b.name == name) return b;
   std::string known;
   for (const auto& b : blocks_) known += (known.empty() ? "" : ", ") + b.name;
-  throw InputError("unknown variable set '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+  throw LogicError("unknown variable set '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 // ---- ConstraintSet / CostTerm ----

@@ -39,11 +39,11 @@ DerivativeCheckResult checkDerivatives(Problem& problem, const Eigen::VectorXd& 
   problem.finalize();
   const Eigen::Index n = problem.numVariables(), m = problem.numConstraints();
   if (x.size() != n)
-    throw InputError("checkDerivatives: x has size " + std::to_string(x.size()) + ", expected " + std::to_string(n));
+    throw LogicError("checkDerivatives: x has size " + std::to_string(x.size()) + ", expected " + std::to_string(n));
   if (lambda.size() != m)
-    throw InputError("checkDerivatives: lambda has size " + std::to_string(lambda.size()) + ", expected " +
+    throw LogicError("checkDerivatives: lambda has size " + std::to_string(lambda.size()) + ", expected " +
                      std::to_string(m));
-  if (!(step > 0.0) || !std::isfinite(step)) throw InputError("checkDerivatives: step must be > 0");
+  if (!(step > 0.0) || !std::isfinite(step)) throw LogicError("checkDerivatives: step must be > 0");
 
   Eigen::VectorXd grad(n), g(m), jac_values(problem.jacobianNonZeros());
   // Dense analytic first derivatives at a point.

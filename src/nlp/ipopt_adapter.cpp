@@ -63,7 +63,7 @@ IpoptAdapter::IpoptAdapter(Problem& problem, SolverResults& results, const Solve
     const bool duals_ok = (w.z_lower.size() == 0 || w.z_lower.size() == n) &&
                           (w.z_upper.size() == 0 || w.z_upper.size() == n) && (w.lambda.size() == 0 || w.lambda.size() == m);
     if (w.x.size() != n || !duals_ok)
-      throw InputError("IpoptAdapter: warm-start point has sizes (x " + std::to_string(w.x.size()) + ", z_lower " +
+      throw LogicError("IpoptAdapter: warm-start point has sizes (x " + std::to_string(w.x.size()) + ", z_lower " +
                        std::to_string(w.z_lower.size()) + ", z_upper " + std::to_string(w.z_upper.size()) +
                        ", lambda " + std::to_string(w.lambda.size()) + "), expected x and z of size " +
                        std::to_string(n) + " and lambda of size " + std::to_string(m));

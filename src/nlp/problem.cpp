@@ -33,16 +33,16 @@ void mergeEntries(const std::vector<MatrixEntry>& raw, std::vector<MatrixEntry>&
 }  // namespace
 
 void Problem::requireAssembling(const char* what) const {
-  if (finalized_) throw InputError(std::string("Problem::") + what + ": the problem is already finalized");
+  if (finalized_) throw LogicError(std::string("Problem::") + what + ": the problem is already finalized");
 }
 
 void Problem::requireFinalized(const char* what) const {
-  if (!finalized_) throw InputError(std::string("Problem::") + what + ": call finalize() first");
+  if (!finalized_) throw LogicError(std::string("Problem::") + what + ": call finalize() first");
 }
 
 void Problem::checkSize(Eigen::Index got, Eigen::Index expected, const char* what) const {
   if (got != expected)
-    throw InputError(std::string("Problem::") + what + ": size " + str(got) + ", expected " + str(expected));
+    throw LogicError(std::string("Problem::") + what + ": size " + str(got) + ", expected " + str(expected));
 }
 
 VariableBlock Problem::addVariableSet(VariableSet set) {
@@ -54,9 +54,9 @@ VariableBlock Problem::addVariableSet(VariableSet set) {
 
 ConstraintSet& Problem::addConstraintSet(std::unique_ptr<ConstraintSet> set) {
   requireAssembling("addConstraintSet");
-  if (!set) throw InputError("Problem::addConstraintSet: null constraint set");
+  if (!set) throw LogicError("Problem::addConstraintSet: null constraint set");
   for (const auto& c : constraints_)
-    if (c.set->name() == set->name()) throw InputError("constraint set '" + set->name() + "' added twice");
+    if (c.set->name() == set->name()) throw LogicError("constraint set '" + set->name() + "' added twice");
   ConstraintEntry entry;
   entry.row_offset = num_constraints_;
   num_constraints_ += set->size();
@@ -67,7 +67,7 @@ ConstraintSet& Problem::addConstraintSet(std::unique_ptr<ConstraintSet> set) {
 
 CostTerm& Problem::addCostTerm(std::unique_ptr<CostTerm> term) {
   requireAssembling("addCostTerm");
-  if (!term) throw InputError("Problem::addCostTerm: null cost term");
+  if (!term) throw LogicError("Problem::addCostTerm: null cost term");
   costs_.push_back({std::move(term)});
   return *costs_.back().term;
 }
@@ -75,7 +75,7 @@ CostTerm& Problem::addCostTerm(std::unique_ptr<CostTerm> term) {
 void Problem::finalize() {
   if (finalized_) return;
   const Eigen::Index n = layout_.size();
-  if (n == 0) throw InputError("Problem::finalize: no variables");
+  if (n == 0) throw LogicError("Problem::finalize: no variables");
   const Eigen::Index m = num_constraints_;
 
   x_lower_.resize(n);
@@ -90,6 +90,9 @@ void Problem::finalize() {
   x_ = x_initial_;
   g_lower_.resize(m);
   g_upper_.resize(m);
+
+  for (auto& c : constraints_) c.set->linkWithVariables(layout_);
+  for (auto& c : costs_) c.term->linkWithVariables(layout_);
 
   std::vector<MatrixEntry> raw_jac, raw_hess;
   for (auto& c : constraints_) {
@@ -166,7 +169,7 @@ void Problem::setInitialValues(const std::string& set, const Eigen::VectorXd& va
 VariableBlock Problem::constraintBlock(const std::string& name) const {
   for (const auto& c : constraints_)
     if (c.set->name() == name) return {name, c.row_offset, c.set->size()};
-  throw InputError("unknown constraint set '" + name + "'");
+  throw LogicError("unknown constraint set '" + name + "'");
 }
 
 void Problem::setVariables(Eigen::Ref<const Eigen::VectorXd> x) {

@@ -53,6 +53,8 @@ void validate(const SolverSettings& s) {
   if (!(s.max_cpu_time > 0.0)) fail("max_cpu_time", "a number > 0 (seconds)");
   if (s.print_level < 0 || s.print_level > 12) fail("print_level", "an integer in 0..12");
   if (!(s.warm_start_mu_init > 0.0)) fail("warm_start_mu_init", "a number > 0");
+  if (s.mu_init && !(*s.mu_init > 0.0 && std::isfinite(*s.mu_init))) fail("mu_init", "a finite number > 0");
+  if (s.mumps_mem_percent && *s.mumps_mem_percent < 0) fail("mumps_mem_percent", "an integer >= 0");
   if (s.derivative_test != "none" && s.derivative_test != "first-order" && s.derivative_test != "second-order" &&
       s.derivative_test != "only-second-order")
     fail("derivative_test", "one of none, first-order, second-order, only-second-order (got '" + s.derivative_test +
@@ -143,7 +145,7 @@ SolverResults solve(Problem& problem, const SolverSettings& settings, const Solv
     const bool dual_ok = warm_start->z_lower.size() == n && warm_start->z_upper.size() == n &&
                          warm_start->lambda.size() == m;
     if (!primal_ok || (settings.warm_start && !dual_ok))
-      throw InputError("solve: warm-start results have sizes (x " + std::to_string(warm_start->x.size()) +
+      throw LogicError("solve: warm-start results have sizes (x " + std::to_string(warm_start->x.size()) +
                        ", lambda " + std::to_string(warm_start->lambda.size()) + "), expected (" + std::to_string(n) +
                        ", " + std::to_string(m) + ")");
   }
@@ -171,7 +173,14 @@ SolverResults solve(Problem& problem, const SolverSettings& settings, const Solv
     set.number("warm_start_slack_bound_frac", 1e-9, "warm_start");
     set.number("warm_start_mult_bound_push", 1e-9, "warm_start");
     set.number("mu_init", settings.warm_start_mu_init, "warm_start_mu_init");
+  } else if (settings.mu_init) {
+    set.number("mu_init", *settings.mu_init, "mu_init");
   }
+  if (settings.constant_inequality_jacobian) set.str("jac_d_constant", "yes", "constant_inequality_jacobian");
+  if (settings.constant_hessian) set.str("hessian_constant", "yes", "constant_hessian");
+  if (settings.mumps_mem_percent) set.integer("mumps_mem_percent", *settings.mumps_mem_percent, "mumps_mem_percent");
+  if (settings.slack_bound_push) set.number("slack_bound_push", *settings.slack_bound_push, "slack_bound_push");
+  if (settings.slack_bound_frac) set.number("slack_bound_frac", *settings.slack_bound_frac, "slack_bound_frac");
   for (const auto& [name, value] : settings.extra_options) set.any(name, value);
 
   // Initialize with an empty file name: no ipopt.opt from the working directory sneaks in.

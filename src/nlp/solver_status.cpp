@@ -18,6 +18,15 @@ std::string_view toString(SolverStatus status) {
   return "error";
 }
 
+std::optional<SolverStatus> parseStatus(std::string_view name) {
+  for (const auto s : {SolverStatus::Solved, SolverStatus::SolvedToAcceptableLevel, SolverStatus::Infeasible,
+                       SolverStatus::IterationLimit, SolverStatus::TimeLimit, SolverStatus::Diverging,
+                       SolverStatus::RestorationFailed, SolverStatus::InvalidNumber, SolverStatus::UserStop,
+                       SolverStatus::Error})
+    if (toString(s) == name) return s;
+  return std::nullopt;
+}
+
 bool isSolved(SolverStatus status) {
   return status == SolverStatus::Solved || status == SolverStatus::SolvedToAcceptableLevel;
 }

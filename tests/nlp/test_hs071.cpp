@@ -180,7 +180,7 @@ TEST(Hs071, WarmStartFromANeighbouringSolutionNeedsFewerIterations) {
   // The warm-start results must fit the problem.
   SolverResults wrong = previous;
   wrong.x.resize(3);
-  EXPECT_THROW(solve(warm_problem, s, &wrong), contacto::InputError);
+  EXPECT_THROW(solve(warm_problem, s, &wrong), contacto::LogicError);
 }
 
 TEST(Hs071, ProgressCallbackOncePerIterationAndCancel) {

@@ -16,14 +16,25 @@ using contacto::InputError;
 
 namespace {
 
-template <class F>
-void expectInputError(F&& f, const std::string& fragment) {
+template <class Error, class F>
+void expectError(F&& f, const std::string& fragment) {
   try {
     f();
-    ADD_FAILURE() << "expected InputError mentioning '" << fragment << "'";
-  } catch (const InputError& e) {
+    ADD_FAILURE() << "expected an error mentioning '" << fragment << "'";
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
+}
+
+// Bad data (bounds, initial values): InputError. Misuse of the API (sizes that do not match,
+// entries outside a block, calls in the wrong order): LogicError.
+template <class F>
+void expectInputError(F&& f, const std::string& fragment) {
+  expectError<InputError>(std::forward<F>(f), fragment);
+}
+template <class F>
+void expectLogicError(F&& f, const std::string& fragment) {
+  expectError<contacto::LogicError>(std::forward<F>(f), fragment);
 }
 
 }  // namespace
@@ -111,7 +122,7 @@ TEST(ProblemStructure, DuplicateEntriesInOneComponentAreSummed) {
   EXPECT_EQ(p.hessianNonZeros(), 0);
 }
 
-TEST(ProblemValidation, BadComponentsAndSizesThrowInputError) {
+TEST(ProblemValidation, BadDataThrowsInputErrorAndMisuseLogicError) {
   expectInputError([] { VariableSet("x", 0); }, "size 0");
   expectInputError([] { VariableSet("x", Eigen::Vector2d(0, 2), Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 1)); },
                    "bound 1 has lower");
@@ -123,12 +134,12 @@ TEST(ProblemValidation, BadComponentsAndSizesThrowInputError) {
   {
     Problem p;
     p.addVariableSet(VariableSet("x", 2));
-    expectInputError([&] { p.addVariableSet(VariableSet("x", 1)); }, "added twice");
-    expectInputError([&] { p.variables().block("y"); }, "unknown variable set 'y' (known: x)");
+    expectLogicError([&] { p.addVariableSet(VariableSet("x", 1)); }, "added twice");
+    expectLogicError([&] { p.variables().block("y"); }, "unknown variable set 'y' (known: x)");
   }
   {
     Problem p;
-    expectInputError([&] { p.finalize(); }, "no variables");
+    expectLogicError([&] { p.finalize(); }, "no variables");
   }
   {
     // Upper-triangle Hessian entry.
@@ -143,7 +154,7 @@ TEST(ProblemValidation, BadComponentsAndSizesThrowInputError) {
     Problem p;
     p.addVariableSet(VariableSet("x", 2));
     p.addCostTerm(std::make_unique<Upper>());
-    expectInputError([&] { p.finalize(); }, "cost term 'upper' Hessian: Hessian entry (0, 1) is above the diagonal");
+    expectLogicError([&] { p.finalize(); }, "cost term 'upper' Hessian: Hessian entry (0, 1) is above the diagonal");
   }
   {
     // Jacobian column outside the variables.
@@ -151,18 +162,18 @@ TEST(ProblemValidation, BadComponentsAndSizesThrowInputError) {
     p.addVariableSet(VariableSet("x", 2));
     p.addConstraintSet(std::make_unique<LinearConstraint>("wide", Eigen::MatrixXd::Ones(1, 3),
                                                           Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)));
-    expectInputError([&] { p.finalize(); }, "constraint set 'wide' Jacobian: sparsity entry (0, 2) outside");
+    expectLogicError([&] { p.finalize(); }, "constraint set 'wide' Jacobian: sparsity entry (0, 2) outside");
   }
   {
     Problem p;
     buildHs071(p);
     p.finalize();
-    expectInputError([&] { p.addCostTerm(std::make_unique<Hs071Cost>()); }, "already finalized");
-    expectInputError([&] { p.setVariables(Eigen::Vector3d::Zero()); }, "size 3, expected 4");
-    expectInputError([&] { p.addConstraintSet(std::make_unique<Hs071Sphere>()); }, "already finalized");
+    expectLogicError([&] { p.addCostTerm(std::make_unique<Hs071Cost>()); }, "already finalized");
+    expectLogicError([&] { p.setVariables(Eigen::Vector3d::Zero()); }, "size 3, expected 4");
+    expectLogicError([&] { p.addConstraintSet(std::make_unique<Hs071Sphere>()); }, "already finalized");
     p.setInitialValues("x", Eigen::Vector4d(2, 2, 2, 2));
     EXPECT_EQ(p.initialValues(), Eigen::Vector4d(2, 2, 2, 2));
-    expectInputError([&] { checkDerivatives(p, Eigen::Vector4d::Ones(), Eigen::VectorXd::Zero(1)); },
+    expectLogicError([&] { checkDerivatives(p, Eigen::Vector4d::Ones(), Eigen::VectorXd::Zero(1)); },
                      "lambda has size 1");
   }
 }
@@ -205,7 +216,7 @@ TEST(IpoptAdapterContract, StructureCallsAndWarmStartSizes) {
   SolverResults results, warm;
   warm.x = Eigen::Vector4d(1, 2, 3, 4);
   warm.lambda = Eigen::Vector3d(1, 2, 3);  // m = 2
-  EXPECT_THROW(IpoptAdapter(p, results, &warm, nullptr), InputError);
+  EXPECT_THROW(IpoptAdapter(p, results, &warm, nullptr), contacto::LogicError);
   warm.lambda = Eigen::Vector2d(0.5, -0.25);
   Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(p, results, &warm, nullptr);
   // Primal point from the warm start; no bound duals available -> IPOPT's request is refused.

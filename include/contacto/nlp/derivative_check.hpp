@@ -29,7 +29,7 @@ struct DerivativeCheckResult {
 /// Compare gradient, Jacobian and (if available) Hessian of the Lagrangian at x with central
 /// differences of step `step` (objective/constraints for first derivatives; the analytic gradient
 /// and Jacobian for the Hessian). Costs O(n) dense evaluations: meant for tests and debugging.
-/// The problem is finalized if needed and left at iterate x. Bad sizes: InputError.
+/// The problem is finalized if needed and left at iterate x. Bad sizes: LogicError.
 DerivativeCheckResult checkDerivatives(Problem& problem, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                                        double objective_factor = 1.0, double step = 1e-6);
 

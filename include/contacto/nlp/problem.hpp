@@ -31,14 +31,15 @@ class Problem {
   Problem& operator=(const Problem&) = delete;
 
   // ---- assembly (before finalize) ----
-  /// Append a variable set; returns its block (offset, size). Duplicate names: InputError.
+  /// Append a variable set; returns its block (offset, size). Duplicate names: LogicError.
   VariableBlock addVariableSet(VariableSet set);
   /// Append a constraint set (rows follow the previous sets). Returns it.
   ConstraintSet& addConstraintSet(std::unique_ptr<ConstraintSet> set);
   /// Append a cost term. Returns it.
   CostTerm& addCostTerm(std::unique_ptr<CostTerm> term);
-  /// Build the structures and buffers. Idempotent; adding components afterwards throws InputError.
-  /// Throws InputError if there are no variables or a component declares a bad entry.
+  /// Link every component with the final layout (Component::linkWithVariables), then build the
+  /// structures and buffers. Idempotent; adding components afterwards throws LogicError.
+  /// Throws LogicError if there are no variables or a component declares a bad entry.
   void finalize();
   bool finalized() const { return finalized_; }
 
@@ -63,11 +64,13 @@ class Problem {
   void setInitialValues(const Eigen::VectorXd& x0);
   void setInitialValues(const std::string& set, const Eigen::VectorXd& values);
 
-  /// Rows of the constraint set `name` in g (InputError if unknown).
+  /// Rows of the constraint set `name` in g (LogicError if unknown).
   VariableBlock constraintBlock(const std::string& name) const;
   std::size_t numConstraintSets() const { return constraints_.size(); }
   std::size_t numCostTerms() const { return costs_.size(); }
   const ConstraintSet& constraintSet(std::size_t i) const { return *constraints_.at(i).set; }
+  /// Mutable access (e.g. a component's own switches); the structure stays what finalize() built.
+  ConstraintSet& constraintSet(std::size_t i) { return *constraints_.at(i).set; }
   const CostTerm& costTerm(std::size_t i) const { return *costs_.at(i).term; }
 
   // ---- evaluation (after finalize; no allocation) ----

@@ -11,7 +11,8 @@ namespace contacto::nlp {
 ///  - warm_start: previous results of a problem of the same sizes. With settings.warm_start the
 ///    whole primal-dual point (x, z_lower, z_upper, lambda) initializes IPOPT
 ///    (warm_start_init_point); without it only x is used as the initial point.
-///    settings.warm_start without warm_start results throws InputError.
+///    settings.warm_start without warm_start results throws InputError (a settings field); warm-start
+///    results of the wrong sizes throw LogicError.
 ///  - progress: called once per IPOPT iteration (including iteration 0); returning false stops.
 /// Throws InputError for invalid settings / options (naming the field) and when the exact Hessian
 /// is requested but a component provides none; an exception thrown by a component during the solve

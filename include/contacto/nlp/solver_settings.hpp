@@ -1,6 +1,7 @@
 #pragma once
-// IPOPT options used by solve(). Defaults are quiet.
+// IPOPT options used by solve(): every option contacto sets is a field here. Defaults are quiet.
 #include <map>
+#include <optional>
 #include <string>
 
 namespace contacto::nlp {
@@ -21,6 +22,21 @@ struct SolverSettings {
   /// warm_start_init_point = yes, small bound pushes and mu_init = warm_start_mu_init.
   bool warm_start = false;
   double warm_start_mu_init = 1e-6;
+  /// IPOPT mu_init of a cold start (warm starts use warm_start_mu_init). Empty: the caller's
+  /// default (IPOPT's 0.1 for nlp::solve; the force problem sets 1e-4, docs/forces.md "Solve").
+  std::optional<double> mu_init;
+  /// IPOPT jac_d_constant / hessian_constant: the inequality Jacobian / the Hessian of the
+  /// Lagrangian do not depend on x, so IPOPT evaluates them once (linear rows, quadratic cost:
+  /// the force problem's exchange rounds set both).
+  bool constant_inequality_jacobian = false;
+  bool constant_hessian = false;
+  /// IPOPT mumps_mem_percent: the extra workspace MUMPS reserves for pivoting [%]. Empty: IPOPT's
+  /// default (1000). A small value avoids a large zeroed allocation per factorization (IPOPT
+  /// enlarges it if MUMPS asks); the studies use 10.
+  std::optional<int> mumps_mem_percent;
+  /// IPOPT slack_bound_push / slack_bound_frac: how far a slack starts inside its bound (empty:
+  /// IPOPT's 1e-2). Small values keep a start that satisfies a constraint by less than that.
+  std::optional<double> slack_bound_push, slack_bound_frac;
   /// IPOPT derivative_test: "none", "first-order", "second-order", "only-second-order".
   std::string derivative_test = "none";
   /// Any other IPOPT option by name; the value is parsed according to the option's registered

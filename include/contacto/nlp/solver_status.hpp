@@ -1,5 +1,6 @@
 #pragma once
 // Outcome of an NLP solve: a status enum, never a bool.
+#include <optional>
 #include <string_view>
 
 namespace contacto::nlp {
@@ -20,6 +21,8 @@ enum class SolverStatus {
 /// Stable lower-case name, e.g. "solved", "iteration_limit" (used in reports).
 std::string_view toString(SolverStatus status);
 
+/// Inverse of toString (report files); nullopt for any other name.
+std::optional<SolverStatus> parseStatus(std::string_view name);
 /// True only for Solved and SolvedToAcceptableLevel.
 bool isSolved(SolverStatus status);
 

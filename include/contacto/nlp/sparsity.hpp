@@ -17,7 +17,7 @@ struct MatrixEntry {
 
 /// Ordered list of the structural nonzeros of one component's block of a sparse matrix.
 /// Every add() is range-checked; a lower-triangular pattern (Hessians) also requires row >= col.
-/// Bad entries throw contacto::InputError naming the owning component.
+/// Bad entries throw contacto::LogicError (a bug in the component) naming the owning component.
 class SparsityPattern {
  public:
   /// `owner` names the component in error messages; rows x cols is the admissible range.

@@ -18,9 +18,9 @@ struct VariableBlock {
 /// into a global column when they declare their sparsity.
 class VariableLayout {
  public:
-  /// Append a block after the existing ones; duplicate names throw contacto::InputError.
+  /// Append a block after the existing ones; duplicate names throw contacto::LogicError.
   const VariableBlock& append(const std::string& name, Eigen::Index size);
-  /// The block named `name`; unknown names throw contacto::InputError listing the known ones.
+  /// The block named `name`; unknown names throw contacto::LogicError listing the known ones.
   const VariableBlock& block(const std::string& name) const;
   Eigen::Index offset(const std::string& name) const { return block(name).offset; }
   /// Total number of variables.
