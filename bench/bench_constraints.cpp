@@ -27,7 +27,7 @@ struct Problem {
   }
 };
 
-void run(benchmark::State& state, contacto::constraints::FormulationKind kind) {
+void run(benchmark::State& state, contacto::ConstraintFormulation kind) {
   const Problem p;
   const auto f = contacto::constraints::makeFormulation({kind, kOrder, 5});
   auto w = f->makeWeights();
@@ -43,12 +43,12 @@ void run(benchmark::State& state, contacto::constraints::FormulationKind kind) {
   state.counters["constraints"] = kIntervals * nc;
 }
 
-void BM_Constraints176ContinuousMin(benchmark::State& s) { run(s, contacto::constraints::FormulationKind::ContinuousMin); }
+void BM_Constraints176ContinuousMin(benchmark::State& s) { run(s, contacto::ConstraintFormulation::ContinuousMin); }
 void BM_Constraints176ContinuousCritical(benchmark::State& s) {
-  run(s, contacto::constraints::FormulationKind::ContinuousCritical);
+  run(s, contacto::ConstraintFormulation::ContinuousCritical);
 }
-void BM_Constraints176Sampled5(benchmark::State& s) { run(s, contacto::constraints::FormulationKind::Sampled); }
-void BM_Constraints176Hull(benchmark::State& s) { run(s, contacto::constraints::FormulationKind::Hull); }
+void BM_Constraints176Sampled5(benchmark::State& s) { run(s, contacto::ConstraintFormulation::Sampled); }
+void BM_Constraints176Hull(benchmark::State& s) { run(s, contacto::ConstraintFormulation::Hull); }
 BENCHMARK(BM_Constraints176ContinuousMin)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Constraints176ContinuousCritical)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Constraints176Sampled5)->Unit(benchmark::kMicrosecond);

@@ -1,88 +1,91 @@
 #include "contacto/constraints/continuous_critical.hpp"
 
+#include <algorithm>
 #include <array>
 #include <complex>
 
-#include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
+#include "contacto/poly/roots.hpp"
 #include "critical_point_term.hpp"
 
 namespace contacto::constraints {
 namespace {
 
-using Complex = std::complex<double>;
-
-// g~'(z) and g~''(z) at complex z, from the coefficients of g~.
-void derivativesAt(std::span<const double> c, Complex z, Complex& d1, Complex& d2) {
-  d1 = 0.0;
-  d2 = 0.0;
-  for (std::size_t j = c.size(); j-- > 2;) {
-    d2 = d2 * z + static_cast<double>(j * (j - 1)) * c[j];
-  }
-  for (std::size_t j = c.size(); j-- > 1;) d1 = d1 * z + static_cast<double>(j) * c[j];
-}
+// One row after the two ends, in u = (tau - m) / r on [-1, 1].
+struct CriticalRow {
+  double u, im;
+  enum Kind { RealRoot, Clamped, ComplexRealPart } kind;
+};
 
 }  // namespace
 
 void ContinuousCritical::computeWeights(double a, double b, std::span<const double> coef, IntervalWeights& w) const {
   const int K = order();
-  std::array<poly::Root, poly::kMaxDegree> roots;
-  const int k = poly::criticalRoots(coef, a, b, roots, poly::CriticalSet::RealAndComplexParts);
-  // Ends and complex real parts get no critical-point Hessian term (tau = a is outside (a, b));
-  // real critical slots get theirs after setPoint.
-  auto setPoint = [&](int slot, double tau) {
-    detail::setCriticalPointTerm(a, b, coef, a, slot, w);
-    w.points[slot] = tau;
+  const int n = K + 1;
+  const double mid = 0.5 * (a + b), radius = 0.5 * (b - a);
+  // g~' in u (degree K - 1): the root finder works where "negligible" means "on the interval".
+  std::array<double, poly::kMaxDegree> slope_in_u{};
+  const std::span<double> d(slope_in_u.data(), static_cast<std::size_t>(K));
+  poly::derivative(coef, d);
+  poly::rescaleToSymmetric(d, a, b, d);
+  std::array<poly::Root, poly::kMaxDegree> roots{};
+  std::array<CriticalRow, poly::kMaxDegree> rows{};
+  const int wanted = K - 1;
+  int count = 0;
+  const int found = poly::roots(d, std::span<poly::Root>(roots.data(), roots.size()));
+  for (int i = 0; i < found && count < wanted; ++i) {
+    const poly::Root& z = roots[static_cast<std::size_t>(i)];
+    const bool complex = z.im != 0.0;
+    for (int copy = 0; copy < (complex ? 2 : 1) && count < wanted; ++copy)
+      rows[static_cast<std::size_t>(count++)] = {z.re, z.im, complex ? CriticalRow::ComplexRealPart : CriticalRow::RealRoot};
+  }
+  while (count < wanted) rows[static_cast<std::size_t>(count++)] = {1.0, 0.0, CriticalRow::Clamped};  // degree drop
+  for (int i = 0; i < count; ++i) {
+    CriticalRow& row = rows[static_cast<std::size_t>(i)];
+    if (row.u <= -1.0 || row.u >= 1.0) row = {std::clamp(row.u, -1.0, 1.0), 0.0, CriticalRow::Clamped};
+  }
+  std::sort(rows.begin(), rows.begin() + count, [](const CriticalRow& x, const CriticalRow& y) { return x.u < y.u; });
+
+  for (int r = 0; r < n; ++r) {
+    double tau = r == 0 ? a : b;
+    CriticalRow::Kind kind = CriticalRow::Clamped;
+    double im = 0.0;
+    if (r >= 2) {
+      const CriticalRow& row = rows[static_cast<std::size_t>(r - 2)];
+      tau = mid + radius * row.u;
+      kind = row.kind;
+      im = radius * row.im;
+    }
+    w.points[r] = tau;
     double power = 1.0;
-    for (int j = 0; j <= K; ++j) {
-      w.value(slot, j) = power;
-      w.gradient(slot, j) = power;
+    for (int j = 0; j < n; ++j) {
+      w.value(r, j) = w.gradient(r, j) = power;
       power *= tau;
     }
-  };
-  setPoint(0, a);
-  setPoint(1, b);
-  int best = poly::evaluate(coef, b) < poly::evaluate(coef, a) ? 1 : 0;
-  double bestValue = poly::evaluate(coef, best == 0 ? a : b);
-  int slot = 2;
-  for (int i = 0; i < k; ++i, ++slot) {
-    if (roots[i].im == 0.0) {
-      setPoint(slot, roots[i].re);  // interior critical point: eq. (17) applies
-      detail::setCriticalPointTerm(a, b, coef, roots[i].re, slot, w);
-      const double v = poly::evaluate(coef, roots[i].re);
-      if (v < bestValue) {
-        bestValue = v;
-        best = slot;
+    if (kind == CriticalRow::ComplexRealPart) {
+      // tau = Re z moves with x while g~'(tau) != 0 (file comment): gradient weight
+      // tau^j - g~'(tau) Re(j z^(j-1) / g~''(z)).
+      const std::complex<double> z(tau, im);
+      std::complex<double> curvature(0.0), z_power(1.0);
+      for (int j = 2; j < n; ++j) {
+        curvature += static_cast<double>(j * (j - 1)) * coef[static_cast<std::size_t>(j)] * z_power;
+        z_power *= z;
       }
-      continue;
-    }
-    // Complex root z of g~': polish by complex Newton, then the moving real part's gradient.
-    Complex z(roots[i].re, roots[i].im), d1, d2;
-    for (int it = 0; it < 3; ++it) {
-      derivativesAt(coef, z, d1, d2);
-      if (d2 == 0.0) break;
-      const Complex zn = z - d1 / d2;
-      if (!(zn.real() >= a && zn.real() <= b) || zn.imag() == 0.0) break;
-      z = zn;
-    }
-    derivativesAt(coef, z, d1, d2);
-    const double tau = z.real();
-    setPoint(slot, tau);
-    if (std::abs(d2) > 0.0) {
-      const double slope = poly::evaluateWithDerivative(coef, tau).derivative;
-      Complex zpow = 1.0;  // z^(j-1)
-      for (int j = 1; j <= K; ++j) {
-        w.gradient(slot, j) -= slope * (static_cast<double>(j) * zpow / d2).real();
-        zpow *= z;
+      double slope = 0.0, tau_power = 1.0;
+      for (int j = 1; j < n; ++j) {
+        slope += j * coef[static_cast<std::size_t>(j)] * tau_power;
+        tau_power *= tau;
+      }
+      if (std::abs(curvature) > 0.0) {
+        z_power = 1.0;  // z^(j-1)
+        for (int j = 1; j < n; ++j) {
+          w.gradient(r, j) -= slope * std::real(static_cast<double>(j) * z_power / curvature);
+          z_power *= z;
+        }
       }
     }
-  }
-  for (; slot <= K; ++slot) {  // unused slots: duplicates of the minimum
-    w.points[slot] = w.points[best];
-    w.value.row(slot) = w.value.row(best);
-    w.gradient.row(slot) = w.gradient.row(best);
-    w.slope.row(slot) = w.slope.row(best);
-    w.curvature[slot] = w.curvature[best];
+    // Interior real critical points move with x: the Hessian term of formulation.hpp.
+    detail::setCriticalPointTerm(a, b, coef, kind == CriticalRow::RealRoot ? tau : a, r, w);
   }
 }
 

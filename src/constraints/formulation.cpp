@@ -13,25 +13,29 @@
 #include "contacto/poly/checks.hpp"
 #include "contacto/poly/polynomial.hpp"
 
-namespace contacto::constraints {
+namespace contacto {
 
-std::string_view toString(FormulationKind kind) {
-  switch (kind) {
-    case FormulationKind::ContinuousMin: return "continuous-min";
-    case FormulationKind::ContinuousCritical: return "continuous-critical";
-    case FormulationKind::Sampled: return "sampled";
-    case FormulationKind::Hull: return "hull";
+std::string toString(ConstraintFormulation formulation) {
+  switch (formulation) {
+    case ConstraintFormulation::ContinuousMin: return "continuous-min";
+    case ConstraintFormulation::ContinuousCritical: return "continuous-critical";
+    case ConstraintFormulation::Sampled: return "sampled";
+    case ConstraintFormulation::Hull: return "hull";
   }
   return "unknown";
 }
 
-FormulationKind formulationKindFromString(std::string_view name) {
-  for (auto k : {FormulationKind::ContinuousMin, FormulationKind::ContinuousCritical, FormulationKind::Sampled,
-                 FormulationKind::Hull})
-    if (name == toString(k)) return k;
+ConstraintFormulation parseFormulation(std::string_view name) {
+  for (const auto f : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::ContinuousCritical,
+                       ConstraintFormulation::Sampled, ConstraintFormulation::Hull})
+    if (name == toString(f)) return f;
   throw InputError("constraint formulation '" + std::string(name) +
-                   "' is unknown (expected continuous-min, continuous-critical, sampled or hull)");
+                   "': expected one of continuous-min, continuous-critical, sampled, hull");
 }
+
+}  // namespace contacto
+
+namespace contacto::constraints {
 
 IntervalFormulation::IntervalFormulation(int order) : order_(order) {
   if (order < 1 || order > poly::kMaxDegree)
@@ -56,15 +60,15 @@ void IntervalFormulation::check(double a, double b, std::span<const double> coef
   if (w.value.rows() != nc || w.value.cols() != order_ + 1 || w.gradient.rows() != nc ||
       w.gradient.cols() != order_ + 1 || w.points.size() != nc || w.slope.rows() != nc ||
       w.slope.cols() != order_ + 1 || w.curvature.size() != nc)
-    throw NumericError("constraints::" + std::string(toString(kind())) + ": weights workspace is " +
+    throw NumericError("constraints::" + toString(kind()) + ": weights workspace is " +
                        std::to_string(w.value.rows()) + " x " + std::to_string(w.value.cols()) + ", expected " +
                        std::to_string(nc) + " x " + std::to_string(order_ + 1) +
                        " (create it with this formulation's makeWeights())");
   if (coef.size() != static_cast<std::size_t>(order_ + 1))
-    throw NumericError("constraints::" + std::string(toString(kind())) + ": " + std::to_string(coef.size()) +
+    throw NumericError("constraints::" + toString(kind()) + ": " + std::to_string(coef.size()) +
                        " Taylor coefficients given, expected K + 1 = " + std::to_string(order_ + 1));
   if (values < static_cast<std::size_t>(constraintsPerInterval()))
-    throw NumericError("constraints::" + std::string(toString(kind())) + ": values buffer holds " +
+    throw NumericError("constraints::" + toString(kind()) + ": values buffer holds " +
                        std::to_string(values) + " entries, need " + std::to_string(constraintsPerInterval()));
   poly::requireCoefficients(coef, "constraints: Taylor coefficients of g");
   poly::requireInterval(a, b, "constraints: interval in tau");
@@ -85,10 +89,10 @@ void IntervalFormulation::evaluate(double a, double b, std::span<const double> c
   const int nc = constraintsPerInterval();
   const Eigen::Index m = dcoef.cols();
   if (dcoef.rows() != order_ + 1)
-    throw NumericError("constraints::" + std::string(toString(kind())) + ": coefficient Jacobian has " +
+    throw NumericError("constraints::" + toString(kind()) + ": coefficient Jacobian has " +
                        std::to_string(dcoef.rows()) + " rows, expected K + 1 = " + std::to_string(order_ + 1));
   if (jacobian.size() < static_cast<std::size_t>(nc * m))
-    throw NumericError("constraints::" + std::string(toString(kind())) + ": Jacobian buffer holds " +
+    throw NumericError("constraints::" + toString(kind()) + ": Jacobian buffer holds " +
                        std::to_string(jacobian.size()) + " entries, need " + std::to_string(nc * m));
   computeWeights(a, b, coef, w);
   const Eigen::Map<const Eigen::VectorXd> c(coef.data(), order_ + 1);
@@ -116,12 +120,12 @@ void IntervalFormulation::evaluate(double a, double b, std::span<const double> c
   // enough; the input is searched only to name the culprit.
   if (probe != 0.0) {
     requireFinite(dcoef, "constraints: Jacobian of the Taylor coefficients");
-    throw NumericError("constraints::" + std::string(toString(kind())) +
+    throw NumericError("constraints::" + toString(kind()) +
                        ": Jacobian overflowed from finite inputs (coefficient Jacobian too large)");
   }
 }
 
-void IntervalFormulation::jacobianStructure(int rowOffset, std::span<const int> columns, std::span<int> rows,
+void IntervalFormulation::jacobianStructure(int row_offset, std::span<const int> columns, std::span<int> rows,
                                             std::span<int> cols) const {
   const std::size_t m = columns.size(), nc = static_cast<std::size_t>(constraintsPerInterval());
   if (rows.size() < nc * m || cols.size() < nc * m)
@@ -129,7 +133,7 @@ void IntervalFormulation::jacobianStructure(int rowOffset, std::span<const int> 
                        " entries, need " + std::to_string(nc * m));
   for (std::size_t r = 0; r < nc; ++r)
     for (std::size_t k = 0; k < m; ++k) {
-      rows[r * m + k] = rowOffset + static_cast<int>(r);
+      rows[r * m + k] = row_offset + static_cast<int>(r);
       cols[r * m + k] = columns[k];
     }
 }
@@ -154,14 +158,58 @@ void addCriticalPointHessianTerm(const IntervalWeights& w, int r, const Eigen::R
   hessian.noalias() -= (scale / curvature) * v * v.transpose();
 }
 
-std::unique_ptr<IntervalFormulation> makeFormulation(const FormulationSettings& settings) {
-  switch (settings.kind) {
-    case FormulationKind::ContinuousMin: return std::make_unique<ContinuousMin>(settings.order);
-    case FormulationKind::ContinuousCritical: return std::make_unique<ContinuousCritical>(settings.order);
-    case FormulationKind::Sampled: return std::make_unique<Sampled>(settings.order, settings.samples);
-    case FormulationKind::Hull: return std::make_unique<Hull>(settings.order);
+void addCriticalPointHessianTerm(double curvature, const Eigen::Ref<const Eigen::VectorXd>& slope_gradient,
+                                 double scale, Eigen::Ref<Eigen::MatrixXd> hessian) {
+  const Eigen::Index m = slope_gradient.size();
+  if (hessian.rows() != m || hessian.cols() != m)
+    throw NumericError("constraints::addCriticalPointHessianTerm: hessian " + std::to_string(hessian.rows()) + " x " +
+                       std::to_string(hessian.cols()) + ", expected " + std::to_string(m) + " x " + std::to_string(m));
+  if (curvature == 0.0) return;
+  hessian.template selfadjointView<Eigen::Lower>().rankUpdate(slope_gradient, -scale / curvature);
+}
+
+bool IntervalFormulation::reuseCachedWeights(double a, double b, IntervalWeights& w) const {
+  if (w.cache_valid && w.cache_owner == this && w.cached_a == a && w.cached_b == b) return true;
+  w.cached_a = a;
+  w.cached_b = b;
+  w.cache_valid = true;
+  w.cache_owner = this;
+  return false;
+}
+
+IntervalWeights weightsAtPoints(int order, std::span<const double> taus) {
+  if (order < 1 || order > poly::kMaxDegree)
+    throw InputError("constraints::weightsAtPoints: Taylor order K = " + std::to_string(order) + " outside [1, " +
+                     std::to_string(poly::kMaxDegree) + "]");
+  const auto rows = static_cast<Eigen::Index>(taus.size());
+  IntervalWeights w;
+  w.value.resize(rows, order + 1);
+  w.points.resize(rows);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const double tau = taus[static_cast<std::size_t>(r)];
+    if (!std::isfinite(tau))
+      throw InputError("constraints::weightsAtPoints: point " + std::to_string(r) + " is not finite");
+    w.points[r] = tau;
+    double power = 1.0;
+    for (int j = 0; j <= order; ++j) {
+      w.value(r, j) = power;
+      power *= tau;
+    }
   }
-  throw InputError("constraint formulation: unknown kind");
+  w.gradient = w.value;
+  w.slope = Eigen::MatrixXd::Zero(rows, order + 1);
+  w.curvature = Eigen::VectorXd::Zero(rows);
+  return w;
+}
+
+std::unique_ptr<IntervalFormulation> makeFormulation(const FormulationSettings& settings) {
+  switch (settings.formulation) {
+    case ConstraintFormulation::ContinuousMin: return std::make_unique<ContinuousMin>(settings.order);
+    case ConstraintFormulation::ContinuousCritical: return std::make_unique<ContinuousCritical>(settings.order);
+    case ConstraintFormulation::Sampled: return std::make_unique<Sampled>(settings.order, settings.samples);
+    case ConstraintFormulation::Hull: return std::make_unique<Hull>(settings.order);
+  }
+  throw LogicError("constraints::makeFormulation: unknown formulation");
 }
 
 }  // namespace contacto::constraints

@@ -27,7 +27,7 @@ Sampled::Sampled(int order, std::vector<double> fractions) : IntervalFormulation
 }
 
 void Sampled::computeWeights(double a, double b, std::span<const double>, IntervalWeights& w) const {
-  if (w.cacheValid && w.cacheOwner == this && w.cachedA == a && w.cachedB == b) return;  // weights depend on [a, b] only
+  if (reuseCachedWeights(a, b, w)) return;  // the weights depend on [a, b] only
   for (int r = 0; r < constraintsPerInterval(); ++r) {
     const double tau = a + fractions_[r] * (b - a);
     w.points[r] = tau;
@@ -38,10 +38,6 @@ void Sampled::computeWeights(double a, double b, std::span<const double>, Interv
     }
   }
   w.gradient = w.value;
-  w.cachedA = a;
-  w.cachedB = b;
-  w.cacheValid = true;
-  w.cacheOwner = this;
 }
 
 }  // namespace contacto::constraints

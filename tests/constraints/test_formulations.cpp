@@ -133,13 +133,13 @@ TEST(Formulations, JacobianRowsMatchFiniteDifferences) {
         ++skipped;
         continue;
       }
-      if (f->kind() == cc::FormulationKind::ContinuousCritical)
+      if (f->kind() == contacto::ConstraintFormulation::ContinuousCritical)
         complexSlots += static_cast<int>(((w.gradient - w.value).rowwise().norm().array() > 0).count());
       const MatrixXd fd = contacto::testing::centralJacobian(
           [&](const VectorXd& xx) { return run(*f, w, map, xx, a, b).values; }, x, step);
       const double scale = 1.0 + fd.cwiseAbs().maxCoeff();
       EXPECT_LE((e.jac - fd).cwiseAbs().maxCoeff(), 1e-6 * scale)
-          << cc::toString(f->kind()) << " K=" << K << " trial " << trial << "\nanalytic\n" << e.jac << "\nfd\n" << fd;
+          << contacto::toString(f->kind()) << " K=" << K << " trial " << trial << "\nanalytic\n" << e.jac << "\nfd\n" << fd;
       ++checked;
     }
   }
@@ -212,7 +212,7 @@ TEST(Formulations, ValueWeightsGiveTheHessianOfLinearFormulations) {
     VectorXd x(m);
     for (auto& v : x) v = N(rng);
     for (const auto& f : allFormulations(K)) {
-      if (f->kind() != cc::FormulationKind::Sampled && f->kind() != cc::FormulationKind::Hull) continue;
+      if (f->kind() != contacto::ConstraintFormulation::Sampled && f->kind() != contacto::ConstraintFormulation::Hull) continue;
       auto w = f->makeWeights();
       const Eval e = run(*f, w, map, x, a, b);
       for (int r = 0; r < f->constraintsPerInterval(); ++r) {
@@ -221,7 +221,7 @@ TEST(Formulations, ValueWeightsGiveTheHessianOfLinearFormulations) {
         const MatrixXd fd = contacto::testing::centralJacobian(
             [&](const VectorXd& xx) -> VectorXd { return run(*f, w, map, xx, a, b).jac.row(r).transpose(); }, x,
             1e-5);
-        EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * (1 + fd.cwiseAbs().maxCoeff())) << cc::toString(f->kind());
+        EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * (1 + fd.cwiseAbs().maxCoeff())) << contacto::toString(f->kind());
       }
     }
   }
@@ -296,10 +296,10 @@ TEST(Formulations, BadInputThrowsWithClearMessages) {
                   "3 Taylor coefficients given, expected K + 1 = 6");
     expectMessage([&] { f->evaluate(-0.1, 0.1, c, MatrixXd::Ones(4, 2), values, jac, w); }, "expected K + 1 = 6");
   }
-  expectMessage([] { cc::makeFormulation({cc::FormulationKind::Hull, 0, 5}); }, "Taylor order K = 0");
-  expectMessage([] { cc::makeFormulation({cc::FormulationKind::Sampled, 5, 0}); }, "S = 0");
-  expectMessage([] { cc::formulationKindFromString("minimum"); }, "'minimum' is unknown");
-  EXPECT_EQ(cc::formulationKindFromString("continuous-critical"), cc::FormulationKind::ContinuousCritical);
+  expectMessage([] { cc::makeFormulation({contacto::ConstraintFormulation::Hull, 0, 5}); }, "Taylor order K = 0");
+  expectMessage([] { cc::makeFormulation({contacto::ConstraintFormulation::Sampled, 5, 0}); }, "S = 0");
+  expectMessage([] { contacto::parseFormulation("minimum"); }, "'minimum': expected one of continuous-min");
+  EXPECT_EQ(contacto::parseFormulation("continuous-critical"), contacto::ConstraintFormulation::ContinuousCritical);
   EXPECT_THROW(cc::Sampled(5, std::vector<double>{0.0, 1.5}), contacto::InputError);
 }
 
@@ -361,7 +361,7 @@ TEST(Formulations, CriticalPointTermCompletesTheHessian) {
             [&](const VectorXd& xx) -> VectorXd { return run(*f, w, map, xx, a, b).jac.row(r).transpose(); }, x, step);
         const double tol = 1e-5 * (1.0 + fd.cwiseAbs().maxCoeff());
         EXPECT_LE((Hfull - fd).cwiseAbs().maxCoeff(), tol)
-            << cc::toString(f->kind()) << " K=" << K << " trial " << trial << " row " << r << " tau " << e.points[r]
+            << contacto::toString(f->kind()) << " K=" << K << " trial " << trial << " row " << r << " tau " << e.points[r]
             << "\nW + term\n" << Hfull << "\nfd\n" << fd;
         if (term) {
           ++interior;
@@ -444,6 +444,6 @@ TEST(Formulations, EvaluationAllocatesNothing) {
       f->evaluateValues(-h, h, coefs[i], values, w);
       for (int r = 0; r < nc; ++r) cc::addCriticalPointHessianTerm(w, r, dc, 0.5, H, scratch);
     }
-    EXPECT_EQ(contacto::testing::allocationCount(), before) << cc::toString(f->kind());
+    EXPECT_EQ(contacto::testing::allocationCount(), before) << contacto::toString(f->kind());
   }
 }

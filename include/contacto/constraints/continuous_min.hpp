@@ -13,7 +13,7 @@ namespace contacto::constraints {
 class ContinuousMin final : public IntervalFormulation {
  public:
   explicit ContinuousMin(int order = 5) : IntervalFormulation(order) {}
-  FormulationKind kind() const override { return FormulationKind::ContinuousMin; }
+  ConstraintFormulation kind() const override { return ConstraintFormulation::ContinuousMin; }
   int constraintsPerInterval() const override { return 1; }
 
  protected:

@@ -2,7 +2,8 @@
 // "g(x, t) >= 0 for every t of an interval" as a FIXED number of smooth constraints on x
 // (paper Sec. IV). Per interval the caller gives the interval [a, b] in tau = t - t_mid, the K + 1
 // Taylor coefficients of g~ (eq. 14's expansion) and their Jacobian with respect to x as a dense
-// (K + 1) x m block (m global variable indices, fixed for the interval).
+// (K + 1) x m block (m global variable indices, fixed for the interval). This layer is the one
+// home of the four formulations: the force problem, the studies and the Sec. II demo use it.
 //
 // Interface choice: a virtual base class. One call per interval (~0.1-1 us of work) makes the
 // virtual dispatch irrelevant, and a base class lets the forces layer hold "a formulation"
@@ -27,20 +28,24 @@
 
 #include <Eigen/Core>
 
-namespace contacto::constraints {
+namespace contacto {
 
-/// The four formulations.
-enum class FormulationKind {
+/// The four formulations of Sec. IV: the one enum (settings, scenarios, studies, the demo).
+enum class ConstraintFormulation {
   ContinuousMin,       ///< eqs. (15, 17): one constraint per interval, g~(tau_min(x))
-  ContinuousCritical,  ///< paper's backup: end points and all critical points (K + 1 slots)
+  ContinuousCritical,  ///< the paper's backup: both ends and every critical point (K + 1 constraints)
   Sampled,             ///< g~ at S fixed points per interval (refs. [3], [8])
   Hull,                ///< all Bernstein coefficients of g~ (ref. [2], Lengagne et al.)
 };
 
 /// "continuous-min", "continuous-critical", "sampled", "hull".
-std::string_view toString(FormulationKind kind);
-/// Inverse of toString; throws InputError naming the accepted names otherwise.
-FormulationKind formulationKindFromString(std::string_view name);
+std::string toString(ConstraintFormulation formulation);
+/// Inverse of toString; InputError naming the accepted names otherwise.
+ConstraintFormulation parseFormulation(std::string_view name);
+
+}  // namespace contacto
+
+namespace contacto::constraints {
 
 /// Weights of the last evaluation of one interval, and the formulation's scratch. Create with
 /// IntervalFormulation::makeWeights() (sizes fixed once; evaluation allocates nothing). One per
@@ -54,14 +59,20 @@ struct IntervalWeights {
   /// j tau_r^(j-1), so that d g~'(tau_r)/dx = S.row(r) * dcoef; zero rows otherwise.
   Eigen::MatrixXd slope;
   /// g~''(tau_r) where row r of slope is set, 0 otherwise (also 0 at a degenerate critical point,
-  /// g~'' = 0 exactly, where tau*(x) is not differentiable and no finite correction exists).
+  /// |g~''| <= kDegenerateCurvature times its scale on the interval, where tau*(x) is not
+  /// differentiable and the term would blow up).
   Eigen::VectorXd curvature;
-  // Cache of interval-only weights (sampled, hull): valid while [a, b] is unchanged and the
-  // same formulation computed them.
-  double cachedA = 0.0, cachedB = 0.0;
-  bool cacheValid = false;
-  const void* cacheOwner = nullptr;
+  // Cache of interval-only weights (sampled, hull, fixed points): valid while [a, b] is
+  // unchanged and the same formulation computed them.
+  double cached_a = 0.0, cached_b = 0.0;
+  bool cache_valid = false;
+  const void* cache_owner = nullptr;
 };
+
+/// A critical point whose |g~''| is below this fraction of sum_j j (j - 1) |coef_j| h^(j-2)
+/// (its size on the interval, h the larger of |a|, |b|) is degenerate: tau*(x) has no finite
+/// derivative there and the Hessian term -v v^T / g~'' would be noise amplified by 1 / g~''.
+inline constexpr double kDegenerateCurvature = 1e-10;
 
 /// Adds scale * (-(d g~'/dx)(d g~'/dx)^T / g~''(tau_r)) to hessian (m x m, both triangles), the
 /// part of constraint r's exact Hessian that sum_j W(r, j) d^2 coef_j / dx^2 misses at an interior
@@ -73,12 +84,18 @@ void addCriticalPointHessianTerm(const IntervalWeights& w, int r, const Eigen::R
                                  double scale, Eigen::Ref<Eigen::MatrixXd> hessian,
                                  Eigen::Ref<Eigen::VectorXd> scratch);
 
+/// The same term from v = d g~'(tau_r)/dx = dcoef^T S.row(r), for callers that form v without
+/// forming dcoef (the force problem builds it from its affine force models): adds
+/// -scale / curvature * v v^T to the LOWER triangle of hessian (m x m). curvature 0: nothing.
+void addCriticalPointHessianTerm(double curvature, const Eigen::Ref<const Eigen::VectorXd>& slope_gradient,
+                                 double scale, Eigen::Ref<Eigen::MatrixXd> hessian);
+
 /// Common interface; see the file comment.
 class IntervalFormulation {
  public:
   virtual ~IntervalFormulation() = default;
 
-  virtual FormulationKind kind() const = 0;
+  virtual ConstraintFormulation kind() const = 0;
   /// Taylor order K (K + 1 coefficients per interval).
   int order() const { return order_; }
   /// Constraints per interval: fixed, independent of x (IPOPT's structure is computed once).
@@ -99,24 +116,32 @@ class IntervalFormulation {
   void evaluateValues(double a, double b, std::span<const double> coef, std::span<double> values,
                       IntervalWeights& w) const;
 
-  /// Sparsity of one interval's block: rows rowOffset + r, columns columns[k], in the order of
+  /// Sparsity of one interval's block: rows row_offset + r, columns columns[k], in the order of
   /// evaluate()'s jacobian. rows and cols need constraintsPerInterval() * columns.size() entries.
-  void jacobianStructure(int rowOffset, std::span<const int> columns, std::span<int> rows,
+  void jacobianStructure(int row_offset, std::span<const int> columns, std::span<int> rows,
                          std::span<int> cols) const;
 
  protected:
   explicit IntervalFormulation(int order);
-  /// Fill w.value, w.gradient, w.points for this interval (inputs already checked).
+  /// Fill w.value, w.gradient, w.points, w.slope, w.curvature for this interval (inputs checked).
   virtual void computeWeights(double a, double b, std::span<const double> coef, IntervalWeights& w) const = 0;
+  /// For weights that depend on [a, b] only (sampled, hull): true if w already holds this
+  /// formulation's weights for [a, b]; otherwise marks them as about to be computed.
+  bool reuseCachedWeights(double a, double b, IntervalWeights& w) const;
 
  private:
   void check(double a, double b, std::span<const double> coef, std::size_t values, const IntervalWeights& w) const;
   int order_;
 };
 
+/// Weights of rows at given points tau (the exchange strategy's rows, smooth in x): value =
+/// gradient = tau^j, points = tau, no critical-point term (no point: no row). InputError for a
+/// non-finite point.
+IntervalWeights weightsAtPoints(int order, std::span<const double> taus);
+
 /// Settings to build a formulation at run time.
 struct FormulationSettings {
-  FormulationKind kind = FormulationKind::ContinuousMin;
+  ConstraintFormulation formulation = ConstraintFormulation::ContinuousMin;
   int order = 5;    ///< K (the paper's 5)
   int samples = 5;  ///< S, sampled formulation only: uniform points including both ends
 };

@@ -10,7 +10,7 @@ namespace contacto::constraints {
 class Hull final : public IntervalFormulation {
  public:
   explicit Hull(int order = 5) : IntervalFormulation(order) {}
-  FormulationKind kind() const override { return FormulationKind::Hull; }
+  ConstraintFormulation kind() const override { return ConstraintFormulation::Hull; }
   int constraintsPerInterval() const override { return order() + 1; }
 
  protected:

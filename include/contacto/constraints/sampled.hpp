@@ -13,7 +13,7 @@ class Sampled final : public IntervalFormulation {
   Sampled(int order, int samples);
   /// Given fractions s_i in [0, 1] of the interval. Throws InputError if empty or outside [0, 1].
   Sampled(int order, std::vector<double> fractions);
-  FormulationKind kind() const override { return FormulationKind::Sampled; }
+  ConstraintFormulation kind() const override { return ConstraintFormulation::Sampled; }
   int constraintsPerInterval() const override { return static_cast<int>(fractions_.size()); }
   const std::vector<double>& fractions() const { return fractions_; }
 
