@@ -15,6 +15,8 @@ using namespace contacto;
 
 namespace {
 
+// The closed forms' own gravity (independent of the code under test); the model must use the same
+// (checked in the first test: Model::gravity() == (0, 0, -kG)).
 constexpr double kG = 9.81;
 
 // Pendulum: pivot at world (px, py, pz) via a fixed joint, revolute about +y, bob of mass m at
@@ -51,6 +53,7 @@ TEST(ClosedForm, PendulumWrench) {
   const Model model = Model::fromUrdfString(pendulumUrdf(m, l, k, pivot), "pendulum");
   ASSERT_EQ(model.nq(), 1);
   EXPECT_NEAR(model.totalMass(), m, 1e-12);
+  EXPECT_EQ(model.gravity(), Eigen::Vector3d(0.0, 0.0, -kG));
   const FixedRoot root(model, "world", Eigen::Isometry3d::Identity());
   Data<double> data(model);
   std::mt19937 rng(1);

@@ -117,7 +117,7 @@ TEST_P(OnRobots, StaticPostureWrenchIsMinusGravity) {
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(m.nq());
   const Vector6<double> df = newtonEulerWrench(m, root, d, q0, z, z);
   const Eigen::Vector3d c = centerOfMass(m, d);
-  const double W = m.totalMass() * 9.81;
+  const double W = m.weight();
   EXPECT_NEAR(df[0], 0.0, 1e-10);
   EXPECT_NEAR(df[1], 0.0, 1e-10);
   EXPECT_NEAR(df[2], W, 1e-9);

@@ -82,7 +82,7 @@ Vector6<Jet<K>> wrenchFromMomentumRate(const Model& m, const FixedRoot& root, co
     L += cb.cross(cd) * body.mass + Iw * w;
   }
   Vector6<Jet<K>> df;
-  const Eigen::Vector3d Mg = m.totalMass() * kGravity;
+  const Eigen::Vector3d Mg = m.totalMass() * m.gravity();
   Vector3<Jet<K>> com = Vector3<Jet<K>>::Zero();
   for (std::size_t b = 0; b < m.nbodies(); ++b)
     for (int i = 0; i < 3; ++i) com[i] += truncate<K>(d.com[b][i]) * (m.bodies()[b].mass / m.totalMass());

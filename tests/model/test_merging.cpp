@@ -157,7 +157,7 @@ TEST(ClosedForm, PrismaticSliderOnARotatingArm) {
   const Eigen::Vector3d e(std::cos(a), std::sin(a), 0), ep(-std::sin(a), std::cos(a), 0);
   const Eigen::Vector3d c = s * e + Eigen::Vector3d(0, 0, h);
   const Eigen::Vector3d acc = (sdd - s * ad * ad) * e + (2 * sd * ad + s * add) * ep;
-  const Eigen::Vector3d F = m * (acc - kGravity);
+  const Eigen::Vector3d F = m * (acc - model.gravity());
   const Eigen::Vector3d M = c.cross(F) + Eigen::Vector3d(0, 0, 2e-6 * add);  // tiny izz (+ ixx about z after turn)
   {
     const FixedRoot fr(model, "base", Eigen::Isometry3d::Identity());
@@ -176,7 +176,7 @@ TEST(ClosedForm, PrismaticSliderOnARotatingArm) {
     EXPECT_LT(base.translation.norm(), 1e-12);
     EXPECT_LT((base.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
     const Vector6<double> ds = newtonEulerWrench(model, d2);
-    EXPECT_LT((ds.head<3>() + m * kGravity).norm(), 1e-12);
-    EXPECT_LT((ds.tail<3>() - c.cross(Eigen::Vector3d(-m * kGravity))).norm(), 1e-10);
+    EXPECT_LT((ds.head<3>() + m * model.gravity()).norm(), 1e-12);
+    EXPECT_LT((ds.tail<3>() - c.cross(Eigen::Vector3d(-m * model.gravity()))).norm(), 1e-10);
   }
 }

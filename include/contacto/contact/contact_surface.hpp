@@ -3,7 +3,7 @@
 // its friction coefficient and its surface frame. Bodies are identified by link NAME only, so this
 // layer needs no robot model; resolving the name against a Model happens in the layers above.
 //
-// Normal convention (DESIGN.md §2 "Friction"): the contacts files give the sole's OUTWARD normal
+// Normal convention (contact/friction.hpp, docs/forces.md): the contacts files give the sole's OUTWARD normal
 // (out of the foot, towards the ground). The force the environment applies on the robot pushes
 // along the INWARD normal n = -outward. The surface frame is (t1, t2, n): z axis = inward normal,
 // t1 = the link x axis projected on the tangent plane (the link y axis if x is nearly normal),

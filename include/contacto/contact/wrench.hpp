@@ -1,6 +1,6 @@
 #pragma once
 // Total wrench of point contact forces about the world origin O: sum_k [f_k; p_k x f_k] = J^T f
-// (DESIGN.md §2: A(p) = [I_3; [p]_x]). Used to check Newton-Euler (eq. (8)) independently of the
+// (A(p) = [I_3; [p]_x], eq. (8)). Used to check Newton-Euler (eq. (8)) independently of the
 // parametrization.
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Momentum and the Newton–Euler wrench d_f = [F; M_O] of the whole robot (DESIGN.md §2, paper
-// eq. (8)), moments about the fixed world origin O, gravity g = (0, 0, -9.81):
+// Momentum and the Newton–Euler wrench d_f = [F; M_O] of the whole robot (paper eq. (8),
+// docs/forces.md), moments about the fixed world origin O, gravity g = model.gravity():
 //   F   = sum_i m_i (c_i'' - g)
 //   M_O = sum_i [ m_i c_i x (c_i'' - g) + I_i^w w_i' + w_i x (I_i^w w_i) ]
 // i.e. d_f = d/dt (momentum about O) - gravity wrench. Templated on the scalar.
@@ -15,9 +15,6 @@
 #include "contacto/model/model.hpp"
 
 namespace contacto {
-
-/// Gravity acceleration in the world frame [m/s^2].
-inline const Eigen::Vector3d kGravity{0.0, 0.0, -9.81};
 
 template <class Scalar>
 using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
@@ -55,7 +52,7 @@ Vector6<Scalar> momentum(const Model& model, const Data<Scalar>& data, const Vec
 template <class Scalar>
 Vector6<Scalar> gravityWrench(const Model& model, const Data<Scalar>& data) {
   const Vector3<Scalar> c = centerOfMass(model, data);
-  const Eigen::Vector3d Mg = model.totalMass() * kGravity;
+  const Eigen::Vector3d Mg = model.totalMass() * model.gravity();
   Vector6<Scalar> w;
   w << Scalar(Mg[0]), Scalar(Mg[1]), Scalar(Mg[2]), detail::cross(c, detail::castVector<Scalar>(Mg));
   return w;
@@ -78,8 +75,8 @@ Vector6<Scalar> newtonEulerWrench(const Model& model, const Data<Scalar>& data) 
     // c'' = a_O + w' x c + w x (v_O + w x c).
     const Vector3<Scalar> vc = data.linearVelocity[b] + cross(w, c);
     const Vector3<Scalar> ac = data.linearAcceleration[b] + cross(wd, c) + cross(w, vc);
-    const Vector3<Scalar> Fi((ac[0] - kGravity[0]) * body.mass, (ac[1] - kGravity[1]) * body.mass,
-                             (ac[2] - kGravity[2]) * body.mass);
+    const Eigen::Vector3d& g = model.gravity();
+    const Vector3<Scalar> Fi((ac[0] - g[0]) * body.mass, (ac[1] - g[1]) * body.mass, (ac[2] - g[2]) * body.mass);
     F += Fi;
     // I^w w' + w x I^w w = R (I b' + b x I b) with b = R^T w, b' = R^T w' (rotation-invariant cross).
     const Vector3<Scalar> bw = mulTransposed(R, w), bwd = mulTransposed(R, wd);

@@ -1,5 +1,5 @@
 #pragma once
-// Taylor expansion on one interval (paper Sec. IV, DESIGN.md §2 "Taylor on intervals"): the
+// Taylor expansion on one interval (paper Sec. IV; docs/architecture.md "Time and intervals"): the
 // order-K Taylor coefficients, in tau = t - t_mid, of the Newton–Euler wrench d_f(t) and of contact
 // point positions p_k(t), for a joint trajectory that is one polynomial on the interval.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Forward kinematics from a fixed root (paper Sec. III, DESIGN.md §2), templated on the scalar:
+// Forward kinematics from a fixed root (paper Sec. III), templated on the scalar:
 // world pose of every body and link frame, centre of mass, contact point positions, and (double)
 // frame Jacobians. Optional velocity / acceleration passes propagate spatial velocities expressed
 // at the world origin (Featherstone, world coordinates), used by momentum and Newton–Euler.

@@ -131,6 +131,10 @@ class Model {
   const Eigen::VectorXd& effortLimits() const { return effort_; }
 
   double totalMass() const { return totalMass_; }
+  /// Gravity acceleration in the world frame [m/s^2] (as Pinocchio's model.gravity): (0, 0, -9.81).
+  const Eigen::Vector3d& gravity() const { return gravity_; }
+  /// The robot's weight |g| * total mass [N] (the scale of every contact force).
+  double weight() const { return totalMass_ * gravity_.norm(); }
   /// The all-zero posture (size nq).
   Eigen::VectorXd neutral() const { return Eigen::VectorXd::Zero(nq()); }
 
@@ -149,6 +153,7 @@ class Model {
   std::size_t urdfRoot_ = 0;
   Eigen::VectorXd lower_, upper_, velocity_, effort_;
   double totalMass_ = 0.0;
+  Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
 };
 
 }  // namespace contacto

@@ -1,5 +1,5 @@
 #pragma once
-// Free-flyer rows of J^T for one contact point (DESIGN.md §2, eq. (8) of the paper): a force f
+// Free-flyer rows of J^T for one contact point (eq. (8) of the paper): a force f
 // applied at world point p contributes the wrench [f; p x f] about the world origin, i.e.
 // A(p) f with A(p) = [I_3; [p]_x] (6x3). Shared by the model and contact layers.
 #include <Eigen/Core>
