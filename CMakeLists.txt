@@ -53,7 +53,8 @@ contacto_add_layer(model       DEPS contacto_taylor contacto_spline urdfdom::urd
 contacto_add_layer(motion      DEPS contacto_model contacto_spline)
 contacto_add_layer(contact     DEPS contacto_model yaml-cpp)
 contacto_add_layer(nlp         DEPS contacto_core PkgConfig::IPOPT)
-contacto_add_layer(forces      DEPS contacto_contact contacto_constraints contacto_nlp contacto_motion)
+contacto_add_layer(sip         DEPS contacto_constraints contacto_nlp)
+contacto_add_layer(forces      DEPS contacto_contact contacto_sip contacto_motion)
 contacto_add_layer(io          DEPS contacto_forces yaml-cpp nlohmann_json::nlohmann_json)
 contacto_add_layer(study       DEPS contacto_io)
 

@@ -1,0 +1,112 @@
+#pragma once
+/// \file
+/// A semi-infinite programming exchange (cutting-plane) driver (docs/forces.md, "Exchange"):
+///
+///   min f(x)  s.t.  g_s(x, t) >= 0 for every t of slot s's interval, for every slot of every family
+///
+/// is solved as a sequence of finite NLPs whose rows sit at fixed points (the cuts). After each
+/// solve every family scans its models of g at the solution; where a margin is below
+/// -tolerance, a cut joins the slot and the next NLP starts from the previous primal-dual point.
+/// The loop stops when no model is violated (solved), when a solve is not solved (its status is
+/// the result's), when no new cut can be placed (Error: violated at its own rows), or after
+/// max_rounds (IterationLimit).
+///
+/// The driver knows nothing about what g is: a family gives the candidates where its margin may
+/// be lowest (friction cones, joint limits, torque limits alike), the subproblem turns cuts into
+/// the rows of an nlp::Problem, and nlp::solve (IPOPT) solves it.
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "contacto/nlp/problem.hpp"
+#include "contacto/nlp/progress.hpp"
+#include "contacto/nlp/solver_results.hpp"
+#include "contacto/nlp/solver_settings.hpp"
+#include "contacto/sip/cut_set.hpp"
+
+namespace contacto::sip {
+
+/// One place where a slot's margin may be lowest at x.
+struct Candidate {
+  Cut cut;
+  double margin = 0.0;    ///< g there, in the family's units (>= 0: satisfied)
+  bool critical = true;   ///< an end or a critical point of the slot's model (false: a sample in between)
+};
+
+/// Which violated candidates become cuts.
+enum class ExchangeRule {
+  WorstPoint,          ///< continuous-min: each violated slot gains its lowest candidate
+  EveryCriticalPoint,  ///< continuous-critical: every violated critical candidate (else the lowest)
+};
+
+/// A family of semi-infinite constraints g_s(x, t) >= 0, one per slot s (an interval and a
+/// function). Implementations evaluate their own models; they are called outside any IPOPT
+/// callback (once per round) and may allocate.
+class SemiInfiniteFamily {
+ public:
+  /// Receives one slot's candidates (never empty).
+  using CandidateVisitor = std::function<void(std::size_t slot, std::span<const Candidate> candidates)>;
+
+  virtual ~SemiInfiniteFamily() = default;
+  virtual std::string_view name() const = 0;
+  virtual std::size_t slotCount() const = 0;
+  /// Half-width h of the slot's interval (tau in [-h, h]).
+  virtual double halfWidth(std::size_t slot) const = 0;
+  /// A margin below -tolerance() is a violation (the family's units).
+  virtual double tolerance() const = 0;
+  /// The cut every slot starts with at x (one per slot, in slot order).
+  virtual void initialCuts(const Eigen::VectorXd& x, std::vector<Cut>& cuts) const = 0;
+  /// Calls visit once per slot, in slot order, with the candidates of its model at x: at least
+  /// its lowest point; with EveryCriticalPoint also every end and critical point.
+  virtual void scan(const Eigen::VectorXd& x, ExchangeRule rule, const CandidateVisitor& visit) const = 0;
+};
+
+/// The finite problem of one round.
+class ExchangeSubproblem {
+ public:
+  virtual ~ExchangeSubproblem() = default;
+  /// The finalized NLP whose first rows are one per cut of `cuts`, in CutSet order, followed by
+  /// any fixed rows (the same number every round), with initial point x. It stays valid until
+  /// the next call.
+  virtual nlp::Problem& assemble(const CutSet& cuts, const Eigen::VectorXd& x) = 0;
+};
+
+struct ExchangeSettings {
+  ExchangeRule rule = ExchangeRule::WorstPoint;
+  int max_rounds = 40;      ///< at most this many solves (then IterationLimit)
+  bool warm_start = true;   ///< rounds after the first start from the previous primal-dual point
+};
+
+/// Optional start of the loop (a previous exchange result of the same problem).
+struct ExchangeStart {
+  const CutSet* cuts = nullptr;                ///< used if it has the families' slots
+  const nlp::SolverResults* solver = nullptr;  ///< round 0's warm start if its sizes match and solver.warm_start
+};
+
+struct ExchangeResult {
+  /// The last solve's results, with iterations summed over all rounds and the status adjusted
+  /// (IterationLimit after max_rounds, Error when violated at its own rows).
+  nlp::SolverResults solver;
+  CutSet cuts;               ///< the rows of the last round
+  Eigen::VectorXd x;         ///< the final point (x0 if no solve returned one)
+  int rounds = 0;            ///< solves
+  Eigen::Index constraints = 0;  ///< rows of the last NLP
+  /// Lowest margin of each family at x (NaN when not scanned: the last solve failed).
+  std::vector<double> worst_margins;
+  double solve_time_s = 0.0;  ///< wall time of all solves
+};
+
+/// Runs the exchange from x0 (families: the order of their rows). solver.max_iterations and
+/// solver.max_cpu_time bound all rounds together. progress sees every IPOPT iteration with
+/// `iteration` counted over all rounds, `round` (1-based) and `constraints` set.
+ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> families, ExchangeSubproblem& subproblem,
+                               const Eigen::VectorXd& x0, const ExchangeSettings& settings,
+                               const nlp::SolverSettings& solver, const nlp::ProgressCallback& progress = {},
+                               const ExchangeStart& start = {});
+
+}  // namespace contacto::sip

@@ -1,0 +1,268 @@
+// The exchange driver on a problem that is not a force problem, with a closed-form answer: the
+// unit disc as the semi-infinite intersection of its tangent half-planes,
+//
+//   max c . x   s.t.  g(x, t) = 1 - cos(t) x_1 - sin(t) x_2 >= 0   for every t in [0, 2 pi),
+//
+// whose solution is x = c / |c|. The circle of directions is cut into 8 slots; the family's model
+// is the exact margin (its minimum over a slot is at the slot's direction closest to x's).
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "contacto/core/error.hpp"
+#include "contacto/nlp/constraint_set.hpp"
+#include "contacto/nlp/cost_term.hpp"
+#include "contacto/nlp/problem.hpp"
+#include "contacto/sip/exchange.hpp"
+
+using namespace contacto;
+
+namespace {
+
+constexpr int kSlots = 8;
+constexpr double kHalfWidth = std::numbers::pi / kSlots;  // each slot covers 2 pi / 8
+double slotCentre(std::size_t s) { return (2.0 * static_cast<double>(s) + 1.0) * kHalfWidth; }
+
+// Reads the variable set "disc" wherever the layout put it.
+class DiscRows final : public nlp::ConstraintSet {
+ public:
+  explicit DiscRows(const sip::CutSet& cuts)
+      : nlp::ConstraintSet("disc_rows", Eigen::VectorXd::Zero(cuts.rows()),
+                           Eigen::VectorXd::Constant(cuts.rows(), INFINITY)) {
+    for (std::size_t s = 0; s < cuts.slotCount(0); ++s)
+      for (const sip::Cut& c : cuts.cuts(0, s)) angle_.push_back(slotCentre(s) + c.tau);
+    g_.resize(size());
+  }
+  void linkWithVariables(const nlp::VariableLayout& vars) override { offset_ = vars.offset("disc"); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
+    for (Eigen::Index r = 0; r < size(); ++r) {
+      const double t = angle_[static_cast<std::size_t>(r)];
+      g_[r] = 1.0 - std::cos(t) * x[offset_] - std::sin(t) * x[offset_ + 1];
+    }
+  }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = g_; }
+  void jacobianStructure(const nlp::VariableLayout& vars, nlp::SparsityPattern& p) const override {
+    for (Eigen::Index r = 0; r < size(); ++r) {
+      p.add(r, vars.offset("disc"));
+      p.add(r, vars.offset("disc") + 1);
+    }
+  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
+    for (Eigen::Index r = 0; r < size(); ++r) {
+      v[2 * r] = -std::cos(angle_[static_cast<std::size_t>(r)]);
+      v[2 * r + 1] = -std::sin(angle_[static_cast<std::size_t>(r)]);
+    }
+  }
+
+ private:
+  std::vector<double> angle_;
+  Eigen::Index offset_ = 0;
+  Eigen::VectorXd g_;
+};
+
+// A fixed row after the cut rows: x_2 <= cap.
+class CapRow final : public nlp::ConstraintSet {
+ public:
+  explicit CapRow(double cap)
+      : nlp::ConstraintSet("cap", Eigen::VectorXd::Constant(1, -INFINITY), Eigen::VectorXd::Constant(1, cap)) {}
+  void linkWithVariables(const nlp::VariableLayout& vars) override { column_ = vars.offset("disc") + 1; }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { value_ = x[column_]; }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g[0] = value_; }
+  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override { p.add(0, column_); }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override { v[0] = 1.0; }
+
+ private:
+  Eigen::Index column_ = 0;
+  double value_ = 0.0;
+};
+
+// -c . x plus a small quadratic on the dummy variables (so they are determined).
+class LinearCost final : public nlp::CostTerm {
+ public:
+  explicit LinearCost(Eigen::Vector2d c) : nlp::CostTerm("linear"), c_(c) {}
+  void linkWithVariables(const nlp::VariableLayout& vars) override { offset_ = vars.offset("disc"); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { value_ = -c_.dot(x.segment<2>(offset_)); }
+  double value() const override { return value_; }
+  void gradientStructure(const nlp::VariableLayout&, nlp::SparseVectorPattern& p) const override {
+    p.add(offset_);
+    p.add(offset_ + 1);
+  }
+  void gradientValues(Eigen::Ref<Eigen::VectorXd> v) const override { v = -c_; }
+
+ private:
+  Eigen::Vector2d c_;
+  Eigen::Index offset_ = 0;
+  double value_ = 0.0;
+};
+
+class DiscFamily final : public sip::SemiInfiniteFamily {
+ public:
+  explicit DiscFamily(Eigen::Index offset) : offset_(offset) {}
+  std::string_view name() const override { return "disc"; }
+  std::size_t slotCount() const override { return kSlots; }
+  double halfWidth(std::size_t) const override { return kHalfWidth; }
+  // IPOPT holds the rows to about 1e-9 here (tol 1e-11): the exchange must not chase that.
+  double tolerance() const override { return 1e-7; }
+  void initialCuts(const Eigen::VectorXd&, std::vector<sip::Cut>& cuts) const override {
+    cuts.assign(kSlots, sip::Cut{0.0});
+  }
+  void scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, const CandidateVisitor& visit) const override {
+    const double r = std::hypot(x[offset_], x[offset_ + 1]);
+    const double phi = std::atan2(x[offset_ + 1], x[offset_]);
+    auto margin = [&](std::size_t s, double tau) { return 1.0 - r * std::cos(slotCentre(s) + tau - phi); };
+    for (std::size_t s = 0; s < kSlots; ++s) {
+      const double d = std::remainder(phi - slotCentre(s), 2.0 * std::numbers::pi);
+      const double tau = std::clamp(d, -kHalfWidth, kHalfWidth);
+      std::vector<sip::Candidate> c = {{sip::Cut{tau}, margin(s, tau), true}};
+      if (rule == sip::ExchangeRule::EveryCriticalPoint)
+        for (const double end : {-kHalfWidth, kHalfWidth}) c.push_back({sip::Cut{end}, margin(s, end), true});
+      visit(s, c);
+    }
+  }
+
+ private:
+  Eigen::Index offset_;
+};
+
+// The NLP of a round: a dummy variable set first, so that every component must find "disc".
+class DiscSubproblem final : public sip::ExchangeSubproblem {
+ public:
+  DiscSubproblem(Eigen::Vector2d c, std::optional<double> cap) : c_(c), cap_(cap) {}
+  nlp::Problem& assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) override {
+    problem_ = std::make_unique<nlp::Problem>();
+    problem_->addVariableSet(nlp::VariableSet("dummy", Eigen::VectorXd::Constant(3, 0.25),
+                                              Eigen::VectorXd::Constant(3, 0.25), Eigen::VectorXd::Constant(3, 0.25)));
+    problem_->addVariableSet(nlp::VariableSet("disc", Eigen::VectorXd::Constant(2, -INFINITY),
+                                              Eigen::VectorXd::Constant(2, INFINITY), x.tail<2>()));
+    problem_->addConstraintSet(std::make_unique<DiscRows>(cuts));
+    if (cap_) problem_->addConstraintSet(std::make_unique<CapRow>(*cap_));
+    problem_->addCostTerm(std::make_unique<LinearCost>(c_));
+    problem_->finalize();
+    ++assembled;
+    return *problem_;
+  }
+  int assembled = 0;
+
+ private:
+  Eigen::Vector2d c_;
+  std::optional<double> cap_;
+  std::unique_ptr<nlp::Problem> problem_;
+};
+
+nlp::SolverSettings tightSolver() {
+  nlp::SolverSettings s;
+  s.tolerance = 1e-11;
+  s.max_iterations = 3000;
+  return s;
+}
+
+sip::ExchangeResult solveDisc(const Eigen::Vector2d& c, std::optional<double> cap, sip::ExchangeSettings settings,
+                              int* assembled = nullptr, Eigen::Vector2d start = Eigen::Vector2d::Zero()) {
+  DiscFamily family(3);
+  const sip::SemiInfiniteFamily* families[] = {&family};
+  DiscSubproblem sub(c, cap);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
+  x0.head<3>().setConstant(0.25);
+  x0.tail<2>() = start;
+  const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, settings, tightSolver());
+  if (assembled) *assembled = sub.assembled;
+  return r;
+}
+
+}  // namespace
+
+TEST(SipExchange, FindsTheClosedFormOptimumOfTheDisc) {
+  const Eigen::Vector2d c(1.0, 0.5);
+  int assembled = 0;
+  const sip::ExchangeResult r = solveDisc(c, std::nullopt, {}, &assembled);
+  ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+  const Eigen::Vector2d expected = c / c.norm();
+  // The polygon of cuts lies outside the disc by at most the tolerance (1e-7): its optimal vertex
+  // is within sqrt(2e-7) rad of the optimal direction, its objective within |c| 1e-7.
+  EXPECT_LT((r.x.tail<2>() - expected).norm(), 1e-3);
+  EXPECT_NEAR(r.solver.objective, -c.norm(), 2e-7);
+  EXPECT_GT(r.rounds, 3);  // the octagon alone is far from the disc
+  EXPECT_EQ(assembled, r.rounds);
+  ASSERT_EQ(r.worst_margins.size(), 1u);
+  EXPECT_GE(r.worst_margins[0], -1e-7);
+  EXPECT_EQ(r.constraints, r.cuts.rows());
+  // KKT of the last round in CutSet row order: c = -sum_r lambda_r n(t_r) (IPOPT's sign: lambda <= 0
+  // at an active lower bound), so a multiplier read at the wrong cut's angle fails this.
+  Eigen::Vector2d balance = c;
+  Eigen::Index row = 0;
+  for (std::size_t s = 0; s < r.cuts.slotCount(0); ++s)
+    for (const sip::Cut& cut : r.cuts.cuts(0, s)) {
+      const double t = slotCentre(s) + cut.tau;
+      balance += r.solver.lambda[row++] * Eigen::Vector2d(std::cos(t), std::sin(t));
+    }
+  EXPECT_LT(balance.norm(), 1e-6);
+}
+
+TEST(SipExchange, FixedRowsAfterTheCutRowsAreHonoured) {
+  // With x_2 <= 0.2 active: x = (sqrt(1 - 0.04), 0.2).
+  const Eigen::Vector2d c(1.0, 0.5);
+  const sip::ExchangeResult r = solveDisc(c, 0.2, {});
+  ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+  EXPECT_NEAR(r.x[4], 0.2, 1e-8);
+  EXPECT_NEAR(r.x[3], std::sqrt(0.96), 1e-3);
+  EXPECT_EQ(r.constraints, r.cuts.rows() + 1);
+  EXPECT_GT(std::abs(r.solver.lambda[r.constraints - 1]), 0.1);  // the cap is active
+}
+
+// From x = (3, 0), far outside, the slots around angle 0 are violated at both ends: the worst-point
+// rule adds one cut per violated slot, the critical-point rule also the other violated end; both
+// converge to the same optimum.
+TEST(SipExchange, EveryCriticalPointRuleAddsEveryViolatedEnd) {
+  sip::ExchangeSettings worst, every;
+  every.rule = sip::ExchangeRule::EveryCriticalPoint;
+  worst.max_rounds = every.max_rounds = 1;
+  const Eigen::Vector2d far(3.0, 0.0);
+  const sip::ExchangeResult a = solveDisc({1.0, 0.5}, std::nullopt, worst, nullptr, far);
+  const sip::ExchangeResult b = solveDisc({1.0, 0.5}, std::nullopt, every, nullptr, far);
+  EXPECT_GT(b.cuts.rows(), a.cuts.rows());
+  worst.max_rounds = every.max_rounds = 40;
+  const sip::ExchangeResult c = solveDisc({1.0, 0.5}, std::nullopt, every, nullptr, far);
+  ASSERT_TRUE(nlp::isSolved(c.solver.status)) << c.solver.message;
+  EXPECT_NEAR(c.solver.objective, -std::sqrt(1.25), 2e-7);
+}
+
+TEST(SipExchange, RoundLimitIsAnIterationLimitAndAnInfeasibleRoundStops) {
+  sip::ExchangeSettings s;
+  s.max_rounds = 2;
+  const sip::ExchangeResult limited = solveDisc({1.0, 0.5}, std::nullopt, s);
+  EXPECT_EQ(limited.solver.status, nlp::SolverStatus::IterationLimit) << limited.solver.message;
+  EXPECT_EQ(limited.rounds, 2);
+  // x_2 <= -2 leaves the disc: IPOPT's verdict ends the loop in the first round.
+  const sip::ExchangeResult infeasible = solveDisc({1.0, 0.5}, -2.0, {});
+  EXPECT_EQ(infeasible.solver.status, nlp::SolverStatus::Infeasible) << infeasible.solver.message;
+  EXPECT_EQ(infeasible.rounds, 1);
+}
+
+TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
+  sip::CutSet cuts({2, 1});
+  EXPECT_EQ(cuts.familyCount(), 2u);
+  EXPECT_TRUE(cuts.add(0, 0, {0.0}, 1.0));
+  EXPECT_FALSE(cuts.add(0, 0, {0.5e-6}, 1.0));  // within kSameCutTau * h: the same row
+  EXPECT_TRUE(cuts.add(0, 0, {0.1}, 1.0));
+  EXPECT_TRUE(cuts.add(0, 1, {0.0, 1.0}, 1.0));
+  EXPECT_FALSE(cuts.add(0, 1, {0.0, 1.0 + 2.0 * std::numbers::pi}, 1.0));  // same plane
+  EXPECT_TRUE(cuts.add(0, 1, {0.0, 1.5}, 1.0));                               // another plane
+  EXPECT_TRUE(cuts.add(1, 0, {-0.2}, 1.0));
+  EXPECT_EQ(cuts.rows(), 5);
+  EXPECT_EQ(cuts.rows(0), 4);
+  const sip::CutSet earlier = cuts;
+  cuts.add(0, 0, {-0.3}, 1.0);  // slot (0, 0) gains a third row
+  cuts.add(1, 0, {0.4}, 1.0);
+  Eigen::VectorXd old_lambda(6);
+  old_lambda << 1, 2, 3, 4, 5, 9;  // five cut rows, then one fixed row
+  const Eigen::VectorXd lambda = cuts.carryMultipliers(earlier, old_lambda);
+  Eigen::VectorXd expected(8);
+  expected << 1, 2, 0, 3, 4, 5, 0, 9;
+  EXPECT_EQ(lambda, expected);
+  EXPECT_THROW(earlier.carryMultipliers(cuts, expected), LogicError);  // not a prefix
+  EXPECT_THROW(cuts.cuts(2, 0), LogicError);
+  EXPECT_THROW(cuts.add(0, 5, {0.0}, 1.0), LogicError);
+}
