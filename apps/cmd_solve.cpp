@@ -103,14 +103,14 @@ int runSolve(const SolveOptions& o) {
   const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript());
 
   const int code = exitCodeFor(result.solver.status);
-  const double weight = input.model->totalMass() * 9.81;
+  const double weight = input.model->weight();
   std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
   std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
               result.solver.message.c_str(), code);
   std::printf("problem       %d variables, %d constraints, %zu intervals, K = %d, %s", result.variables,
               result.constraints, result.intervals.size(), input.settings.taylor_order,
               toString(input.settings.formulation).c_str());
-  if (!result.exchange_points.empty()) {
+  if (result.strategy == ContinuousStrategy::Exchange) {
     std::printf(" (exchange: %d IPOPT solves", result.exchange_rounds);
     if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
     std::printf(")");

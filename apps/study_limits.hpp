@@ -40,7 +40,7 @@ struct StudyLimitOptions {
     // MUMPS's default extra workspace (IPOPT mumps_mem_percent = 1000) costs a fresh, page-faulted
     // and zeroed allocation per factorization: about half the solve time of these problems on this
     // machine. 10 % gives the same iterates (IPOPT enlarges it if MUMPS asks) in half the time.
-    l.ipopt_options["mumps_mem_percent"] = "10";
+    l.mumps_mem_percent = 10;
     for (const std::string& kv : ipopt) {
       const std::size_t eq = kv.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())

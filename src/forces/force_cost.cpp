@@ -1,5 +1,9 @@
 #include "contacto/forces/force_cost.hpp"
 
+#include <string>
+
+#include "contacto/core/error.hpp"
+
 namespace contacto {
 
 ForceCost::ForceCost(const ForceProblemSetup& setup, double scale)
@@ -7,7 +11,20 @@ ForceCost::ForceCost(const ForceProblemSetup& setup, double scale)
   gradient_.setZero(setup.numVariables());
 }
 
-void ForceCost::setVariables(Eigen::Ref<const Eigen::VectorXd> x) {
+void ForceCost::linkWithVariables(const nlp::VariableLayout& vars) {
+  const nlp::VariableBlock& block = vars.block(kForceVariables);
+  if (block.size != setup_.numVariables())
+    throw LogicError(std::string("ForceCost: variable set '") + kForceVariables + "' has " +
+                     std::to_string(block.size) + " variables, the setup " + std::to_string(setup_.numVariables()));
+  variables_offset_ = block.offset;
+}
+
+void ForceCost::gradientStructure(const nlp::VariableLayout& /*vars*/, nlp::SparseVectorPattern& pattern) const {
+  for (Eigen::Index i = 0; i < setup_.numVariables(); ++i) pattern.add(variables_offset_ + i);
+}
+
+void ForceCost::setVariables(Eigen::Ref<const Eigen::VectorXd> all) {
+  const auto x = all.segment(variables_offset_, setup_.numVariables());
   // value = sum_i x_i^T A_i x_i + 2 b_i^T x_i + c_i, gradient = 2 (A_i x_i + b_i), per interval.
   const auto& ivs = setup_.intervals();
   const auto& costs = setup_.intervalCosts();
@@ -32,7 +49,8 @@ void ForceCost::setVariables(Eigen::Ref<const Eigen::VectorXd> x) {
 void ForceCost::hessianStructure(const nlp::VariableLayout& /*vars*/, nlp::SparsityPattern& pattern) const {
   for (const auto& iv : setup_.intervals())
     for (Eigen::Index v = 0; v < iv.local_variables; ++v)
-      for (Eigen::Index u = v; u < iv.local_variables; ++u) pattern.add(iv.first_variable + u, iv.first_variable + v);
+      for (Eigen::Index u = v; u < iv.local_variables; ++u)
+        pattern.add(variables_offset_ + iv.first_variable + u, variables_offset_ + iv.first_variable + v);
 }
 
 void ForceCost::hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const {

@@ -7,24 +7,6 @@
 
 namespace contacto {
 
-std::string toString(ConstraintFormulation formulation) {
-  switch (formulation) {
-    case ConstraintFormulation::ContinuousMin: return "continuous-min";
-    case ConstraintFormulation::ContinuousCritical: return "continuous-critical";
-    case ConstraintFormulation::Sampled: return "sampled";
-    case ConstraintFormulation::Hull: return "hull";
-  }
-  return "unknown";
-}
-
-ConstraintFormulation parseFormulation(const std::string& name) {
-  for (const auto f : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::ContinuousCritical,
-                       ConstraintFormulation::Sampled, ConstraintFormulation::Hull})
-    if (toString(f) == name) return f;
-  throw InputError("constraint formulation '" + name +
-                   "': expected one of continuous-min, continuous-critical, sampled, hull");
-}
-
 std::string toString(ContinuousStrategy strategy) {
   return strategy == ContinuousStrategy::Exchange ? "exchange" : "direct";
 }
@@ -33,16 +15,6 @@ ContinuousStrategy parseStrategy(const std::string& name) {
   if (name == "exchange") return ContinuousStrategy::Exchange;
   if (name == "direct") return ContinuousStrategy::Direct;
   throw InputError("continuous strategy '" + name + "': expected one of exchange, direct");
-}
-
-std::string toString(FrictionModel model) {
-  return model == FrictionModel::ExactCone ? "exact-cone" : "pyramid";
-}
-
-FrictionModel parseFrictionModel(const std::string& name) {
-  if (name == "exact-cone") return FrictionModel::ExactCone;
-  if (name == "pyramid") return FrictionModel::Pyramid;
-  throw InputError("friction model '" + name + "': expected one of exact-cone, pyramid");
 }
 
 void validate(const ForceProblemSettings& s) {
@@ -55,8 +27,9 @@ void validate(const ForceProblemSettings& s) {
   if (!(s.max_interval_length > 0.0) || !std::isfinite(s.max_interval_length))
     throw InputError("settings.max_interval_length = " + std::to_string(s.max_interval_length) +
                      ": expected a finite value > 0 [s]");
-  if (s.taylor_order < 3 || s.taylor_order > 7)
-    throw InputError("settings.taylor_order = " + std::to_string(s.taylor_order) + ": expected 3..7");
+  if (s.taylor_order < kMinTaylorOrder || s.taylor_order > kMaxTaylorOrder)
+    throw InputError("settings.taylor_order = " + std::to_string(s.taylor_order) + ": expected " +
+                     std::to_string(kMinTaylorOrder) + ".." + std::to_string(kMaxTaylorOrder));
   if (s.formulation == ConstraintFormulation::Sampled && (s.samples_per_interval < 1 || s.samples_per_interval > 1000))
     throw InputError("settings.samples_per_interval = " + std::to_string(s.samples_per_interval) +
                      ": expected 1..1000");

@@ -1,5 +1,6 @@
 #include "contacto/forces/force_setup.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -39,13 +40,92 @@ const ForceOptimizationInput& validated(const ForceOptimizationInput& in) {
   return in;
 }
 
-std::vector<PointFunction> functionsOf(FrictionModel friction) {
-  if (friction == FrictionModel::ExactCone) return {PointFunction::Normal, PointFunction::Cone};
-  return {PointFunction::FacePlusT1, PointFunction::FaceMinusT1, PointFunction::FacePlusT2, PointFunction::FaceMinusT2};
-}
-
 // Integral of tau^n over [-h, h].
 double moment(int n, double h) { return n % 2 == 1 ? 0.0 : 2.0 * std::pow(h, n + 1) / (n + 1); }
+
+// Two knot vectors are the same when they agree to this fraction of the motion's duration
+// (knots computed by different formulas differ by an ulp or so).
+constexpr double kSameKnot = 1e-12;
+
+// q, q', q'' on an interval as order-K jets in tau from the motion's polynomial piece (exact:
+// q enters with its coefficients up to K + 2).
+template <int K>
+void motionJets(const BSpline& motion, const IntervalTaylorModel& iv, Eigen::Matrix<Jet<K>, Eigen::Dynamic, 1>& q,
+                Eigen::Matrix<Jet<K>, Eigen::Dynamic, 1>& qd, Eigen::Matrix<Jet<K>, Eigen::Dynamic, 1>& qdd) {
+  const Eigen::MatrixXd piece = motion.spanPolynomial(iv.motion_span, iv.t_mid);  // nq x (degree + 1)
+  const int degree = motion.degree();
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    Jet<K> value, velocity, acceleration;
+    for (int m = 0; m <= K; ++m) {
+      value[m] = m <= degree ? piece(i, m) : 0.0;
+      velocity[m] = m + 1 <= degree ? (m + 1) * piece(i, m + 1) : 0.0;
+      acceleration[m] = m + 2 <= degree ? (m + 1) * (m + 2) * piece(i, m + 2) : 0.0;
+    }
+    q(i) = value;
+    qd(i) = velocity;
+    qdd(i) = acceleration;
+  }
+}
+
+// Coefficients R_l of the point's surface frame R_link(t) * axes (columns t1, t2, n), l = 0..K.
+template <int K>
+std::array<Eigen::Matrix3d, K + 1> surfaceFrameCoefficients(const Pose<Jet<K>>& link_pose, const Eigen::Matrix3d& axes) {
+  std::array<Eigen::Matrix3d, K + 1> frame;
+  for (int i = 0; i < 3; ++i)
+    for (int axis = 0; axis < 3; ++axis) {
+      Jet<K> e(0.0);
+      for (int c = 0; c < 3; ++c) e = e + link_pose.rotation(i, c) * axes(c, axis);
+      for (int l = 0; l <= K; ++l) frame[static_cast<std::size_t>(l)](i, axis) = e[l];
+    }
+  return frame;
+}
+
+// The world-frame force model of one point: f_m = (Y d_f)_m + sum_{b <= min(m, p)} Z_{m-b} f~_b
+// with f~_b = sum_k M(b, k) P_{c0+k} (eq. 11). null_space[m] holds the coefficient Z_m of Z(q(t)),
+// particular the jets of Y d_f.
+template <int K>
+void worldForceModel(int point, int reduced, int force_degree, const Eigen::MatrixXd& span_matrix,
+                     const std::vector<Eigen::MatrixXd>& null_space,
+                     const Eigen::Matrix<Jet<K>, Eigen::Dynamic, 1>& particular, PointTaylorModel& model) {
+  const auto nc = static_cast<Eigen::Index>(model.columns.size());
+  const int bmax = force_degree < K ? force_degree : K;
+  model.world_offset.resize(3, K + 1);
+  for (int a = 0; a < 3; ++a) {
+    model.world_linear[static_cast<std::size_t>(a)].setZero(K + 1, nc);
+    for (int m = 0; m <= K; ++m) model.world_offset(a, m) = particular(3 * point + a)[m];
+  }
+  for (Eigen::Index ci = 0; ci < nc; ++ci) {
+    const Eigen::Index col = model.columns[static_cast<std::size_t>(ci)];
+    const int k = static_cast<int>(col / reduced), c = static_cast<int>(col % reduced);
+    for (int m = 0; m <= K; ++m)
+      for (int a = 0; a < 3; ++a) {
+        double s = 0.0;
+        for (int b = 0; b <= bmax && b <= m; ++b)
+          s += span_matrix(b, k) * null_space[static_cast<std::size_t>(m - b)](3 * point + a, c);
+        model.world_linear[static_cast<std::size_t>(a)](m, ci) = s;
+      }
+  }
+}
+
+// The same model in the point's surface frame: u_m = sum_{l <= m} R_l^T f_{m-l}.
+template <int K>
+void surfaceForceModel(const std::array<Eigen::Matrix3d, K + 1>& frame, PointTaylorModel& model) {
+  const auto nc = static_cast<Eigen::Index>(model.columns.size());
+  model.local_offset.setZero(3, K + 1);
+  for (int axis = 0; axis < 3; ++axis) model.local_linear[static_cast<std::size_t>(axis)].setZero(K + 1, nc);
+  for (int m = 0; m <= K; ++m)
+    for (int l = 0; l <= m; ++l) {
+      const Eigen::Matrix3d& R = frame[static_cast<std::size_t>(l)];
+      for (int axis = 0; axis < 3; ++axis)
+        for (int i = 0; i < 3; ++i) {
+          const double w = R(i, axis);
+          if (w == 0.0) continue;
+          model.local_offset(axis, m) += w * model.world_offset(i, m - l);
+          model.local_linear[static_cast<std::size_t>(axis)].row(m) +=
+              w * model.world_linear[static_cast<std::size_t>(i)].row(m - l);
+        }
+    }
+}
 
 }  // namespace
 
@@ -71,10 +151,15 @@ ForceProblemSetup::ForceProblemSetup(const ForceOptimizationInput& input)
       mu_.push_back(surf.mu);
     }
   }
-  functions_ = functionsOf(input_.settings.friction);
-  reference_force_ = model.totalMass() * 9.81 / static_cast<double>(cs.pointCount());
+  reference_force_ = model.weight() / static_cast<double>(cs.pointCount());
   if (!(reference_force_ > 0.0)) reference_force_ = 1.0;
+  buildIntervals();
+  slots_ = FrictionSlots(static_cast<int>(intervals_.size()), pointCount(), frictionFunctions(input_.settings.friction));
+  expandOrder();
+  buildCosts();
+}
 
+void ForceProblemSetup::buildIntervals() {
   const std::vector<double> breaks = mergeBreakpoints({input_.motion.breakpoints(), force_.breakpoints()});
   const std::vector<double>& fixed = input_.settings.interval_boundaries;
   const auto bounds = fixed.empty() ? subdivideIntervals(breaks, input_.settings.max_interval_length)
@@ -94,126 +179,82 @@ ForceProblemSetup::ForceProblemSetup(const ForceOptimizationInput& input)
     iv.first_variable = static_cast<Eigen::Index>(iv.first_control_point) * reduced_;
     iv.local_variables = static_cast<Eigen::Index>(p + 1) * reduced_;
     iv.force_span_matrix = force_.spanPolynomialMatrix(iv.force_span, iv.t_mid);
-    iv.weights = RowWeights(input_.settings.formulation, order_, iv.h, input_.settings.samples_per_interval);
   }
-  switch (order_) {
-    case 3: expand<3>(); break;
-    case 4: expand<4>(); break;
-    case 5: expand<5>(); break;
-    case 6: expand<6>(); break;
-    case 7: expand<7>(); break;
-    default: throw InputError("settings.taylor_order = " + std::to_string(order_) + ": expected 3..7");
-  }
-  buildCosts();
 }
 
+// Compile-time dispatch over kMinTaylorOrder..kMaxTaylorOrder (validate() checked the range).
+void ForceProblemSetup::expandOrder() {
+  static_assert(kMinTaylorOrder == 3 && kMaxTaylorOrder == 7, "one case per supported Taylor order");
+  switch (order_) {
+    case 3: return expand<3>();
+    case 4: return expand<4>();
+    case 5: return expand<5>();
+    case 6: return expand<6>();
+    case 7: return expand<7>();
+    default: throw LogicError("ForceProblemSetup: Taylor order " + std::to_string(order_) + " passed validation");
+  }
+}
+
+// Columns (local variable indices) the force of a point depends on: all of f~ for a root point
+// (its force balances the others'), its own three components of f~ for a moving point.
+std::vector<Eigen::Index> ForceProblemSetup::pointColumns(int point) const {
+  const int root_points = static_cast<int>(input_.contacts.rootPointCount());
+  const int root_dimensions = 3 * root_points - 6;  // f~ components that belong to the root surface
+  const int D = reduced_;
+  std::vector<Eigen::Index> columns;
+  for (int k = 0; k <= force_.degree(); ++k) {
+    if (point < root_points) {
+      for (int c = 0; c < D; ++c) columns.push_back(static_cast<Eigen::Index>(k) * D + c);
+    } else {
+      for (int a = 0; a < 3; ++a)
+        columns.push_back(static_cast<Eigen::Index>(k) * D + root_dimensions + 3 * (point - root_points) + a);
+    }
+  }
+  return columns;
+}
+
+// Per interval: the jets of q, d_f (eq. 8) and the moving points, Z(q(t)) and Y d_f (eq. 11),
+// then every point's affine force model in the world and in its surface frame.
 template <int K>
 void ForceProblemSetup::expand() {
-  using J = Jet<K>;
-  using JVec = Eigen::Matrix<J, Eigen::Dynamic, 1>;
+  using JetVector = Eigen::Matrix<Jet<K>, Eigen::Dynamic, 1>;
   const Model& model = *input_.model;
-  const BSpline& motion = input_.motion;
   const int nq = model.nq();
   const int k = pointCount();
-  const int kf = static_cast<int>(input_.contacts.rootPointCount());
-  const int kj = k - kf;
-  const int D = reduced_;
-  const int n2 = 3 * kf - 6;
-  const int p = force_.degree();
-  const int pm = motion.degree();
-  Data<J> data(model);
-  JVec q(nq), qd(nq), qdd(nq);
-  Eigen::Matrix<J, 3, Eigen::Dynamic> P(3, kj);
-  Eigen::Matrix<J, Eigen::Dynamic, Eigen::Dynamic> Zj(3 * k, D);
-  JVec yd(3 * k);
-  std::vector<Eigen::MatrixXd> Za(K + 1, Eigen::MatrixXd(3 * k, D));
+  const int root_points = static_cast<int>(input_.contacts.rootPointCount());
+  const int moving_points = k - root_points;
+  Data<Jet<K>> data(model);
+  JetVector q(nq), qd(nq), qdd(nq);
+  Eigen::Matrix<Jet<K>, 3, Eigen::Dynamic> moving(3, moving_points);
+  Eigen::Matrix<Jet<K>, Eigen::Dynamic, Eigen::Dynamic> null_space_jets(3 * k, reduced_);
+  JetVector particular(3 * k);
+  std::vector<Eigen::MatrixXd> null_space(K + 1, Eigen::MatrixXd(3 * k, reduced_));
 
   for (IntervalTaylorModel& iv : intervals_) {
-    // q, q', q'' as order-K jets from the motion's polynomial piece (exact: q enters with K + 2).
-    const Eigen::MatrixXd poly = motion.spanPolynomial(iv.motion_span, iv.t_mid);  // nq x (pm+1)
-    for (int i = 0; i < nq; ++i) {
-      J a, b, c;
-      for (int m = 0; m <= K; ++m) {
-        a[m] = m <= pm ? poly(i, m) : 0.0;
-        b[m] = m + 1 <= pm ? (m + 1) * poly(i, m + 1) : 0.0;
-        c[m] = m + 2 <= pm ? (m + 1) * (m + 2) * poly(i, m + 2) : 0.0;
-      }
-      q(i) = a;
-      qd(i) = b;
-      qdd(i) = c;
-    }
+    motionJets<K>(input_.motion, iv, q, qd, qdd);
     forwardKinematics(model, root_, data, q, qd, qdd);
-    const Vector6<J> d = newtonEulerWrench(model, data);  // eq. (8), moments about O
+    const Vector6<Jet<K>> d = newtonEulerWrench(model, data);  // eq. (8), moments about O
     iv.wrench.resize(6, K + 1);
     for (int r = 0; r < 6; ++r)
       for (int m = 0; m <= K; ++m) iv.wrench(r, m) = d(r)[m];
-    for (int j = 0; j < kj; ++j) P.col(j) = pointPosition(model, data, links_[static_cast<std::size_t>(kf + j)]);
-    // Taylor coefficients of Z(q(t)) and of the particular solution Y d_f (eq. 11).
-    fed_.nullSpaceMatrix(P, Zj);
-    fed_.particularForces(d, yd);
+    for (int j = 0; j < moving_points; ++j)
+      moving.col(j) = pointPosition(model, data, links_[static_cast<std::size_t>(root_points + j)]);
+    fed_.nullSpaceMatrix(moving, null_space_jets);
+    fed_.particularForces(d, particular);
     for (int m = 0; m <= K; ++m)
-      for (int c = 0; c < D; ++c)
-        for (int r = 0; r < 3 * k; ++r) Za[static_cast<std::size_t>(m)](r, c) = Zj(r, c)[m];
-    const Eigen::MatrixXd& M = iv.force_span_matrix;
-    const int bmax = p < K ? p : K;
+      for (int c = 0; c < reduced_; ++c)
+        for (int r = 0; r < 3 * k; ++r) null_space[static_cast<std::size_t>(m)](r, c) = null_space_jets(r, c)[m];
 
     iv.points.clear();
     iv.points.resize(static_cast<std::size_t>(k));
     for (int r = 0; r < k; ++r) {
-      PointTaylorModel& pm_ = iv.points[static_cast<std::size_t>(r)];
-      pm_.point = r;
-      pm_.mu = mu_[static_cast<std::size_t>(r)];
-      // Columns the force of this point depends on: all for a root point, its own f~ block otherwise.
-      pm_.columns.clear();
-      for (int kk = 0; kk <= p; ++kk) {
-        if (r < kf) {
-          for (int c = 0; c < D; ++c) pm_.columns.push_back(static_cast<Eigen::Index>(kk) * D + c);
-        } else {
-          for (int a = 0; a < 3; ++a) pm_.columns.push_back(static_cast<Eigen::Index>(kk) * D + n2 + 3 * (r - kf) + a);
-        }
-      }
-      const Eigen::Index nc = static_cast<Eigen::Index>(pm_.columns.size());
-      pm_.world_offset.resize(3, K + 1);
-      for (int a = 0; a < 3; ++a) {
-        pm_.world_linear[static_cast<std::size_t>(a)].setZero(K + 1, nc);
-        for (int m = 0; m <= K; ++m) pm_.world_offset(a, m) = yd(3 * r + a)[m];
-      }
-      // f_m = sum_{b <= min(m, p)} Z_{m-b} f~_b,  f~_b = sum_kk M(b, kk) P_{c0+kk}.
-      for (Eigen::Index ci = 0; ci < nc; ++ci) {
-        const Eigen::Index col = pm_.columns[static_cast<std::size_t>(ci)];
-        const int kk = static_cast<int>(col / D), c = static_cast<int>(col % D);
-        for (int m = 0; m <= K; ++m) {
-          for (int a = 0; a < 3; ++a) {
-            double s = 0.0;
-            for (int b = 0; b <= bmax && b <= m; ++b) s += M(b, kk) * Za[static_cast<std::size_t>(m - b)](3 * r + a, c);
-            pm_.world_linear[static_cast<std::size_t>(a)](m, ci) = s;
-          }
-        }
-      }
-      // Surface frame (t1, t2, n) in the world: R_link(t) * axes, as jets.
-      const Pose<J> pose = framePose(model, data, links_[static_cast<std::size_t>(r)].link);
-      const Eigen::Matrix3d& ax = axes_[static_cast<std::size_t>(r)];
-      std::vector<Eigen::Matrix3d> Rs(K + 1, Eigen::Matrix3d::Zero());  // Rs[l](i, alpha)
-      for (int i = 0; i < 3; ++i)
-        for (int al = 0; al < 3; ++al) {
-          J e(0.0);
-          for (int c = 0; c < 3; ++c) e = e + pose.rotation(i, c) * ax(c, al);
-          for (int l = 0; l <= K; ++l) Rs[static_cast<std::size_t>(l)](i, al) = e[l];
-        }
-      pm_.local_offset.setZero(3, K + 1);
-      for (int al = 0; al < 3; ++al) pm_.local_linear[static_cast<std::size_t>(al)].setZero(K + 1, nc);
-      for (int m = 0; m <= K; ++m)
-        for (int l = 0; l <= m; ++l) {
-          const Eigen::Matrix3d& R = Rs[static_cast<std::size_t>(l)];
-          for (int al = 0; al < 3; ++al)
-            for (int i = 0; i < 3; ++i) {
-              const double w = R(i, al);
-              if (w == 0.0) continue;
-              pm_.local_offset(al, m) += w * pm_.world_offset(i, m - l);
-              pm_.local_linear[static_cast<std::size_t>(al)].row(m) +=
-                  w * pm_.world_linear[static_cast<std::size_t>(i)].row(m - l);
-            }
-        }
+      PointTaylorModel& point_model = iv.points[static_cast<std::size_t>(r)];
+      point_model.point = r;
+      point_model.mu = mu_[static_cast<std::size_t>(r)];
+      point_model.columns = pointColumns(r);
+      worldForceModel<K>(r, reduced_, force_.degree(), iv.force_span_matrix, null_space, particular, point_model);
+      const Pose<Jet<K>> pose = framePose(model, data, links_[static_cast<std::size_t>(r)].link);
+      surfaceForceModel<K>(surfaceFrameCoefficients<K>(pose, axes_[static_cast<std::size_t>(r)]), point_model);
     }
   }
 }
@@ -278,8 +319,8 @@ std::vector<std::pair<double, double>> ForceProblemSetup::intervalBounds() const
   return b;
 }
 
-double ForceProblemSetup::functionScale(PointFunction fn) const {
-  return fn == PointFunction::Cone ? reference_force_ * reference_force_ : reference_force_;
+double ForceProblemSetup::functionScale(FrictionFunction fn) const {
+  return isQuadratic(fn) ? reference_force_ * reference_force_ : reference_force_;
 }
 
 BSpline ForceProblemSetup::forceSpline(const Eigen::VectorXd& x) const {
@@ -299,81 +340,56 @@ Eigen::VectorXd ForceProblemSetup::variablesOf(const BSpline& s) const {
   const auto& ka = s.knots();
   const auto& kb = force_.knots();
   for (std::size_t i = 0; i < ka.size(); ++i)
-    if (std::abs(ka[i] - kb[i]) > 1e-12 * (kb.back() - kb.front()))
+    if (std::abs(ka[i] - kb[i]) > kSameKnot * (kb.back() - kb.front()))
       throw InputError("force spline: knot " + std::to_string(i) + " differs from the problem's uniform knots");
   return Eigen::Map<const Eigen::VectorXd>(s.controlPoints().data(), numVariables());
 }
 
-void ForceProblemSetup::localForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
-                                               const Eigen::VectorXd& x, Eigen::Ref<Eigen::MatrixXd> u) const {
-  const int n = order_ + 1;
+namespace {
+
+// offset(a, m) + sum_c linear[a](m, c) x_local(columns[c]): one point's force coefficients.
+void affineForceCoefficients(const Eigen::MatrixXd& offset, const std::array<Eigen::MatrixXd, 3>& linear,
+                             const std::vector<Eigen::Index>& columns, const double* x_local, int n,
+                             Eigen::Ref<Eigen::MatrixXd> out) {
+  const Eigen::Index* column = columns.data();
+  const auto nc = static_cast<Eigen::Index>(columns.size());
   for (int a = 0; a < 3; ++a) {
-    const Eigen::MatrixXd& L = pm.local_linear[static_cast<std::size_t>(a)];
+    const Eigen::MatrixXd& L = linear[static_cast<std::size_t>(a)];
     for (int m = 0; m < n; ++m) {
-      double s = pm.local_offset(a, m);
-      for (std::size_t c = 0; c < pm.columns.size(); ++c)
-        s += L(m, static_cast<Eigen::Index>(c)) * x(iv.first_variable + pm.columns[c]);
-      u(a, m) = s;
+      double s = offset(a, m);
+      for (Eigen::Index c = 0; c < nc; ++c) s += L(m, c) * x_local[column[c]];
+      out(a, m) = s;
     }
   }
 }
 
-void ForceProblemSetup::constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
-                                                    const Eigen::VectorXd& x, Eigen::Ref<Eigen::MatrixXd> u) const {
-  localForceCoefficients(iv, pm, x, u);
-  u(2, 0) -= input_.settings.constraint_margin / pm.mu;
+}  // namespace
+
+void ForceProblemSetup::localForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                                               Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> u) const {
+  affineForceCoefficients(point_model.local_offset, point_model.local_linear, point_model.columns,
+                          x.data() + iv.first_variable, order_ + 1, u);
 }
 
-void ForceProblemSetup::worldForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
-                                               const Eigen::VectorXd& x, Eigen::Ref<Eigen::MatrixXd> f) const {
+void ForceProblemSetup::constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                                                    Eigen::Ref<const Eigen::VectorXd> x,
+                                                    Eigen::Ref<Eigen::MatrixXd> u) const {
+  localForceCoefficients(iv, point_model, x, u);
+  u(2, 0) -= input_.settings.constraint_margin / point_model.mu;
+}
+
+void ForceProblemSetup::worldForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                                               Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> f) const {
+  affineForceCoefficients(point_model.world_offset, point_model.world_linear, point_model.columns,
+                          x.data() + iv.first_variable, order_ + 1, f);
+}
+
+void ForceProblemSetup::functionCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                                             FrictionFunction fn, Eigen::Ref<const Eigen::VectorXd> x, double* c) const {
   const int n = order_ + 1;
-  for (int a = 0; a < 3; ++a) {
-    const Eigen::MatrixXd& L = pm.world_linear[static_cast<std::size_t>(a)];
-    for (int m = 0; m < n; ++m) {
-      double s = pm.world_offset(a, m);
-      for (std::size_t c = 0; c < pm.columns.size(); ++c)
-        s += L(m, static_cast<Eigen::Index>(c)) * x(iv.first_variable + pm.columns[c]);
-      f(a, m) = s;
-    }
-  }
-}
-
-void ForceProblemSetup::functionCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm,
-                                             PointFunction fn, const Eigen::VectorXd& x, double* c) const {
-  const int n = order_ + 1;
-  Eigen::Matrix<double, 3, 8> u;  // K <= 7
-  constraintForceCoefficients(iv, pm, x, u.leftCols(n));
-  functionFromSurfaceForce(fn, pm.mu, u.leftCols(n), c);
-}
-
-void functionFromSurfaceForce(PointFunction fn, double mu, const Eigen::Ref<const Eigen::MatrixXd>& u, double* c) {
-  const int n = static_cast<int>(u.cols());
-  const double mp = mu / std::sqrt(2.0);  // inscribed pyramid
-  switch (fn) {
-    case PointFunction::Normal:
-      for (int m = 0; m < n; ++m) c[m] = u(2, m);
-      return;
-    case PointFunction::Cone:
-      // g = mu^2 s^2 - r1^2 - r2^2 (Cauchy products truncated at K).
-      for (int m = 0; m < n; ++m) {
-        double s = 0.0;
-        for (int i = 0; i <= m; ++i) s += mu * mu * u(2, i) * u(2, m - i) - u(0, i) * u(0, m - i) - u(1, i) * u(1, m - i);
-        c[m] = s;
-      }
-      return;
-    case PointFunction::FacePlusT1:
-      for (int m = 0; m < n; ++m) c[m] = mp * u(2, m) + u(0, m);
-      return;
-    case PointFunction::FaceMinusT1:
-      for (int m = 0; m < n; ++m) c[m] = mp * u(2, m) - u(0, m);
-      return;
-    case PointFunction::FacePlusT2:
-      for (int m = 0; m < n; ++m) c[m] = mp * u(2, m) + u(1, m);
-      return;
-    case PointFunction::FaceMinusT2:
-      for (int m = 0; m < n; ++m) c[m] = mp * u(2, m) - u(1, m);
-      return;
-  }
+  Eigen::Matrix<double, 3, kMaxTaylorOrder + 1> u;
+  constraintForceCoefficients(iv, point_model, x, u.leftCols(n));
+  frictionCoefficients(fn, point_model.mu, u.leftCols(n), std::span<double>(c, static_cast<std::size_t>(n)));
 }
 
 double ForceProblemSetup::cost(const Eigen::VectorXd& x) const {

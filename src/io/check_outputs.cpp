@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 
+#include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/io/scenario.hpp"
@@ -21,7 +23,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGravity = 9.81;
 
 /// report.json numbers: null stands for a non-finite value (JSON has none), +inf for ratios.
 double reportNumber(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
@@ -88,7 +89,7 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
     throw InputError(sp + ": intervals: " + e.what());
   }
   const Model& model = *input.model;
-  const double weight = model.totalMass() * kGravity;
+  const double weight = model.weight();
   ForceEvaluator evaluator(input, force_spline);
 
   OutputCheck out;
@@ -145,11 +146,9 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
       wrench.head<3>() += f;
       wrench.tail<3>() += p.cross(f);
       const double mu = mu_reported[s.points[k].contact];
-      const double fn = n.dot(f);
-      const double ft = (f - fn * n).norm();
-      csv_min_fn = std::min(csv_min_fn, fn);
-      csv_min_margin = std::min(csv_min_margin, mu * fn - ft);
-      csv_max_ratio = std::max(csv_max_ratio, fn > 0 ? ft / (mu * fn) : kInf);
+      csv_min_fn = std::min(csv_min_fn, normalFunction(n, f));
+      csv_min_margin = std::min(csv_min_margin, coneMargin(mu, n, f));
+      csv_max_ratio = std::max(csv_max_ratio, coneRatio(mu, n, f));
     }
     csv_fed = std::max(csv_fed, wrench.cwiseAbs().maxCoeff());
     // trajectory.csv
@@ -225,8 +224,8 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
     }
     add(row, false);
   }
-  CheckRow status_row{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, out.status,
-                      out.status == "solved" || out.status == "solved_to_acceptable_level"};
+  const std::optional<nlp::SolverStatus> status = nlp::parseStatus(out.status);
+  CheckRow status_row{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, out.status, status && nlp::isSolved(*status)};
   if (!status_row.ok) status_row.verdict = "not solved: " + out.status;
   add(status_row, false);
   return out;

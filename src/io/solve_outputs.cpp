@@ -17,7 +17,6 @@ namespace contacto::io {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double kGravity = 9.81;  // m/s^2, as in the model layer's d_f (DESIGN.md §2)
 
 nlohmann::json vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
   nlohmann::json j = nlohmann::json::array();
@@ -181,7 +180,7 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   const ForceOptimizationInput& in = run.problem->input;
   const ForceOptimizationResult& r = *run.result;
   const Model& model = *in.model;
-  const double weight = model.totalMass() * kGravity;
+  const double weight = model.weight();
   nlohmann::json j;
   j["status"] = std::string(nlp::toString(r.solver.status));
   j["method"] = toString(in.settings.formulation);
@@ -193,8 +192,7 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   j["intervals"] = static_cast<int>(r.intervals.size());
   j["taylor_order"] = in.settings.taylor_order;
   j["objective"] = number(r.solver.objective);
-  const bool exchange = !r.exchange_points.empty();
-  j["strategy"] = exchange ? "exchange" : "direct";
+  j["strategy"] = toString(r.strategy);
   j["exchange_rounds"] = r.exchange_rounds;
   j["constraint_margin"] = in.settings.constraint_margin;
   j["taylor_min_margin"] = number(r.taylor_min_margin);

@@ -57,6 +57,7 @@ ForceOptimizationInput withLimits(const ForceOptimizationInput& input, const Sol
   ForceOptimizationInput out = input;
   if (limits.max_iterations > 0) out.solver.max_iterations = limits.max_iterations;
   if (limits.cpu_time_s > 0.0) out.solver.max_cpu_time = limits.cpu_time_s;
+  if (limits.mumps_mem_percent) out.solver.mumps_mem_percent = limits.mumps_mem_percent;
   for (const auto& [name, value] : limits.ipopt_options) out.solver.extra_options[name] = value;
   return out;
 }

@@ -12,8 +12,11 @@
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_nlp.hpp"
+#include "contacto/nlp/problem.hpp"
+#include "contacto/nlp/solve.hpp"
+#include "contacto/sip/cut_set.hpp"
 #include "contacto/forces/intervals.hpp"
-#include "contacto/forces/row_weights.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/nlp/derivative_check.hpp"
 #include "contacto/poly/polynomial.hpp"
 #include "scenarios.hpp"
@@ -77,41 +80,6 @@ TEST(ForceIntervals, NeverStraddleAKnotOfMotionOrForceSpline) {
   }
 }
 
-TEST(ForceRowWeights, FormulationsAgreeWithDirectEvaluation) {
-  // g(tau) = (tau - 0.03)^2 - 0.001 on [-0.1, 0.1]: min at 0.03, value -0.001.
-  const double h = 0.1;
-  const double c[4] = {0.0009 - 0.001, -0.06, 1.0, 0.0};
-  double w[16], gw[16], tau[16];
-  RowWeights min(ConstraintFormulation::ContinuousMin, 3, h, 1);
-  min.compute(c, w, gw, tau);
-  EXPECT_NEAR(tau[0], 0.03, 1e-12);
-  double v = 0.0;
-  for (int m = 0; m < 4; ++m) v += w[m] * c[m];
-  EXPECT_NEAR(v, -0.001, 1e-14);
-  RowWeights hull(ConstraintFormulation::Hull, 3, h, 1);
-  hull.compute(c, w, gw, tau);
-  double bmin = 1e9;
-  for (int r = 0; r < 4; ++r) {
-    double b = 0.0;
-    for (int m = 0; m < 4; ++m) b += w[4 * r + m] * c[m];
-    bmin = std::min(bmin, b);
-  }
-  EXPECT_LE(bmin, -0.001 + 1e-15);  // hull bound <= true minimum
-  RowWeights crit(ConstraintFormulation::ContinuousCritical, 3, h, 1);
-  EXPECT_EQ(crit.rows(), 4);
-  crit.compute(c, w, gw, tau);
-  EXPECT_DOUBLE_EQ(tau[0], -h);
-  EXPECT_DOUBLE_EQ(tau[1], h);
-  EXPECT_NEAR(tau[2], 0.03, 1e-12);
-  RowWeights sampled(ConstraintFormulation::Sampled, 3, h, 4);
-  sampled.compute(c, w, gw, tau);
-  for (int r = 0; r < 4; ++r) {
-    double b = 0.0;
-    for (int m = 0; m < 4; ++m) b += w[4 * r + m] * c[m];
-    EXPECT_NEAR(b, (tau[r] - 0.03) * (tau[r] - 0.03) - 0.001, 1e-15);
-  }
-}
-
 TEST(ForceProblem, SizesMatchThePaperDoubleSupport) {
   const ForceOptimizationInput in = makeInput(hrp2Spec());
   ForceNlp nlp(in);
@@ -166,6 +134,146 @@ TEST_P(ForceDerivatives, JacobianAndHessianMatchFiniteDifferences) {
     EXPECT_LT(rf.hessian.max_rel, 1e-6) << "row " << rf.hessian.worst_row << " col " << rf.hessian.worst_col;
     nlp.constraints().freezeWeights(false);
   }
+}
+
+// Composability (ifopt's FillJacobianBlock contract): the force components take their columns from
+// the variable layout, so with other variable sets before and after the forces' the NLP is the
+// same function of the force variables, and its Jacobian and Hessian match finite differences
+// over ALL variables (entries outside the declared structure included, so reading the wrong
+// segment of x or declaring the wrong columns fails).
+TEST(ForceComponents, ColumnsComeFromTheVariableLayout) {
+  TestMotionOptions o;
+  o.motion_control_points = 13;
+  ForceOptimizationInput in = makeInput(hrp2Spec(), o);
+  in.settings.force_control_points = 8;
+  in.settings.regularization = 1e-3;
+  in.settings.envelope_hessian = true;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (const ConstraintFormulation formulation : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::Hull}) {
+    for (const bool exchange_rows : {false, true}) {
+      if (exchange_rows && formulation != ConstraintFormulation::ContinuousMin) continue;
+      in.settings.formulation = formulation;
+      auto setup = std::make_shared<const ForceProblemSetup>(in);
+      sip::CutSet cuts({setup->slots().size()});
+      for (std::size_t k = 0; k < setup->slots().size(); ++k) {
+        const FrictionSlot slot = setup->slots()[k];
+        const double h = setup->intervals()[static_cast<std::size_t>(slot.interval)].h;
+        const bool cone = isQuadratic(slot.function);
+        cuts.add(0, k, {h * uni(rng), cone ? 3.0 * uni(rng) : NAN}, h);
+        cuts.add(0, k, {h, cone ? 0.4 : NAN}, h);
+      }
+      const Eigen::Index n = setup->numVariables();
+      nlp::Problem p;
+      p.addVariableSet(nlp::VariableSet("before", 7));
+      p.addVariableSet(nlp::VariableSet(kForceVariables, Eigen::VectorXd::Constant(n, -INFINITY),
+                                        Eigen::VectorXd::Constant(n, INFINITY), setup->unconstrainedMinimizer()));
+      p.addVariableSet(nlp::VariableSet("after", 4));
+      if (exchange_rows) {
+        p.addConstraintSet(std::make_unique<FrictionConstraints>(*setup, cuts));
+      } else {
+        p.addConstraintSet(std::make_unique<FrictionConstraints>(*setup));
+      }
+      p.addCostTerm(std::make_unique<ForceCost>(*setup, ForceNlp::objectiveScale(*setup)));
+      p.finalize();
+      ASSERT_EQ(p.variables().offset(kForceVariables), 7);
+      Eigen::VectorXd x(p.numVariables());
+      for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = gauss(rng);
+      x.segment(7, n) = setup->unconstrainedMinimizer() + 5.0 * x.segment(7, n);
+      Eigen::VectorXd lambda(p.numConstraints());
+      for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda(i) = gauss(rng);
+      SCOPED_TRACE(toString(formulation) + (exchange_rows ? " exchange rows" : " direct rows"));
+      const auto r = nlp::checkDerivatives(p, x, lambda, 0.7, 1e-5);
+      EXPECT_LT(r.gradient.max_rel, 1e-6) << "col " << r.gradient.worst_col;
+      EXPECT_LT(r.jacobian.max_rel, 1e-6) << "row " << r.jacobian.worst_row << " col " << r.jacobian.worst_col;
+      ASSERT_TRUE(r.hessian_checked);
+      EXPECT_LT(r.hessian.max_rel, 1e-6) << "row " << r.hessian.worst_row << " col " << r.hessian.worst_col;
+      // The same values as the forces-only NLP at the same force variables.
+      std::unique_ptr<ForceNlp> alone = exchange_rows ? std::make_unique<ForceNlp>(setup, cuts) : std::make_unique<ForceNlp>(setup);
+      const Eigen::VectorXd forces = x.segment(7, n);
+      alone->problem().setVariables(forces);
+      p.setVariables(x);
+      Eigen::VectorXd g(p.numConstraints()), g_alone(alone->problem().numConstraints());
+      p.constraints(g);
+      alone->problem().constraints(g_alone);
+      EXPECT_EQ(g, g_alone);
+      EXPECT_EQ(p.objective(), alone->problem().objective());
+      Eigen::VectorXd grad(p.numVariables()), grad_alone(n);
+      p.gradient(grad);
+      alone->problem().gradient(grad_alone);
+      EXPECT_EQ(grad.segment(7, n), grad_alone);
+      EXPECT_EQ(grad.head(7).norm() + grad.tail(4).norm(), 0.0);
+    }
+  }
+}
+
+namespace {
+
+// The example of docs/architecture.md ("Adding a variable set or a constraint set"), verbatim.
+class PeriodicForces final : public nlp::ConstraintSet {
+ public:
+  explicit PeriodicForces(const ForceProblemSetup& setup)
+      : nlp::ConstraintSet("periodic_forces", Eigen::VectorXd::Zero(setup.reducedDimension()),
+                           Eigen::VectorXd::Zero(setup.reducedDimension())),
+        dims_(setup.reducedDimension()), last_(setup.numVariables() - setup.reducedDimension()) {}
+  void linkWithVariables(const nlp::VariableLayout& vars) override { offset_ = vars.offset(kForceVariables); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
+    g_ = x.segment(offset_, dims_) - x.segment(offset_ + last_, dims_);  // sized in the constructor: no allocation
+  }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = g_; }
+  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
+    for (Eigen::Index d = 0; d < dims_; ++d) {
+      p.add(d, offset_ + d);          // d g_d / d P_0,d = 1
+      p.add(d, offset_ + last_ + d);  // d g_d / d P_n-1,d = -1
+    }
+  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
+    for (Eigen::Index d = 0; d < dims_; ++d) v.segment<2>(2 * d) << 1.0, -1.0;
+  }
+  // Linear: the default empty Hessian.
+ private:
+  Eigen::Index dims_, last_, offset_ = 0;
+  Eigen::VectorXd g_ = Eigen::VectorXd::Zero(dims_);
+};
+
+}  // namespace
+
+// The documented example runs: with another variable set first, the periodic problem solves, its
+// first and last force control points agree, and its derivatives match finite differences.
+TEST(ForceComponents, ArchitectureExampleAddsAConstraintSet) {
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  in.settings.force_control_points = 8;
+  in.settings.strategy = ContinuousStrategy::Direct;
+  const ForceProblemSetup setup(in);
+  const Eigen::Index n = setup.numVariables();
+  nlp::Problem problem;
+  problem.addVariableSet(nlp::VariableSet("joint_control_points", Eigen::VectorXd::Zero(5),
+                                          Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5)));  // fixed
+  problem.addVariableSet(nlp::VariableSet(kForceVariables, Eigen::VectorXd::Constant(n, -INFINITY),
+                                          Eigen::VectorXd::Constant(n, INFINITY), setup.unconstrainedMinimizer()));
+  problem.addConstraintSet(std::make_unique<FrictionConstraints>(setup));
+  problem.addConstraintSet(std::make_unique<PeriodicForces>(setup));
+  problem.addCostTerm(std::make_unique<ForceCost>(setup, ForceNlp::objectiveScale(setup)));
+  problem.finalize();
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::VectorXd x = problem.initialValues(), lambda(problem.numConstraints());
+  for (Eigen::Index i = 5; i < x.size(); ++i) x(i) += gauss(rng);
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda(i) = gauss(rng);
+  const auto r = nlp::checkDerivatives(problem, x, lambda, 0.7, 1e-5);
+  EXPECT_LT(r.jacobian.max_rel, 1e-6);
+  nlp::SolverSettings solver;
+  solver.mu_init = 1e-4;
+  const nlp::SolverResults res = nlp::solve(problem, solver);
+  ASSERT_TRUE(nlp::isSolved(res.status)) << res.message;
+  const Eigen::Index D = setup.reducedDimension();
+  const Eigen::VectorXd forces = res.x.segment(5, n);
+  EXPECT_LT((forces.head(D) - forces.tail(D)).cwiseAbs().maxCoeff(), 1e-6);
+  // Periodicity costs something: the free optimum is not periodic.
+  const Eigen::VectorXd free_optimum = setup.unconstrainedMinimizer();
+  EXPECT_GT((free_optimum.head(D) - free_optimum.tail(D)).cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_GT(setup.cost(forces), setup.cost(free_optimum));
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -257,8 +365,8 @@ TEST_P(ForceTaylorAccuracy, TaylorModelsMatchExactFunctions) {
         ASSERT_NE(ps, nullptr);
         setup.worldForceCoefficients(iv, pm, x, f);
         for (int a = 0; a < 3; ++a) maxForce = std::max(maxForce, std::abs(polyAt(f, a, tau) - ps->force(a)));
-        setup.functionCoefficients(iv, pm, PointFunction::Normal, x, cn.data());
-        setup.functionCoefficients(iv, pm, PointFunction::Cone, x, cc.data());
+        setup.functionCoefficients(iv, pm, FrictionFunction::Normal, x, cn.data());
+        setup.functionCoefficients(iv, pm, FrictionFunction::Cone, x, cc.data());
         const double gn = ps->normal_inward.dot(ps->force);
         const double gc = pm.mu * pm.mu * gn * gn - (ps->force - gn * ps->normal_inward).squaredNorm();
         maxNormal = std::max(maxNormal, std::abs(poly::evaluate(cn, tau) - gn));
@@ -290,14 +398,14 @@ TEST(ForceConstraintMargin, ShiftsTheNormalForceByDeltaOverMu) {
   const auto& iv1 = shifted.intervals()[3];
   for (std::size_t p = 0; p < iv0.points.size(); ++p) {
     const double mu = iv0.points[p].mu;
-    plain.functionCoefficients(iv0, iv0.points[p], PointFunction::Normal, x, a.data());
-    shifted.functionCoefficients(iv1, iv1.points[p], PointFunction::Normal, x, b.data());
+    plain.functionCoefficients(iv0, iv0.points[p], FrictionFunction::Normal, x, a.data());
+    shifted.functionCoefficients(iv1, iv1.points[p], FrictionFunction::Normal, x, b.data());
     EXPECT_NEAR(a[0] - b[0], 0.25 / mu, 1e-12);
     for (int m = 1; m < n; ++m) EXPECT_EQ(a[m], b[m]);
     // cone: recompute from the unshifted coefficients with u_n - delta / mu
     plain.localForceCoefficients(iv0, iv0.points[p], x, u);
     u(2, 0) -= 0.25 / mu;
-    shifted.functionCoefficients(iv1, iv1.points[p], PointFunction::Cone, x, cb.data());
+    shifted.functionCoefficients(iv1, iv1.points[p], FrictionFunction::Cone, x, cb.data());
     for (int m = 0; m < n; ++m) {
       double s = 0.0;
       for (int i = 0; i <= m; ++i) s += mu * mu * u(2, i) * u(2, m - i) - u(0, i) * u(0, m - i) - u(1, i) * u(1, m - i);

@@ -12,7 +12,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_nlp.hpp"
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/nlp/derivative_check.hpp"
 #include "scenarios.hpp"
 
@@ -35,7 +35,7 @@ void expectSolvedAndValid(const ForceOptimizationInput& in, const std::string& l
                                               << r.solver.message;
   ForceEvaluator ev(in, r.force_spline);
   const DenseCheck dc = denseCheck(ev, in, r, denseTimes(in));
-  const double weight = in.model->totalMass() * 9.81;
+  const double weight = in.model->weight();
   std::cout << "[ " << label << " ] iterations " << r.solver.iterations << ", setup " << r.setup_time_s * 1e3
             << " ms, solve " << r.solve_time_s * 1e3 << " ms, objective " << r.solver.objective << ", intervals "
             << r.intervals.size() << ", max FED residual " << dc.max_fed_residual << " N (" << dc.max_fed_residual / weight
@@ -86,33 +86,39 @@ TEST(ForceSolve, PyramidAndHullAreConservative) {
 }
 
 TEST(ForceSolve, TinyFrictionIsReportedInfeasible) {
-  // The upper-body motion accelerates the CoM horizontally: it needs tangential forces.
+  // The upper-body motion accelerates the CoM horizontally: it needs tangential forces. IPOPT
+  // detects it in the exchange's first round (150 iterations, measured 2026-12-15).
   TestMotionOptions o;
   o.mu = 0.001;
   ForceOptimizationInput in = makeInput(hrp2Spec(), o);
-  in.solver.max_iterations = 200;
+  in.solver.max_iterations = 500;
   const ForceOptimizationResult r = optimizeForces(in);
   std::cout << "[ infeasible mu ] status " << nlp::toString(r.solver.status) << " (" << r.solver.message << "), "
             << r.solver.iterations << " iterations\n";
-  EXPECT_FALSE(nlp::isSolved(r.solver.status));
-  EXPECT_TRUE(r.solver.status == SolverStatus::Infeasible || r.solver.status == SolverStatus::IterationLimit)
-      << nlp::toString(r.solver.status);
+  EXPECT_EQ(r.solver.status, SolverStatus::Infeasible) << nlp::toString(r.solver.status);
 }
 
 TEST(ForceSolve, CentreOfMassOutsideTheSoleIsReportedInfeasible) {
   // Half-sitting CoM lies between the feet: on the right sole alone it cannot be balanced.
+  // Measured 2026-12-15: the pyramid (exchange rows) is declared infeasible in 32 iterations, the
+  // sampled exact cone in 7; the exact cone's exchange rows take 662 (IPOPT's restoration phase
+  // is slow there, docs/forces.md "Known problems"), too long for a unit test.
   ForceOptimizationInput in = makeInput(hrp2Spec());
   ContactSetOptions co;
   co.mu = 0.7;
   co.root = "RightFoot";
   co.surfaces = {"RightFoot"};
   in.contacts = loadContactSet(robotFile("hrp2", "contacts.yaml"), co);
-  in.solver.max_iterations = 200;
-  const ForceOptimizationResult r = optimizeForces(in);
-  std::cout << "[ infeasible support ] status " << nlp::toString(r.solver.status) << "\n";
-  EXPECT_FALSE(nlp::isSolved(r.solver.status));
-  EXPECT_TRUE(r.solver.status == SolverStatus::Infeasible || r.solver.status == SolverStatus::IterationLimit)
-      << nlp::toString(r.solver.status);
+  in.solver.max_iterations = 500;
+  for (const auto& [friction, formulation] : {std::pair{FrictionModel::Pyramid, ConstraintFormulation::ContinuousMin},
+                                              {FrictionModel::ExactCone, ConstraintFormulation::Sampled}}) {
+    in.settings.friction = friction;
+    in.settings.formulation = formulation;
+    const ForceOptimizationResult r = optimizeForces(in);
+    std::cout << "[ infeasible support, " << toString(friction) << " " << toString(formulation) << " ] status "
+              << nlp::toString(r.solver.status) << ", " << r.solver.iterations << " iterations\n";
+    EXPECT_EQ(r.solver.status, SolverStatus::Infeasible) << toString(friction) << " " << toString(formulation);
+  }
 }
 
 TEST(ForceSolve, IterationLimitIsReported) {
@@ -209,7 +215,7 @@ TEST(ForceEvaluatorTest, NewtonEulerHoldsForAnyForceSplineAndPointsFollowTheRobo
   const BSpline fs(3, BSpline::clampedUniformKnots(3, 20, in.motion.t0(), in.motion.t1()), P);
   ForceEvaluator ev(in, fs);
   ForceSample s;
-  const double weight = in.model->totalMass() * 9.81;
+  const double weight = in.model->weight();
   for (double t = 0.0; t <= 2.2; t += 0.05) {
     ev.evaluate(t, s);
     EXPECT_LE(s.fed_residual.cwiseAbs().maxCoeff(), 1e-9 * weight) << t;
@@ -222,7 +228,7 @@ TEST(ForceEvaluatorTest, NewtonEulerHoldsForAnyForceSplineAndPointsFollowTheRobo
       EXPECT_NEAR(p.normal_inward.z(), 1.0, 1e-9);
     }
   }
-  EXPECT_THROW(ev.evaluate(3.0, s), NumericError);
+  EXPECT_THROW(ev.evaluate(3.0, s), LogicError);  // the caller's time is wrong: a broken precondition
 }
 
 // ---- exchange strategy (docs/forces.md "Exchange") ---------------------------------------------
@@ -259,8 +265,9 @@ TEST(ForceExchange, SolvesNearTheFrictionFrontierAndHoldsDensely) {
     EXPECT_GE(dc.min_cone_margin, -1e-6);
     EXPECT_GE(dc.min_normal_force, -1e-6);
     EXPECT_LT(dc.min_cone_margin, 0.5);  // the cones are really active (else this test proves nothing)
-    EXPECT_LE(dc.max_fed_residual, 1e-9 * in.model->totalMass() * 9.81);
-    EXPECT_FALSE(r.exchange_points.empty());
+    EXPECT_LE(dc.max_fed_residual, 1e-9 * in.model->weight());
+    EXPECT_EQ(r.strategy, ContinuousStrategy::Exchange);
+    EXPECT_GT(r.exchange_cuts.rows(), 0);
   }
 }
 
@@ -273,17 +280,15 @@ TEST(ForceExchange, RowsAtFixedPointsAndTangentPlanesMatchFiniteDifferences) {
   auto setup = std::make_shared<const ForceProblemSetup>(in);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
-  std::vector<RowWeights> weights;
-  std::vector<std::vector<double>> faces;
-  for (const auto& iv : setup->intervals())
-    for (std::size_t p = 0; p < iv.points.size(); ++p)
-      for (const PointFunction fn : setup->functions()) {
-        std::vector<double> taus = {iv.h * uni(rng), iv.h * uni(rng), iv.h};
-        weights.push_back(RowWeights::atPoints(setup->order(), iv.h, taus));
-        faces.push_back(fn == PointFunction::Cone ? std::vector<double>{3 * uni(rng), 3 * uni(rng), 0.5}
-                                                  : std::vector<double>{});
-      }
-  ForceNlp nlp(setup, std::move(weights), std::move(faces));
+  sip::CutSet cuts({setup->slots().size()});
+  for (std::size_t k = 0; k < setup->slots().size(); ++k) {
+    const FrictionSlot slot = setup->slots()[k];
+    const double h = setup->intervals()[static_cast<std::size_t>(slot.interval)].h;
+    const bool cone = slot.function == FrictionFunction::Cone;
+    for (const auto& [tau, theta] : {std::pair{h * uni(rng), 3 * uni(rng)}, {h * uni(rng), 3 * uni(rng)}, {h, 0.5}})
+      ASSERT_TRUE(cuts.add(0, k, {tau, cone ? theta : NAN}, h));
+  }
+  ForceNlp nlp(setup, cuts);
   EXPECT_EQ(nlp.problem().numConstraints(), static_cast<Eigen::Index>(setup->intervals().size()) * 8 * 2 * 3);
   std::normal_distribution<double> gauss(0.0, 1.0);
   Eigen::VectorXd x = nlp.initialPoint();

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "io_test_paths.hpp"
@@ -54,7 +54,7 @@ TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
     ASSERT_TRUE(nlp::isSolved(r.solver.status)) << nlp::toString(r.solver.status) << " " << r.solver.message;
     ForceEvaluator ev(in, r.force_spline);
     const DenseCheck dc = denseCheck(ev, in, r, denseTimes(in));
-    const double weight = in.model->totalMass() * 9.81;
+    const double weight = in.model->weight();
     std::cout << "[ " << name << " ] " << toString(in.settings.formulation) << ", " << r.exchange_rounds
               << " IPOPT solves, " << r.solver.iterations << " iterations, " << r.constraints << " rows, setup "
               << r.setup_time_s << " s, solve " << r.solve_time_s << " s; max FED residual " << dc.max_fed_residual

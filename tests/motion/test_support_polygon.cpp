@@ -139,7 +139,7 @@ TEST_P(SupportPolygonTest, ComProjectionAndCentreOfPressureStayInsideTheSupportP
   // over 1.8 mm in height. The CoP is then taken on their mean plane; a 2 mm height error moves it
   // by 2 mm * |F_t| / F_z, far below the margin.
   EXPECT_LE(flatness, robot_name == "hrp2" ? 1e-6 : 2.5e-3) << "sole corners off one horizontal plane";
-  EXPECT_GT(min_fz, 0.5 * m.totalMass() * 9.81) << "net normal force";
+  EXPECT_GT(min_fz, 0.5 * m.weight()) << "net normal force";
   EXPECT_GE(com_margin, kPolygonMargin) << "CoM projection to the polygon edge";
   EXPECT_GE(cop_margin, kPolygonMargin) << "centre of pressure to the polygon edge";
   RecordProperty("com_margin_mm", std::to_string(1e3 * com_margin));

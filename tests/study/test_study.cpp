@@ -205,7 +205,7 @@ FrontierSettings coarseMuSettings() {
   fs.rate = 1000.0;
   fs.limits.max_iterations = 150;
   fs.limits.wall_time_s = 60.0;
-  fs.limits.ipopt_options["mumps_mem_percent"] = "10";
+  fs.limits.mumps_mem_percent = 10;
   return fs;
 }
 

@@ -18,11 +18,16 @@
 #include <Eigen/Core>
 
 #include "contacto/contact/fed_parametrization.hpp"
+#include "contacto/contact/friction.hpp"
 #include "contacto/forces/force_optimization.hpp"
-#include "contacto/forces/row_weights.hpp"
+#include "contacto/forces/friction_slots.hpp"
 #include "contacto/model/fixed_root.hpp"
 
 namespace contacto {
+
+/// Name of the force problem's variable set (the f~ control points) in the NLP layout: every
+/// force component finds its columns through it (nlp::VariableLayout::offset).
+inline constexpr char kForceVariables[] = "force_control_points";
 
 /// One contact point on one interval: its force as affine Taylor series in the local variables.
 struct PointTaylorModel {
@@ -41,20 +46,12 @@ struct PointTaylorModel {
 struct IntervalTaylorModel {
   double t_a = 0, t_b = 0, t_mid = 0, h = 0;
   int motion_span = 0, force_span = 0, first_control_point = 0;
-  Eigen::Index first_variable = 0;   ///< global index of the first local variable
+  Eigen::Index first_variable = 0;   ///< index of the first local variable in the force variables
   Eigen::Index local_variables = 0;  ///< (p + 1) (3k - 6)
   Eigen::MatrixXd force_span_matrix; ///< (p+1) x (p+1): coefficient b of f~ = sum_k M(b, k) P_{c0+k}
   Eigen::MatrixXd wrench;            ///< 6 x (K+1): Taylor coefficients of d_f
   std::vector<PointTaylorModel> points;  ///< parametrization order
-  RowWeights weights;                ///< the formulation on this interval
 };
-
-/// Constraint functions per point: exact cone -> {normal, cone}; pyramid -> 4 faces.
-enum class PointFunction { Normal, Cone, FacePlusT1, FaceMinusT1, FacePlusT2, FaceMinusT2 };
-
-/// Taylor coefficients (u.cols() of them) of function fn from a point's surface-frame force
-/// coefficients u (3 x (K+1), rows t1.f, t2.f, n.f). No allocation.
-void functionFromSurfaceForce(PointFunction fn, double mu, const Eigen::Ref<const Eigen::MatrixXd>& u, double* c);
 
 /// The immutable setup of one force problem.
 class ForceProblemSetup {
@@ -70,15 +67,18 @@ class ForceProblemSetup {
   int forceDegree() const { return force_.degree(); }
   int controlPoints() const { return force_.numControlPoints(); }
   int reducedDimension() const { return reduced_; }  ///< D = 3k - 6
+  /// Size of the force variable set: x[c D + d] is component d of control point c.
   Eigen::Index numVariables() const { return static_cast<Eigen::Index>(reduced_) * controlPoints(); }
   int pointCount() const { return static_cast<int>(links_.size()); }
   const std::vector<IntervalTaylorModel>& intervals() const { return intervals_; }
   std::vector<std::pair<double, double>> intervalBounds() const;
 
   /// The functions constrained at each point, in row order.
-  const std::vector<PointFunction>& functions() const { return functions_; }
+  const std::vector<FrictionFunction>& functions() const { return slots_.functions(); }
+  /// The (interval, point, function) slots of the friction rows, in row order.
+  const FrictionSlots& slots() const { return slots_; }
   /// Scale of the rows of a function (average normal force W = M g / k, or W^2 for the cone).
-  double functionScale(PointFunction fn) const;
+  double functionScale(FrictionFunction fn) const;
   /// Reference force W = M g / k [N] used to scale rows and the cost.
   double referenceForce() const { return reference_force_; }
 
@@ -96,20 +96,21 @@ class ForceProblemSetup {
   /// x from a force spline of the same degree, knots and dimension (InputError otherwise).
   Eigen::VectorXd variablesOf(const BSpline& force_spline) const;
 
-  /// Taylor coefficients (K+1) of function fn of point model pm on interval iv at the global x.
-  /// Allocation-free (u: 3 x (K+1) workspace of surface-frame force coefficients).
-  void functionCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, PointFunction fn,
-                            const Eigen::VectorXd& x, double* c) const;
+  // The affine force models at the force variables x (size numVariables()). Allocation-free.
+
+  /// Taylor coefficients (K+1) of function fn of point_model on interval iv.
+  void functionCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model, FrictionFunction fn,
+                            Eigen::Ref<const Eigen::VectorXd> x, double* c) const;
   /// The surface-frame coefficients the constraint functions see: localForceCoefficients with
   /// u_n shifted by -constraint_margin / mu (settings.constraint_margin).
-  void constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, const Eigen::VectorXd& x,
-                                   Eigen::Ref<Eigen::MatrixXd> u) const;
-  /// Surface-frame (rows) force coefficients (columns m) of pm at x.
-  void localForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, const Eigen::VectorXd& x,
-                              Eigen::Ref<Eigen::MatrixXd> u) const;
-  /// World-frame force coefficients of pm at x.
-  void worldForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& pm, const Eigen::VectorXd& x,
-                              Eigen::Ref<Eigen::MatrixXd> f) const;
+  void constraintForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                                   Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> u) const;
+  /// Surface-frame (rows t1.f, t2.f, n.f) force coefficients (columns m) of point_model.
+  void localForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                              Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> u) const;
+  /// World-frame force coefficients of point_model.
+  void worldForceCoefficients(const IntervalTaylorModel& iv, const PointTaylorModel& point_model,
+                              Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> f) const;
 
   /// Cost  integral |f|^2 + regularization integral |f~''|^2 on each interval, as the quadratic
   /// x_loc^T A x_loc + 2 b^T x_loc + c of the interval's local variables (exact integral of the
@@ -129,7 +130,10 @@ class ForceProblemSetup {
  private:
   template <int K>
   void expand();
+  void expandOrder();
+  void buildIntervals();
   void buildCosts();
+  std::vector<Eigen::Index> pointColumns(int point) const;
 
   ForceOptimizationInput input_;
   FixedRoot root_;
@@ -142,7 +146,7 @@ class ForceProblemSetup {
   std::vector<Eigen::Matrix3d> axes_;
   std::vector<int> surface_of_point_, index_in_surface_;
   std::vector<double> mu_;
-  std::vector<PointFunction> functions_;
+  FrictionSlots slots_;
   std::vector<IntervalTaylorModel> intervals_;
   std::vector<IntervalCost> costs_;
 };

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/figures.hpp"
 #include "contacto/io/scenario.hpp"

@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 
 namespace contacto::study {
 
@@ -64,6 +65,8 @@ struct SolveLimits {
   /// Wall-clock limit [s], checked after every IPOPT iteration (the machine is shared, so CPU
   /// and wall time differ); reaching it reports time_limit. 0: none.
   double wall_time_s = 0.0;
+  /// SolverSettings::mumps_mem_percent of every solve (empty: the scenario's).
+  std::optional<int> mumps_mem_percent;
   /// Extra IPOPT options (name -> value), applied on top of the scenario's solver settings.
   std::map<std::string, std::string> ipopt_options;
 };
