@@ -12,7 +12,7 @@
 #include "contacto/nlp/solver_status.hpp"
 #include "contacto/study/two_link_arm.hpp"
 
-using contacto::constraints::FormulationKind;
+using contacto::ConstraintFormulation;
 using contacto::study::TwoLinkResult;
 using contacto::study::TwoLinkSettings;
 using contacto::study::TwoLinkVariant;
@@ -25,7 +25,7 @@ void print(const std::string& label, const TwoLinkResult& r) {
               r.y_target - r.y_start, r.max_excursion, r.max_abs_h);
 }
 
-std::string name(FormulationKind k) { return std::string(contacto::constraints::toString(k)); }
+std::string name(ConstraintFormulation k) { return contacto::toString(k); }
 
 }  // namespace
 
@@ -44,26 +44,26 @@ int main(int argc, char** argv) {
             std::to_string(eq.variables) + " unknowns)",
         eq);
   s.variant = TwoLinkVariant::BothJointsBand;
-  s.formulation = FormulationKind::Hull;
+  s.formulation = ConstraintFormulation::Hull;
   s.band = 0.0;
   print("   Bernstein coefficients of h = 0 (hull, eps 0)", solveTwoLinkArm(s));
 
   std::printf("2. q2 = acos(1 - cos q1) eliminated, |q1| <= pi/2 held continuously\n");
   s.variant = TwoLinkVariant::Eliminated;
-  s.formulation = FormulationKind::ContinuousMin;
+  s.formulation = ConstraintFormulation::ContinuousMin;
   print("   q1 B-spline, bound by continuous-min", solveTwoLinkArm(s));
 
   std::printf("3. band -1e-4 <= h <= 1e-4, both joints B-splines\n");
   s.variant = TwoLinkVariant::BothJointsBand;
   s.band = 1e-4;
-  for (FormulationKind k : {FormulationKind::ContinuousMin, FormulationKind::ContinuousCritical,
-                            FormulationKind::Hull, FormulationKind::Sampled}) {
+  for (ConstraintFormulation k : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::ContinuousCritical,
+                            ConstraintFormulation::Hull, ConstraintFormulation::Sampled}) {
     s.formulation = k;
-    print("   band by " + name(k) + (k == FormulationKind::Sampled ? " (3 points)" : ""), solveTwoLinkArm(s));
+    print("   band by " + name(k) + (k == ConstraintFormulation::Sampled ? " (3 points)" : ""), solveTwoLinkArm(s));
   }
 
   std::printf("\n4. band width sweep (hull formulation): how far the end effector can rise\n");
-  s.formulation = FormulationKind::Hull;
+  s.formulation = ConstraintFormulation::Hull;
   for (double eps : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 0.0}) {
     s.band = eps;
     char l[64];

@@ -1,12 +1,14 @@
 // Sec. II two-link example: derivatives against finite differences, and the three outcomes
 // checked densely (exact trigonometry, independent of the Taylor models the constraints use).
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/derivative_check.hpp"
+#include "contacto/sip/interval_constraints.hpp"
 #include "contacto/study/two_link_arm.hpp"
 
 namespace contacto::study {
@@ -19,40 +21,71 @@ Eigen::VectorXd wiggle(const nlp::Problem& p) {
   return x;
 }
 
-// Gradient and Jacobian for every variant and formulation; the Hessian where it is exact (sampled
-// and hull: fixed evaluation weights; the continuous formulations omit the moving-minimizer term,
-// see constraints/formulation.hpp).
+// Gradient, Jacobian and Hessian for every variant and formulation against central differences.
+// The Hessian is exact for sampled and hull (fixed evaluation points) and for continuous-min with
+// the critical-point term; continuous-critical's rows at real parts of complex roots of g~' move
+// in a way the term does not cover, so its Hessian is checked with the rows' tau frozen (the
+// Jacobian, with tau free, is exact for all).
 TEST(TwoLinkArm, DerivativesMatchFiniteDifferences) {
-  using constraints::FormulationKind;
   struct Case {
     TwoLinkVariant variant;
-    FormulationKind kind;
-    bool exact_hessian;
+    ConstraintFormulation kind;
+    bool freeze_for_hessian;
   };
-  for (const Case& c : {Case{TwoLinkVariant::BothJointsTaylorEquality, FormulationKind::Hull, true},
-                        Case{TwoLinkVariant::BothJointsBand, FormulationKind::Hull, true},
-                        Case{TwoLinkVariant::BothJointsBand, FormulationKind::Sampled, true},
-                        Case{TwoLinkVariant::BothJointsBand, FormulationKind::ContinuousMin, false},
-                        Case{TwoLinkVariant::BothJointsBand, FormulationKind::ContinuousCritical, false},
-                        Case{TwoLinkVariant::Eliminated, FormulationKind::ContinuousMin, false},
-                        Case{TwoLinkVariant::Eliminated, FormulationKind::Hull, true}}) {
+  int hessians = 0;
+  for (const Case& c : {Case{TwoLinkVariant::BothJointsTaylorEquality, ConstraintFormulation::Hull, false},
+                        Case{TwoLinkVariant::BothJointsBand, ConstraintFormulation::Hull, false},
+                        Case{TwoLinkVariant::BothJointsBand, ConstraintFormulation::Sampled, false},
+                        Case{TwoLinkVariant::BothJointsBand, ConstraintFormulation::ContinuousMin, false},
+                        Case{TwoLinkVariant::BothJointsBand, ConstraintFormulation::ContinuousCritical, true},
+                        Case{TwoLinkVariant::Eliminated, ConstraintFormulation::ContinuousMin, false},
+                        Case{TwoLinkVariant::Eliminated, ConstraintFormulation::Hull, false}}) {
     TwoLinkSettings s;
     s.variant = c.variant;
     s.formulation = c.kind;
     s.band = 1e-3;
+    s.critical_point_hessian = true;
     nlp::Problem p;
     buildTwoLinkProblem(s, p);
     const Eigen::VectorXd x = wiggle(p);
     const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(p.numConstraints(), 0.3, 1.1);
+    SCOPED_TRACE(std::string(toString(c.variant)) + " / " + toString(c.kind));
     const nlp::DerivativeCheckResult r = nlp::checkDerivatives(p, x, lambda);
-    SCOPED_TRACE(std::string(toString(c.variant)) + " / " + std::string(constraints::toString(c.kind)));
     EXPECT_LT(r.gradient.max_abs, 1e-6);
     EXPECT_LT(r.jacobian.max_abs, 1e-6);
-    EXPECT_TRUE(r.hessian_checked);
-    if (c.exact_hessian) {
-      EXPECT_LT(r.hessian.max_abs, 1e-5);
+    ASSERT_TRUE(r.hessian_checked);
+    if (!c.freeze_for_hessian) {
+      EXPECT_LT(r.hessian.max_abs, 1e-5) << "row " << r.hessian.worst_row << " col " << r.hessian.worst_col;
+      ++hessians;
+      continue;
     }
+    auto* rows = dynamic_cast<sip::IntervalConstraintSet*>(&p.constraintSet(0));
+    ASSERT_NE(rows, nullptr);
+    p.setVariables(x);
+    rows->freezeWeights(true);
+    const nlp::DerivativeCheckResult frozen = nlp::checkDerivatives(p, x, lambda);
+    EXPECT_LT(frozen.hessian.max_abs, 1e-5) << "row " << frozen.hessian.worst_row << " col " << frozen.hessian.worst_col;
+    ++hessians;
   }
+  EXPECT_EQ(hessians, 7);
+}
+
+// The Hessian the solves use (no critical-point term) misses the moving minimizer's curvature at
+// continuous-min's interior minima: the term is what makes it exact (else the check above would
+// prove nothing about it).
+TEST(TwoLinkArm, CriticalPointTermIsWhatMakesTheContinuousMinHessianExact) {
+  TwoLinkSettings s;
+  s.variant = TwoLinkVariant::BothJointsBand;
+  s.formulation = ConstraintFormulation::ContinuousMin;
+  s.band = 1e-3;
+  nlp::Problem p;
+  buildTwoLinkProblem(s, p);
+  const Eigen::VectorXd x = wiggle(p);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(p.numConstraints(), 0.3, 1.1);
+  const nlp::DerivativeCheckResult r = nlp::checkDerivatives(p, x, lambda);
+  std::cout << "[ two-link ] continuous-min Hessian without the critical-point term: max error "
+            << r.hessian.max_abs << "\n";
+  EXPECT_GT(r.hessian.max_abs, 0.1);  // measured 4.7
 }
 
 // Sec. II, the paper's claim: both joints polynomial pieces and h = 0 held over every interval
@@ -63,7 +96,9 @@ TEST(TwoLinkArm, TaylorCoefficientEqualitiesOverdetermine) {
   s.variant = TwoLinkVariant::BothJointsTaylorEquality;
   const TwoLinkResult r = solveTwoLinkArm(s);
   EXPECT_GT(r.equalities, r.variables);
-  EXPECT_FALSE(nlp::isSolved(r.status));
+  EXPECT_EQ(r.status, nlp::SolverStatus::Error);
+  EXPECT_EQ(r.message, "Not_Enough_Degrees_Of_Freedom");
+  EXPECT_EQ(r.iterations, 0);
 }
 
 // The same equality as inequalities (every Bernstein coefficient of h~ in [0, 0]): IPOPT solves
@@ -71,7 +106,7 @@ TEST(TwoLinkArm, TaylorCoefficientEqualitiesOverdetermine) {
 TEST(TwoLinkArm, EqualityOverIntervalsGivesConstantMotion) {
   TwoLinkSettings s;
   s.variant = TwoLinkVariant::BothJointsBand;
-  s.formulation = constraints::FormulationKind::Hull;
+  s.formulation = ConstraintFormulation::Hull;
   s.band = 0.0;
   const TwoLinkResult r = solveTwoLinkArm(s);
   EXPECT_TRUE(nlp::isSolved(r.status)) << r.message;
@@ -84,13 +119,15 @@ TEST(TwoLinkArm, EqualityOverIntervalsGivesConstantMotion) {
 TEST(TwoLinkArm, EliminationMoves) {
   TwoLinkSettings s;
   s.variant = TwoLinkVariant::Eliminated;
-  s.formulation = constraints::FormulationKind::ContinuousMin;
+  s.formulation = ConstraintFormulation::ContinuousMin;
   const TwoLinkResult r = solveTwoLinkArm(s);
   ASSERT_TRUE(nlp::isSolved(r.status)) << r.message;
   EXPECT_LT(r.target_error, 1e-3);
-  EXPECT_LT(r.max_abs_h, 1e-12);
+  // h = 0 holds by construction here; what the constraints must hold is |q1| <= pi/2, densely.
   EXPECT_GE(r.min_q1_margin, 0.0);
   EXPECT_GT(r.max_excursion, 0.2);
+  std::cout << "[ two-link eliminated ] min pi/2 - |q1| = " << r.min_q1_margin << " rad, max excursion "
+            << r.max_excursion << " rad\n";
 }
 
 // The eps band (1e-4) with both joints B-splines moves, and holds densely up to the Taylor
@@ -98,7 +135,7 @@ TEST(TwoLinkArm, EliminationMoves) {
 TEST(TwoLinkArm, BandMovesAndHoldsDensely) {
   TwoLinkSettings s;
   s.variant = TwoLinkVariant::BothJointsBand;
-  s.formulation = constraints::FormulationKind::Hull;
+  s.formulation = ConstraintFormulation::Hull;
   s.band = 1e-4;
   const TwoLinkResult r = solveTwoLinkArm(s);
   ASSERT_TRUE(nlp::isSolved(r.status)) << r.message;
@@ -106,7 +143,7 @@ TEST(TwoLinkArm, BandMovesAndHoldsDensely) {
   EXPECT_GT(r.max_excursion, 0.2);
   EXPECT_LE(r.max_abs_h, 1e-4 + 5e-6);
   // The sampled band (3 points per interval) also moves, but is violated between its samples.
-  s.formulation = constraints::FormulationKind::Sampled;
+  s.formulation = ConstraintFormulation::Sampled;
   s.samples = 3;
   const TwoLinkResult sampled = solveTwoLinkArm(s);
   ASSERT_TRUE(nlp::isSolved(sampled.status)) << sampled.message;

@@ -45,8 +45,12 @@ struct TwoLinkSettings {
   TwoLinkVariant variant = TwoLinkVariant::BothJointsBand;
   double band = 1e-4;        ///< eps of BothJointsBand (>= 0)
   /// How the band (BothJointsBand) and the bound on q1 (Eliminated) are held on each interval.
-  constraints::FormulationKind formulation = constraints::FormulationKind::Hull;
-  int samples = 3;  ///< points per interval for FormulationKind::Sampled
+  ConstraintFormulation formulation = ConstraintFormulation::Hull;
+  int samples = 3;  ///< points per interval for ConstraintFormulation::Sampled
+  /// Add the critical-point term to the constraints' Hessian (constraints/formulation.hpp): exact
+  /// for continuous-min (and continuous-critical's real critical rows); off: the fixed-tau
+  /// Hessian, the default.
+  bool critical_point_hessian = false;
   double duration = 1.0;     ///< T, seconds
   int intervals = 5;         ///< N: spans of the splines = constraint intervals (>= 1)
   double q1_start = -0.5;    ///< rad, in (-pi/2, pi/2)
