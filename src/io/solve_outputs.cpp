@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "contacto/core/atomic_file.hpp"
+#include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/model/data.hpp"
@@ -299,13 +300,16 @@ nlohmann::json makeSolution(const SolveRun& run) {
   return j;
 }
 
-FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const fs::path& plot_script) {
+FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const fs::path& plot_script,
+                               const ExtraOutputs& extra) {
   ForceEvaluator evaluator(run.problem->input, run.result->force_spline);
   const OutputTables tables = sampleOutputs(run.problem->input, evaluator, run.times);
   nlohmann::json report = makeReport(run, tables);
   const nlohmann::json solution = makeSolution(run);
   FigureResult figures;
-  writeDirectoryAtomically(dir, [&](const fs::path& tmp) {
+  OutputFolderRules rules;
+  rules.input_folders = {run.scenario->path.parent_path()};
+  writeDirectoryAtomically(dir, rules, [&](const fs::path& tmp) {
     writeJson(tmp / "report.json", report);
     writeJson(tmp / "solution.json", solution);
     for (const auto& [name, table] : {std::pair<const char*, const CsvTable*>{"trajectory.csv", &tables.trajectory},
@@ -319,6 +323,7 @@ FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const f
       figures.note = "figures disabled (output.figures: false)";
     }
     report["figures"] = {{"made", figures.made}, {"files", figures.files}, {"note", figures.note}};
+    if (extra) extra(tmp, report);
     writeJson(tmp / "report.json", report);
   });
   return figures;
