@@ -211,21 +211,21 @@ TEST(ForceComponents, ColumnsComeFromTheVariableLayout) {
 namespace {
 
 // The example of docs/architecture.md ("Adding a variable set or a constraint set"), verbatim.
-class PeriodicForces final : public nlp::ConstraintSet {
+class ForcesStartAtRest final : public nlp::ConstraintSet {
  public:
-  explicit PeriodicForces(const ForceProblemSetup& setup)
-      : nlp::ConstraintSet("periodic_forces", Eigen::VectorXd::Zero(setup.reducedDimension()),
+  explicit ForcesStartAtRest(const ForceProblemSetup& setup)
+      : nlp::ConstraintSet("forces_start_at_rest", Eigen::VectorXd::Zero(setup.reducedDimension()),
                            Eigen::VectorXd::Zero(setup.reducedDimension())),
-        dims_(setup.reducedDimension()), last_(setup.numVariables() - setup.reducedDimension()) {}
+        dims_(setup.reducedDimension()) {}
   void linkWithVariables(const nlp::VariableLayout& vars) override { offset_ = vars.offset(kForceVariables); }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
-    g_ = x.segment(offset_, dims_) - x.segment(offset_ + last_, dims_);  // sized in the constructor: no allocation
+    g_ = x.segment(offset_, dims_) - x.segment(offset_ + dims_, dims_);  // sized in the constructor: no allocation
   }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = g_; }
   void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& p) const override {
     for (Eigen::Index d = 0; d < dims_; ++d) {
       p.add(d, offset_ + d);          // d g_d / d P_0,d = 1
-      p.add(d, offset_ + last_ + d);  // d g_d / d P_n-1,d = -1
+      p.add(d, offset_ + dims_ + d);  // d g_d / d P_1,d = -1
     }
   }
   void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
@@ -233,14 +233,15 @@ class PeriodicForces final : public nlp::ConstraintSet {
   }
   // Linear: the default empty Hessian.
  private:
-  Eigen::Index dims_, last_, offset_ = 0;
+  Eigen::Index dims_, offset_ = 0;
   Eigen::VectorXd g_ = Eigen::VectorXd::Zero(dims_);
 };
 
 }  // namespace
 
-// The documented example runs: with another variable set first, the periodic problem solves, its
-// first and last force control points agree, and its derivatives match finite differences.
+// The documented example runs: with another variable set first, the problem whose forces start at
+// rest (first force control point = second: a clamped spline's f'(t0) is proportional to P_1 - P_0)
+// solves, those control points agree, the constraint binds, and the derivatives match finite differences.
 TEST(ForceComponents, ArchitectureExampleAddsAConstraintSet) {
   ForceOptimizationInput in = makeInput(hrp2Spec());
   in.settings.force_control_points = 8;
@@ -253,7 +254,7 @@ TEST(ForceComponents, ArchitectureExampleAddsAConstraintSet) {
   problem.addVariableSet(nlp::VariableSet(kForceVariables, Eigen::VectorXd::Constant(n, -INFINITY),
                                           Eigen::VectorXd::Constant(n, INFINITY), setup.unconstrainedMinimizer()));
   problem.addConstraintSet(std::make_unique<FrictionConstraints>(setup));
-  problem.addConstraintSet(std::make_unique<PeriodicForces>(setup));
+  problem.addConstraintSet(std::make_unique<ForcesStartAtRest>(setup));
   problem.addCostTerm(std::make_unique<ForceCost>(setup, ForceNlp::objectiveScale(setup)));
   problem.finalize();
   std::mt19937 rng(5);
@@ -269,10 +270,11 @@ TEST(ForceComponents, ArchitectureExampleAddsAConstraintSet) {
   ASSERT_TRUE(nlp::isSolved(res.status)) << res.message;
   const Eigen::Index D = setup.reducedDimension();
   const Eigen::VectorXd forces = res.x.segment(5, n);
-  EXPECT_LT((forces.head(D) - forces.tail(D)).cwiseAbs().maxCoeff(), 1e-6);
-  // Periodicity costs something: the free optimum is not periodic.
+  EXPECT_LT((forces.head(D) - forces.segment(D, D)).cwiseAbs().maxCoeff(), 1e-6);
+  // The constraint binds: the free optimum does not start at rest (max |P_0 - P_1| = 0.41 N, far
+  // above the 1e-6 the solution reaches), and resting costs something.
   const Eigen::VectorXd free_optimum = setup.unconstrainedMinimizer();
-  EXPECT_GT((free_optimum.head(D) - free_optimum.tail(D)).cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_GT((free_optimum.head(D) - free_optimum.segment(D, D)).cwiseAbs().maxCoeff(), 0.1);
   EXPECT_GT(setup.cost(forces), setup.cost(free_optimum));
 }
 

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   const auto times = io::outputTimes(problem.input.motion.t0(), problem.input.motion.t1(), scenario.output.rate);
   const DenseCheck dense = denseCheck(evaluator, problem.input, result, times);
   const bool solved = result.solver.status == SolverStatus::Solved;
-  const bool valid = io::denseCheckPasses(dense, problem.input.model->totalMass() * 9.81);
+  const bool valid = io::denseCheckPasses(dense, problem.input.model->weight());
   std::printf("%s: %s, %d dense samples, min cone margin %.4g N, max FED residual %.3g: %s\n", scenario.name.c_str(),
               std::string(nlp::toString(result.solver.status)).c_str(), dense.samples, dense.min_cone_margin,
               dense.max_fed_residual, solved && valid ? "ok" : "FAILED");

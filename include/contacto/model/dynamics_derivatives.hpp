@@ -41,6 +41,7 @@
 // lambda * inertial + static - contact so that one matrix per derivative order is formed; lambda
 // scales the inertial terms, 1 / T^2 in normalized time).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -269,10 +270,12 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
 
 /// Fills `out` (values and partial derivatives, see DynamicsDerivatives; everything but the
 /// contact torques) for the state in `data` (forwardKinematics with velocities and accelerations,
-/// or expandOnInterval), gravity `gravity`. No allocation.
+/// or expandOnInterval), gravity `gravity_override` if given, else model.gravity(). No allocation.
 template <class Scalar>
 void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
-                         DynamicsDerivatives<Scalar>& out, const Eigen::Vector3d& gravity = kGravity) {
+                         DynamicsDerivatives<Scalar>& out,
+                         const std::optional<Eigen::Vector3d>& gravity_override = std::nullopt) {
+  const Eigen::Vector3d gravity = gravity_override.value_or(model.gravity());
   using namespace spatial;
   using detail::cross;
   using S = Scalar;

@@ -20,6 +20,7 @@
 // Templated on the scalar (double, Jet<K>): run after forwardKinematics (or expandOnInterval) has
 // filled the Data; allocates nothing.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -77,7 +78,7 @@ void bodyWrench(const Body& body, const Data<S>& data, std::size_t b, const Eige
 
 /// Generalized joint forces (size nq, Model::jointNames() order, URDF sign convention) of the
 /// motion in `data` with the world forces `forces` (3 x k, column k = force on the robot at
-/// `points[k]`) applied as external forces, gravity `gravity`. `terms` selects what enters (see
+/// `points[k]`) applied as external forces, gravity `gravity_override` if given, else model.gravity(). `terms` selects what enters (see
 /// TorqueTerms; All and Inertial need forwardKinematics with velocities and accelerations). Forces
 /// on the root body do not change the torques; they enter `root_residual` (if not null), which
 /// receives d_f - sum_k [f_k; p_k x f_k], the free-flyer rows. tau must have size nq (NumericError
@@ -86,8 +87,9 @@ template <class Scalar, class DF, class DT>
 void jointTorques(const Model& model, const FixedRoot& root, Data<Scalar>& data, const std::vector<LinkPoint>& points,
                   const Eigen::MatrixBase<DF>& forces, const Eigen::MatrixBase<DT>& tau_out,
                   std::type_identity_t<Vector6<Scalar>>* root_residual = nullptr, TorqueTerms terms = TorqueTerms::All,
-                  const Eigen::Vector3d& gravity = kGravity) {
+                  const std::optional<Eigen::Vector3d>& gravity_override = std::nullopt) {
   using namespace detail;
+  const Eigen::Vector3d gravity = gravity_override.value_or(model.gravity());
   auto& tau = const_cast<Eigen::MatrixBase<DT>&>(tau_out).derived();
   if (tau.size() != model.nq())
     throw NumericError("jointTorques: expected tau of size nq = " + std::to_string(model.nq()) + ", got " +

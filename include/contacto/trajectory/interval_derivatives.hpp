@@ -21,6 +21,7 @@
 /// x[i * nq + c]. A Jacobian block of jets has rows output * (K + 1) + m (coefficient m).
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -169,10 +170,11 @@ IntervalDerivatives<K>::IntervalDerivatives(const Model& model, const FixedRoot&
 
 /// Expands the joint spline `q` (normalized time s in [0, 1], dimension nq) on [s_a, s_b] for the
 /// duration T and fills the wrench, CoM and points of `out` with their Jacobians. No allocation
-/// once `out` is built.
+/// once `out` is built. Gravity `gravity` if given, else model.gravity().
 template <int K>
 void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpline& q, double s_a, double s_b,
-                           double duration, IntervalDerivatives<K>& out, const Eigen::Vector3d& gravity = kGravity) {
+                           double duration, IntervalDerivatives<K>& out,
+                           const std::optional<Eigen::Vector3d>& gravity = std::nullopt) {
   const int nq = model.nq();
   const int p = q.degree();
   if (q.dimension() != nq || (p + 1) * nq != out.localColumns)
