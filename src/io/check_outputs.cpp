@@ -290,17 +290,20 @@ CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEv
       wrench.head<3>() += fw;
       wrench.tail<3>() += p.cross(fw);
       const double m = mu.at(s.points[k].contact);
-      x.min_fn = std::min(x.min_fn, normalFunction(n, fw));
+      const double fn = normalFunction(n, fw);
+      x.min_fn = std::min(x.min_fn, fn);
       x.min_margin = std::min(x.min_margin, coneMargin(m, n, fw));
       x.max_ratio = std::max(x.max_ratio, coneRatio(m, n, fw));
       // surface_forces.csv: the same force in the surface frame (t1, t2, n): equal to the
       // recomputation, and (a rotation keeps lengths, n is the frame's third axis) of the same
       // length and normal component as forces.csv's.
-      const Eigen::Vector3d fs = f.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
-      const Eigen::Vector3d fs_expected =
+      const Eigen::Vector3d surface_force =
+          f.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
+      const Eigen::Vector3d surface_force_expected =
           expected.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
-      surface_diff = std::max(surface_diff, (fs - fs_expected).cwiseAbs().maxCoeff());
-      surface_invariant = std::max({surface_invariant, std::abs(fs.norm() - fw.norm()), std::abs(fs.z() - fn)});
+      surface_diff = std::max(surface_diff, (surface_force - surface_force_expected).cwiseAbs().maxCoeff());
+      surface_invariant =
+          std::max({surface_invariant, std::abs(surface_force.norm() - fw.norm()), std::abs(surface_force.z() - fn)});
     }
     x.fed = std::max(x.fed, wrench.cwiseAbs().maxCoeff());
     base_diff = std::max(base_diff, (f.trajectory.values.row(r).segment<7>(1) - expected.trajectory.values.row(r).segment<7>(1))
