@@ -273,7 +273,7 @@ void bindRuns(py::module_& m) {
                              "report.json's content (without `figures`, which only a written folder has)")
       .def_property_readonly("dense_check", [](const SolveResult& r) { return toPython(r.report.at("dense_check")); })
       .def_property_readonly("dense_check_passed", [](const SolveResult& r) {
-        return io::denseCheckPasses(r.run.dense, r.problem->input.model->totalMass() * 9.81);
+        return io::denseCheckPasses(r.run.dense, r.problem->input.model->weight());
       })
       .def_property_readonly("joint_names",
                              [](const SolveResult& r) {
