@@ -1,37 +1,95 @@
 #include "contacto/motion/shipped_motions.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+
+#include <yaml-cpp/yaml.h>
+
 #include "contacto/core/error.hpp"
+#include "contacto/core/input_file.hpp"
 #include "contacto/model/posture.hpp"
 
 namespace contacto {
 
-ShippedRobot shippedRobot(const std::string& name) {
+namespace {
+
+/// "<file>: <key>: <what>": every error of the robot values names the file and the key.
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
+  throw InputError(file + ": " + key + ": " + what);
+}
+
+double finiteNumber(const YAML::Node& node, const std::string& file, const std::string& key) {
+  double v = 0.0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(file, key, "expected a number");
+  }
+  if (!std::isfinite(v)) fail(file, key, "expected a finite number");
+  return v;
+}
+
+double requiredNumber(const YAML::Node& root, const std::string& file, const std::string& key) {
+  const YAML::Node n = root[key];
+  if (!n) fail(file, key, "missing (expected a number)");
+  return finiteNumber(n, file, key);
+}
+
+std::string requiredLinkName(const YAML::Node& root, const std::string& file, const std::string& key) {
+  const YAML::Node n = root[key];
+  if (!n || !n.IsScalar() || n.as<std::string>().empty()) fail(file, key, "missing (expected a link name)");
+  return n.as<std::string>();
+}
+
+YAML::Node loadRobotValues(const std::string& file) {
+  const std::string text = readInputFile(file, "shipped motions' robot values", kMaxYamlBytes);
+  YAML::Node root;
+  try {
+    root = YAML::Load(withoutUtf8Bom(text));
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(file + ": expected a map of keys");
+  static const std::initializer_list<const char*> kKeys{"urdf_root_link", "base_height",       "right_sole",
+                                                        "left_sole",      "right_wrist",       "right_sole_centre",
+                                                        "sway_amplitude", "posture_weights"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) fail(file, key, "unknown key");
+  }
+  return root;
+}
+
+}  // namespace
+
+ShippedRobot shippedRobot(const std::string& name, const std::string& robot_dir) {
+  if (name != "hrp2" && name != "jvrc1") throw InputError("shipped robot '" + name + "': expected hrp2 or jvrc1");
+  const std::string file = robot_dir + "/shipped_motions.yaml";
+  const YAML::Node root = loadRobotValues(file);
   ShippedRobot r;
   r.name = name;
-  if (name == "hrp2") {
-    r.urdf_root_link = "BODY";
-    r.base_height = 0.648702;  // halfsitting.yaml header (sot-hrp2 free-flyer; soles at z = 0)
-    r.right_sole = "RLEG_LINK5";
-    r.left_sole = "LLEG_LINK5";
-    r.right_wrist = "RARM_LINK6";
-    // Corners x in [-0.1, 0.13], y in [-0.075, 0.056], z = -0.105 (contacts.yaml RightFoot).
-    r.right_sole_centre = Eigen::Vector3d(0.015, -0.0095, -0.105);
-    // CoP peaks at |y| ~ 0.137 m (outer sole edges at |y| = 0.170 m): see docs/motion.md.
-    r.sway_amplitude = 0.025;
-    // The chest pitch (limit -5 deg backwards) would otherwise lean back into its limit.
-    r.posture_weights = {{"CHEST_JOINT0", 20.0}, {"CHEST_JOINT1", 20.0}};
-  } else if (name == "jvrc1") {
-    r.urdf_root_link = "base_link";
-    r.base_height = 0.8275;  // halfsitting.yaml header (mc_rtc _default_attitude)
-    r.right_sole = "R_ANKLE_P_S";
-    r.left_sole = "L_ANKLE_P_S";
-    r.right_wrist = "r_wrist";
-    // contacts.yaml RightFoot surface_origin = centre of its corners.
-    r.right_sole_centre = Eigen::Vector3d(0.030310330912470818, -0.001216750591993332, -0.10773589462041855);
-    // Higher CoM and narrower soles than HRP-2: CoP peaks at |y| ~ 0.116 m (edges at 0.144 / 0.149 m).
-    r.sway_amplitude = 0.02;
-  } else {
-    throw InputError("shipped robot '" + name + "': expected hrp2 or jvrc1");
+  r.urdf_root_link = requiredLinkName(root, file, "urdf_root_link");
+  r.base_height = requiredNumber(root, file, "base_height");
+  r.right_sole = requiredLinkName(root, file, "right_sole");
+  r.left_sole = requiredLinkName(root, file, "left_sole");
+  r.right_wrist = requiredLinkName(root, file, "right_wrist");
+  const YAML::Node centre = root["right_sole_centre"];
+  if (!centre || !centre.IsSequence() || centre.size() != 3)
+    fail(file, "right_sole_centre", "expected a list of 3 numbers (m)");
+  for (std::size_t i = 0; i < 3; ++i)
+    r.right_sole_centre[static_cast<Eigen::Index>(i)] = finiteNumber(centre[i], file, "right_sole_centre");
+  r.sway_amplitude = requiredNumber(root, file, "sway_amplitude");
+  if (!(r.sway_amplitude > 0.0)) fail(file, "sway_amplitude", "expected a number > 0 (m)");
+  const YAML::Node weights = root["posture_weights"];
+  if (weights && !weights.IsNull()) {
+    if (!weights.IsMap()) fail(file, "posture_weights", "expected a map joint: weight");
+    for (const auto& entry : weights) {  // document order: the generator's weights in the file's order
+      const std::string joint = entry.first.as<std::string>();
+      const double w = finiteNumber(entry.second, file, "posture_weights." + joint);
+      if (!(w >= 0.0)) fail(file, "posture_weights." + joint, "expected a number >= 0");
+      r.posture_weights.emplace_back(joint, w);
+    }
   }
   return r;
 }
@@ -88,7 +146,7 @@ MotionSpec shippedMotionSpec(const Model& model, const std::string& motion_name,
     for (MotionKind k : {MotionKind::LowerCom, MotionKind::SingleSupportLowerCom, MotionKind::SwayCom})
       if (motion_name == std::string(robot) + "_" + toString(k)) {
         const Eigen::VectorXd q = loadPosture(model, robot_dir + "/halfsitting.yaml");
-        return shippedMotionSpec(shippedRobot(robot), k, q);
+        return shippedMotionSpec(shippedRobot(robot, robot_dir), k, q);
       }
   std::string names;
   for (const auto& n : shippedMotionNames()) names += " " + n;

@@ -10,6 +10,7 @@
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "robot_fixture.hpp"
+#include "testing/temp_dir.hpp"
 
 using namespace contacto;
 using contacto::motion_testing::robot;
@@ -154,4 +155,53 @@ TEST(MotionGenerator, InconsistentSpecsAreInputErrors) {
   EXPECT_EQ(motionKindFromString("sway_com"), MotionKind::SwayCom);
   EXPECT_THROW(motionKindFromString("walk"), InputError);
   EXPECT_THROW(shippedMotionSpec(r.model, "jvrc1_walk", r.robotDir()), InputError);
+}
+
+// Issue 11: the shipped motions' robot values live in data/robots/<robot>/shipped_motions.yaml,
+// loaded with errors naming the file and the key. The values agree with the robot files they
+// summarize (link names in the URDF, the sole centre = the centre of contacts.yaml's corners).
+TEST(ShippedMotions, RobotValuesComeFromDataWithClearErrors) {
+  for (const char* name : {"hrp2", "jvrc1"}) {
+    const RobotSetup r(name);
+    for (const std::string& link : {r.info.right_sole, r.info.left_sole, r.info.right_wrist})
+      EXPECT_NO_THROW(r.model.linkIndex(link)) << name << ": " << link;
+    for (const auto& [joint, weight] : r.info.posture_weights) EXPECT_GE(r.model.jointIndex(joint), 0) << joint;
+  }
+  const std::string dir = contacto::testing::dataDir() + "/robots/hrp2";
+  const ShippedRobot h = shippedRobot("hrp2", dir);
+  EXPECT_EQ(h.urdf_root_link, "BODY");
+  ASSERT_EQ(h.posture_weights.size(), 2u);
+  EXPECT_EQ(h.posture_weights[0].first, "CHEST_JOINT0");  // document order
+  // contacts.yaml RightFoot corners: x in [-0.1, 0.13], y in [-0.075, 0.056], z = -0.105.
+  EXPECT_EQ(h.right_sole_centre, Eigen::Vector3d(0.5 * (-0.1 + 0.13), 0.5 * (-0.075 + 0.056), -0.105));
+  EXPECT_TRUE(shippedRobot("jvrc1", contacto::testing::dataDir() + "/robots/jvrc1").posture_weights.empty());
+  auto expectError = [](const std::string& robot, const std::string& folder, const std::string& needle) {
+    try {
+      shippedRobot(robot, folder);
+      ADD_FAILURE() << "expected an InputError mentioning " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("hrp2", "/nonexistent", "/nonexistent/shipped_motions.yaml");
+  expectError("atlas", dir, "expected hrp2 or jvrc1");
+  const contacto::testing::TempDir tmp("shipped_robot");
+  const std::string good = contacto::testing::readText(dir + "/shipped_motions.yaml");
+  auto withText = [&](const std::string& text) {
+    tmp.write("shipped_motions.yaml", text);
+    return tmp.path.string();
+  };
+  expectError("hrp2", withText(good + "colour: red\n"), "shipped_motions.yaml: colour: unknown key");
+  expectError("hrp2", withText("urdf_root_link: BODY\n"), "shipped_motions.yaml: base_height: missing");
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return withText(text);
+  };
+  expectError("hrp2", replaced("sway_amplitude: 0.025", "sway_amplitude: wide"), "sway_amplitude: expected a number");
+  expectError("hrp2", replaced("sway_amplitude: 0.025", "sway_amplitude: -0.025"), "sway_amplitude: expected a number > 0");
+  expectError("hrp2", replaced("[0.015, -0.0095, -0.105]", "[0.015, -0.0095]"),
+              "right_sole_centre: expected a list of 3 numbers");
+  expectError("hrp2", replaced("CHEST_JOINT1: 20.0", "CHEST_JOINT1: .nan"), "posture_weights.CHEST_JOINT1: expected a finite number");
+  expectError("hrp2", withText("[1, 2]\n"), "shipped_motions.yaml: expected a map");
 }
