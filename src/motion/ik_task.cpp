@@ -13,36 +13,47 @@ int IkTask::rows(int nq) const {
   return 0;
 }
 
-IkTask IkTask::pose(const Model& model, const std::string& link, const Eigen::Matrix3d& rotation,
-                    const Eigen::Vector3d& position, const Eigen::Vector3d& point) {
+namespace {
+
+/// A task of `kind` on `link` (at `point` in its frame), labelled "<link> <what>".
+IkTask linkTask(IkTaskKind kind, const Model& model, const std::string& link, const char* what,
+                const Eigen::Vector3d& point = Eigen::Vector3d::Zero()) {
   IkTask t;
-  t.kind = IkTaskKind::Pose;
+  t.kind = kind;
   t.link = model.linkIndex(link);
   t.point = point;
+  t.label = link + " " + what;
+  return t;
+}
+
+/// `task` with priority `priority` and weight `weight`.
+IkTask prioritized(IkTask task, IkPriority priority, double weight) {
+  task.priority = priority;
+  task.weight = weight;
+  return task;
+}
+
+}  // namespace
+
+IkTask IkTask::pose(const Model& model, const std::string& link, const Eigen::Matrix3d& rotation,
+                    const Eigen::Vector3d& position, const Eigen::Vector3d& point) {
+  IkTask t = linkTask(IkTaskKind::Pose, model, link, "pose", point);
   t.target_rotation = rotation;
   t.target_position = position;
-  t.label = link + " pose";
   return t;
 }
 
 IkTask IkTask::position(const Model& model, const std::string& link, const Eigen::Vector3d& position,
                         const Eigen::Vector3d& point, std::array<bool, 3> axes) {
-  IkTask t;
-  t.kind = IkTaskKind::Position;
-  t.link = model.linkIndex(link);
-  t.point = point;
+  IkTask t = linkTask(IkTaskKind::Position, model, link, "position", point);
   t.target_position = position;
   t.axes = axes;
-  t.label = link + " position";
   return t;
 }
 
 IkTask IkTask::orientation(const Model& model, const std::string& link, const Eigen::Matrix3d& rotation) {
-  IkTask t;
-  t.kind = IkTaskKind::Orientation;
-  t.link = model.linkIndex(link);
+  IkTask t = linkTask(IkTaskKind::Orientation, model, link, "orientation");
   t.target_rotation = rotation;
-  t.label = link + " orientation";
   return t;
 }
 
@@ -65,18 +76,8 @@ IkTask IkTask::posture(const Eigen::VectorXd& q_ref, double weight) {
   return t;
 }
 
-IkTask IkTask::soft(double w) const {
-  IkTask t = *this;
-  t.priority = IkPriority::Soft;
-  t.weight = w;
-  return t;
-}
+IkTask IkTask::soft(double w) const { return prioritized(*this, IkPriority::Soft, w); }
 
-IkTask IkTask::hard(double w) const {
-  IkTask t = *this;
-  t.priority = IkPriority::Hard;
-  t.weight = w;
-  return t;
-}
+IkTask IkTask::hard(double w) const { return prioritized(*this, IkPriority::Hard, w); }
 
 }  // namespace contacto

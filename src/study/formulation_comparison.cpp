@@ -13,8 +13,12 @@
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
+#include "table_numbers.hpp"
 
 namespace contacto::study {
+
+using detail::finiteOrNull;
+using detail::num;
 
 std::vector<FormulationCase> standardCases() {
   return {{"continuous-min", ConstraintFormulation::ContinuousMin, 1},
@@ -63,6 +67,27 @@ ForceOptimizationInput withLimits(const ForceOptimizationInput& input, const Sol
   return out;
 }
 
+ForceOptimizationResult optimizeWithinWallTime(const ForceOptimizationInput& input, double wall_time_s) {
+  // IPOPT 3.11 has no max_wall_time, so the per-iteration callback stops it.
+  const auto start = std::chrono::steady_clock::now();
+  bool wall_limit_hit = false;
+  ProgressCallback progress;
+  if (wall_time_s > 0.0)
+    progress = [&](const IterationInfo&) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      wall_limit_hit = elapsed > wall_time_s;
+      return !wall_limit_hit;
+    };
+  ForceOptimizationResult r = optimizeForces(input, progress);
+  if (wall_limit_hit && r.solver.status == SolverStatus::UserStop) {
+    r.solver.status = SolverStatus::TimeLimit;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "wall-clock limit of %g s reached (study limit)", wall_time_s);
+    r.solver.message = buf;
+  }
+  return r;
+}
+
 CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate) {
   return runCase(input, c, rate, SolveLimits{});
 }
@@ -70,27 +95,11 @@ CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& 
 CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate,
                     const SolveLimits& limits) {
   const ForceOptimizationInput in = withFormulation(withLimits(input, limits), c);
-  // The wall-clock limit: IPOPT 3.11 has no max_wall_time, so the per-iteration callback stops it.
-  const auto start = std::chrono::steady_clock::now();
-  bool wall_limit_hit = false;
-  ProgressCallback progress;
-  if (limits.wall_time_s > 0.0)
-    progress = [&](const IterationInfo&) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      wall_limit_hit = elapsed > limits.wall_time_s;
-      return !wall_limit_hit;
-    };
-  const ForceOptimizationResult r = optimizeForces(in, progress);
+  const ForceOptimizationResult r = optimizeWithinWallTime(in, limits.wall_time_s);
   CaseOutcome o;
   o.formulation = c;
   o.status = r.solver.status;
   o.message = r.solver.message;
-  if (wall_limit_hit && r.solver.status == SolverStatus::UserStop) {
-    o.status = SolverStatus::TimeLimit;
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "wall-clock limit of %g s reached (study limit)", limits.wall_time_s);
-    o.message = buf;
-  }
   o.iterations = r.solver.iterations;
   o.setup_time_s = r.setup_time_s;
   o.solve_time_s = r.solve_time_s;
@@ -119,19 +128,6 @@ Comparison compareFormulations(const ForceOptimizationInput& input, const std::s
   for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(input, c, rate, limits));
   return cmp;
 }
-
-namespace {
-
-std::string num(double v, const char* fmt = "%.4g") {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-}  // namespace
 
 std::string comparisonMarkdown(const Comparison& cmp) {
   std::ostringstream s;

@@ -2,7 +2,6 @@
 #include "contacto/study/scaling.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "contacto/core/error.hpp"
@@ -40,16 +39,7 @@ ScalingPoint measureScaling(const ForceOptimizationInput& input, const std::stri
   p.formulation = c;
   const ForceOptimizationInput in = withFormulation(withLimits(input, limits), c);
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    bool wall_limit_hit = false;
-    ProgressCallback progress;
-    if (limits.wall_time_s > 0.0)
-      progress = [&](const IterationInfo&) {
-        wall_limit_hit =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limits.wall_time_s;
-        return !wall_limit_hit;
-      };
-    const ForceOptimizationResult res = optimizeForces(in, progress);
+    const ForceOptimizationResult res = optimizeWithinWallTime(in, limits.wall_time_s);
     if (r == 0 || res.solve_time_s < p.solve_time_s) {
       p.status = res.solver.status;
       p.iterations = res.solver.iterations;
@@ -58,7 +48,6 @@ ScalingPoint measureScaling(const ForceOptimizationInput& input, const std::stri
       p.intervals = static_cast<int>(res.intervals.size());
       p.setup_time_s = res.setup_time_s;
       p.solve_time_s = res.solve_time_s;
-      if (wall_limit_hit && p.status == SolverStatus::UserStop) p.status = SolverStatus::TimeLimit;
     }
     if (!nlp::isSolved(res.solver.status)) break;
   }

@@ -13,19 +13,14 @@
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
+#include "table_numbers.hpp"
 
 namespace contacto::study {
 
+using detail::finiteOrNull;
+using detail::num;
+
 namespace {
-
-std::string num(double v, const char* fmt = "%.4g") {
-  if (std::isnan(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 /// Per formulation label: fits of solve time (and of time per iteration) against intervals
 /// (problem with the most distinct interval counts) and against contact points (at the most common

@@ -75,6 +75,11 @@ struct SolveLimits {
 /// input with the limits applied to its solver settings (copy). InputError on negative limits.
 ForceOptimizationInput withLimits(const ForceOptimizationInput& input, const SolveLimits& limits);
 
+/// optimizeForces(input), stopped after the first IPOPT iteration that ends past `wall_time_s`
+/// seconds of wall-clock time (0: no limit); such a stop reports SolverStatus::TimeLimit (not
+/// UserStop), with a message naming the limit.
+ForceOptimizationResult optimizeWithinWallTime(const ForceOptimizationInput& input, double wall_time_s);
+
 /// Solve `input` with `c` and check densely at `rate` Hz (plus critical points). No solution
 /// (IPOPT failed) still gets a dense check of the point IPOPT returned.
 CaseOutcome runCase(const ForceOptimizationInput& input, const FormulationCase& c, double rate = 1000.0);
