@@ -29,20 +29,20 @@ struct FrontierOptions {
 
 int runFrontier(const FrontierOptions& o) {
   validateOutOption(o.out, o.scenarios);
-  study::FrontierSettings fs;
+  study::FrontierSettings frontier;
   if (o.parameter == "mu")
-    fs.parameter = study::FrontierParameter::FrictionCoefficient;
+    frontier.parameter = study::FrontierParameter::FrictionCoefficient;
   else if (o.parameter == "scale")
-    fs.parameter = study::FrontierParameter::SurfaceScale;
+    frontier.parameter = study::FrontierParameter::SurfaceScale;
   else
     throw InputError("--parameter: expected mu or scale, got '" + o.parameter + "'");
-  fs.lower = o.lower;
-  fs.upper = o.upper;
-  fs.tolerance = o.tolerance;
-  fs.rate = o.rate;
-  fs.limits = o.limits.limits();
-  fs.retries_below_upper = o.retries;
-  fs.relative_tolerance = o.relative_tolerance;
+  frontier.lower = o.lower;
+  frontier.upper = o.upper;
+  frontier.tolerance = o.tolerance;
+  frontier.rate = o.rate;
+  frontier.limits = o.limits.limits();
+  frontier.retries_below_upper = o.retries;
+  frontier.relative_tolerance = o.relative_tolerance;
   const std::vector<study::FormulationCase> cases = study::selectCases(o.formulations);
   std::vector<study::FrontierRow> rows;
   for (const std::string& file : o.scenarios) {
@@ -56,14 +56,14 @@ int runFrontier(const FrontierOptions& o) {
           std::snprintf(what, sizeof what, " %s = %.4g", o.parameter.c_str(), v);
           reportSolve("frontier", p.name + " " + c.label + what, outcome);
         };
-      study::FrontierRow row{p.name, study::findFrontier(p.input, c, fs, observer)};
+      study::FrontierRow row{p.name, study::findFrontier(p.input, c, frontier, observer)};
       if (!o.quiet)
         std::fprintf(stderr, "contacto frontier: %s %s: %s = %.4g (%d solves, %.1f s)\n", p.name.c_str(),
                      c.label.c_str(), o.parameter.c_str(), row.result.value, row.result.solves, row.result.time_s);
       rows.push_back(std::move(row));
     }
   }
-  study::writeFrontier(rows, fs.parameter, o.out, outputRules(o.scenarios));
+  study::writeFrontier(rows, frontier.parameter, o.out, outputRules(o.scenarios));
   std::printf("%s", study::frontierMarkdown(rows).c_str());
   std::printf("\noutputs: %s/frontier_%s.{md,csv,json}\n", o.out.c_str(), o.parameter.c_str());
   return kExitSolved;

@@ -31,11 +31,11 @@ bool isContinuous(ConstraintFormulation f) {
 FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup)
     : FrictionConstraints(setup, {}, [&] {
         const ForceProblemSettings& s = setup.input().settings;
-        constraints::FormulationSettings fs;
-        fs.formulation = s.formulation;
-        fs.order = setup.order();
-        fs.samples = std::max(1, s.samples_per_interval);
-        return constraints::makeFormulation(fs);
+        constraints::FormulationSettings settings;
+        settings.formulation = s.formulation;
+        settings.order = setup.order();
+        settings.samples = std::max(1, s.samples_per_interval);
+        return constraints::makeFormulation(settings);
       }()) {}
 
 FrictionConstraints::FrictionConstraints(const ForceProblemSetup& setup, const sip::CutSet& cuts, std::size_t family)

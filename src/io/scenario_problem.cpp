@@ -105,18 +105,18 @@ ScenarioSetup buildScenarioSetup(const Scenario& s) {
     return s.contacts.scale == 1.0 ? set : set.scaled(s.contacts.scale);
   });
 
-  ForceProblemSettings fs;
-  fs.force_degree = s.forces.degree;
-  fs.force_control_points = s.forces.control_points;
-  fs.regularization = s.forces.regularization;
-  fs.max_interval_length = s.intervals.max_length;
-  fs.taylor_order = s.constraints.taylor_order;
-  fs.formulation = underField(s, "constraints.formulation", [&] { return parseFormulation(s.constraints.formulation); });
-  fs.samples_per_interval = s.constraints.samples_per_interval;
-  fs.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
-  fs.strategy = s.constraints.strategy == "direct" ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
-  fs.constraint_margin = s.constraints.margin;
-  underField(s, "forces", [&] { validate(fs); });
+  ForceProblemSettings force_settings;
+  force_settings.force_degree = s.forces.degree;
+  force_settings.force_control_points = s.forces.control_points;
+  force_settings.regularization = s.forces.regularization;
+  force_settings.max_interval_length = s.intervals.max_length;
+  force_settings.taylor_order = s.constraints.taylor_order;
+  force_settings.formulation = underField(s, "constraints.formulation", [&] { return parseFormulation(s.constraints.formulation); });
+  force_settings.samples_per_interval = s.constraints.samples_per_interval;
+  force_settings.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
+  force_settings.strategy = s.constraints.strategy == "direct" ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
+  force_settings.constraint_margin = s.constraints.margin;
+  underField(s, "forces", [&] { validate(force_settings); });
 
   SolverSettings solver;
   solver.tolerance = s.solver.tolerance;
@@ -125,7 +125,7 @@ ScenarioSetup buildScenarioSetup(const Scenario& s) {
   solver.max_cpu_time = s.solver.time_limit;
   solver.print_level = s.solver.print_level;
   solver.hessian = s.solver.hessian == "exact" ? nlp::HessianMode::Exact : nlp::HessianMode::LimitedMemory;
-  return ScenarioSetup{std::move(model), std::move(contacts), fs, solver, q_ref};
+  return ScenarioSetup{std::move(model), std::move(contacts), force_settings, solver, q_ref};
 }
 
 void checkFixedIntervals(const Scenario& s, const BSpline& motion, const ForceProblemSettings& settings) {
