@@ -4,7 +4,6 @@
 // own; every destination is checked before anything runs.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -79,16 +78,15 @@ TEST(Batch, EachRunKeepsItsOwnExitCode) {
 TEST(Batch, AKilledRunIsReportedAndTheOthersFinish) {
   CONTACTO_REQUIRE_CLI();
   ct::TempDir dir("batch_killed");
-  dir.handToUnprivilegedUser();
   const fs::path out = dir / "out";
   // 1 s of CPU per process: the 4 s sway (about 3 s of CPU) is killed, the flagship (0.3 s) is not.
-  std::string cmd = "ulimit -t 1; exec " + ct::shellQuote(ct::cliPath()) + " batch " + example("hrp2_sway") + " " +
-                    example("hrp2_double_support") + " --out " + ct::shellQuote(out.string()) + " --no-figures --quiet --jobs 2";
-  cmd = "sh -c " + ct::shellQuote(cmd) + " > " + ct::shellQuote((dir / "stdout").string()) + " 2>&1";
-  if (ct::runningAsRoot()) cmd = "setpriv --reuid=65534 --regid=65534 --clear-groups " + cmd;
-  const int raw = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  EXPECT_EQ(WEXITSTATUS(raw), 7) << ct::readText(dir / "stdout");
+  ct::CliOptions options;
+  options.unprivileged_in = &dir;
+  options.cpu_limit_s = 1;
+  const ct::CliResult r = ct::runCli("batch " + example("hrp2_sway") + " " + example("hrp2_double_support") + " --out " +
+                                         ct::shellQuote(out.string()) + " --no-figures --quiet --jobs 2",
+                                     options);
+  EXPECT_EQ(r.code, 7) << r.all();
   auto s = summaryByName(out / "summary" / "summary.json");
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s["hrp2_double_support"].at("exit_code"), 0);
@@ -96,7 +94,7 @@ TEST(Batch, AKilledRunIsReportedAndTheOthersFinish) {
   EXPECT_TRUE(signal == SIGXCPU || signal == SIGKILL) << signal;
   EXPECT_EQ(s["hrp2_sway"].at("exit_code"), 128 + signal);
   EXPECT_FALSE(fs::exists(out / "hrp2_sway")) << "a killed solve leaves no output folder";
-  EXPECT_NE(ct::readText(dir / "stdout").find("killed by signal"), std::string::npos);
+  EXPECT_NE(r.all().find("killed by signal"), std::string::npos) << r.all();
 }
 
 TEST(Batch, DestinationsAreCheckedBeforeAnythingRuns) {

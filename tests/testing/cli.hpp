@@ -69,6 +69,7 @@ struct CliOptions {
   const TempDir* unprivileged_in = nullptr;
   std::filesystem::path cwd;  ///< working folder of the run (empty: the test's own)
   std::string env;            ///< "NAME=value ..." (shell-quoted) set for the run only
+  int cpu_limit_s = 0;        ///< CPU-time limit of the run and of every process it starts (ulimit -t); 0: none
 };
 
 /// Runs `contacto <args>` (args already shell-quoted where needed); captures exit code, stdout, stderr.
@@ -82,7 +83,8 @@ inline CliResult runCli(const std::string& args, const CliOptions& options = {})
                " --clear-groups ";
   }
   std::string cmd;
-  if (!options.cwd.empty()) cmd = "cd " + shellQuote(options.cwd.string()) + " && ";
+  if (options.cpu_limit_s > 0) cmd = "ulimit -t " + std::to_string(options.cpu_limit_s) + " && ";
+  if (!options.cwd.empty()) cmd += "cd " + shellQuote(options.cwd.string()) + " && ";
   if (!options.env.empty()) cmd += options.env + " ";
   cmd += prefix + shellQuote(cliPath()) + " " + args + " > " + shellQuote((capture / "out").string()) + " 2> " +
          shellQuote((capture / "err").string()) + " < /dev/null";
