@@ -7,6 +7,7 @@
 
 #include "contacto/contact/contacts_yaml.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/core/number_text.hpp"
 #include "contacto/io/input_limits.hpp"
 #include "contacto/model/posture.hpp"
 #include "contacto/motion/joint_motion.hpp"
@@ -32,11 +33,7 @@ auto underField(const Scenario& s, const std::string& field, F&& f) -> decltype(
 }
 
 /// A number as typed ("1e+308", "0"), not std::to_string's fixed notation.
-std::string formatForMessage(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string formatForMessage(double v) { return formatDouble(v, "%g"); }
 
 }  // namespace
 

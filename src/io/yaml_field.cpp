@@ -7,6 +7,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/core/input_file.hpp"
+#include "contacto/core/number_text.hpp"
 #include <yaml-cpp/depthguard.h>
 
 namespace contacto::io {
@@ -149,11 +150,8 @@ double YamlField::nonNegative() const {
 }
 
 namespace {
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+/// A number as typed ("1e+308", "0.3").
+std::string formatNumber(double v) { return formatDouble(v, "%g"); }
 }  // namespace
 
 double YamlField::numberIn(double lo, double hi) const {

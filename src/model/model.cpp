@@ -17,6 +17,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/core/input_file.hpp"
+#include "contacto/core/number_text.hpp"
 
 namespace contacto {
 
@@ -118,12 +119,7 @@ bool finiteAll(std::initializer_list<double> v) {
   return true;
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return formatDouble(v, "%.10g"); }
 
 /// Bounds of a URDF's numbers: beyond them the numbers are not a robot's and would overflow later
 /// (an inertial origin of 1e308 m made the IK's minimizer meet infinities).

@@ -11,6 +11,7 @@
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/core/input_file.hpp"
+#include "contacto/core/number_text.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/whole_body_ik.hpp"
@@ -46,19 +47,11 @@ std::vector<std::string> splitCells(const std::string& line) {
   throw InputError(where + ": " + what);
 }
 
-std::string formatNumber(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string formatNumber(double v) { return formatDouble(v, "%.17g"); }
 
 
 /// Numbers in messages: enough digits to read, not the 17 of the file format.
-std::string shortNumber(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string shortNumber(double v) { return formatDouble(v, "%.9g"); }
 
 }  // namespace
 

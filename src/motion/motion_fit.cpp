@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/number_text.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/whole_body_ik.hpp"
@@ -19,17 +20,9 @@ constexpr double kAccelerationFloor = 1e-3;
 /// needs samples on every span: Schoenberg–Whitney).
 constexpr int kMinSamplesPerHalfSpan = 3;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string num(double v) { return formatDouble(v, "%.3g"); }
 
-std::string timeText(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", t);
-  return buf;
-}
+std::string timeText(double t) { return formatDouble(t, "%.4f"); }
 
 /// Second differences of the samples at i (step 1: i-1, i, i+1; step 2: i-2, i, i+2), non-uniform times.
 double secondDifference(const std::vector<double>& t, const Eigen::MatrixXd& q, Eigen::Index row, std::size_t i,

@@ -6,16 +6,13 @@
 #include <string>
 
 #include "contacto/core/error.hpp"
+#include "contacto/core/number_text.hpp"
 
 namespace contacto {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return formatDouble(v, "%.17g"); }
 
 std::string idx(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
 
