@@ -251,6 +251,12 @@ nlohmann::json matrixRows(const Eigen::MatrixXd& m, double step) {
   return rows;
 }
 
+nlohmann::json roundedList(const std::vector<double>& values, double step) {
+  nlohmann::json list = nlohmann::json::array();
+  for (double x : values) list.push_back(rounded(x, step));
+  return list;
+}
+
 nlohmann::json vec3(const Eigen::Vector3d& p, double step) {
   return {rounded(p.x(), step), rounded(p.y(), step), rounded(p.z(), step)};
 }
@@ -308,9 +314,7 @@ nlohmann::json viewJson(const ViewData& v) {
   j["points"] = points;
 
   nlohmann::json frames;
-  nlohmann::json times = nlohmann::json::array();
-  for (double t : v.frame_times) times.push_back(rounded(t, kTime));
-  frames["t"] = times;
+  frames["t"] = roundedList(v.frame_times, kTime);
   frames["anchors"] = matrixRows(v.anchors, kLength);
   frames["visual_poses"] = matrixRows(v.visual_poses, kUnit);
   frames["com"] = matrixRows(v.com, kLength);
@@ -321,15 +325,11 @@ nlohmann::json viewJson(const ViewData& v) {
   frames["cone_ratio"] = matrixRows(v.cone_ratio, kRatio);
   frames["cone_margin"] = matrixRows(v.cone_margin, kForce);
   frames["support_hull"] = v.support_hull;
-  nlohmann::json dist = nlohmann::json::array();
-  for (double d : v.com_support_distance) dist.push_back(rounded(d, kLength));
-  frames["com_support_distance"] = dist;
+  frames["com_support_distance"] = roundedList(v.com_support_distance, kLength);
   j["frames"] = frames;
 
   nlohmann::json plot;
-  nlohmann::json pt = nlohmann::json::array();
-  for (double t : v.plot_times) pt.push_back(rounded(t, kTime));
-  plot["t"] = pt;
+  plot["t"] = roundedList(v.plot_times, kTime);
   plot["ratio"] = matrixRows(v.plot_ratio, kRatio);
   j["plot"] = plot;
   return j;
