@@ -173,7 +173,8 @@ TEST(ShippedMotions, RobotValuesComeFromDataWithClearErrors) {
   ASSERT_EQ(h.posture_weights.size(), 2u);
   EXPECT_EQ(h.posture_weights[0].first, "CHEST_JOINT0");  // document order
   // contacts.yaml RightFoot corners: x in [-0.1, 0.13], y in [-0.075, 0.056], z = -0.105.
-  EXPECT_EQ(h.right_sole_centre, Eigen::Vector3d(0.5 * (-0.1 + 0.13), 0.5 * (-0.075 + 0.056), -0.105));
+  const Eigen::Vector3d corner_centre(0.5 * (-0.1 + 0.13), 0.5 * (-0.075 + 0.056), -0.105);
+  EXPECT_LT((h.right_sole_centre - corner_centre).cwiseAbs().maxCoeff(), 1e-15) << h.right_sole_centre.transpose();
   EXPECT_TRUE(shippedRobot("jvrc1", contacto::testing::dataDir() + "/robots/jvrc1").posture_weights.empty());
   auto expectError = [](const std::string& robot, const std::string& folder, const std::string& needle) {
     try {
