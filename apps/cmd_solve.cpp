@@ -153,14 +153,14 @@ int runSolve(const SolveOptions& o) {
 
   int code = exitCodeFor(result.solver.status);
   if (certificate && certificate->verdict != certify::Verdict::Certified) code = kExitCheckFailed;
-  const double weight = input.model->totalMass() * 9.81;
+  const double weight = input.model->weight();
   std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
   std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
               result.solver.message.c_str(), code);
   std::printf("problem       %d variables, %d constraints, %zu intervals, K = %d, %s", result.variables,
               result.constraints, result.intervals.size(), input.settings.taylor_order,
               toString(input.settings.formulation).c_str());
-  if (!result.exchange_points.empty()) {
+  if (result.strategy == ContinuousStrategy::Exchange) {
     std::printf(" (exchange: %d IPOPT solves", result.exchange_rounds);
     if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
     std::printf(")");

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
-#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/io/scenario.hpp"
@@ -24,7 +26,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGravity = 9.81;
 /// Tolerances of the comparisons with the recomputation: the files hold 17 significant digits, so
 /// what is written equals what is recomputed up to a few ulps of the values' scale.
 constexpr double kGeometryTolerance = 1e-10;   ///< [m] positions, base pose, joints [rad]
@@ -106,10 +107,7 @@ Eigen::Isometry3d poseFromJson(const nlohmann::json& j, const std::string& file)
 }
 
 nlp::SolverStatus statusFromString(const std::string& name, const std::string& file) {
-  using S = nlp::SolverStatus;
-  for (S s : {S::Solved, S::SolvedToAcceptableLevel, S::Infeasible, S::IterationLimit, S::TimeLimit, S::Diverging,
-              S::RestorationFailed, S::InvalidNumber, S::UserStop, S::Error})
-    if (nlp::toString(s) == name) return s;
+  if (const std::optional<nlp::SolverStatus> status = nlp::parseStatus(name)) return *status;
   throw InputError(file + ": status: unknown solver status '" + name + "'");
 }
 
@@ -292,19 +290,20 @@ CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEv
       wrench.head<3>() += fw;
       wrench.tail<3>() += p.cross(fw);
       const double m = mu.at(s.points[k].contact);
-      const double fn = n.dot(fw);
-      const double ft = (fw - fn * n).norm();
+      const double fn = normalFunction(n, fw);
       x.min_fn = std::min(x.min_fn, fn);
-      x.min_margin = std::min(x.min_margin, m * fn - ft);
-      x.max_ratio = std::max(x.max_ratio, fn > 0 ? ft / (m * fn) : kInf);
+      x.min_margin = std::min(x.min_margin, coneMargin(m, n, fw));
+      x.max_ratio = std::max(x.max_ratio, coneRatio(m, n, fw));
       // surface_forces.csv: the same force in the surface frame (t1, t2, n): equal to the
       // recomputation, and (a rotation keeps lengths, n is the frame's third axis) of the same
       // length and normal component as forces.csv's.
-      const Eigen::Vector3d fs = f.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
-      const Eigen::Vector3d fs_expected =
+      const Eigen::Vector3d surface_force =
+          f.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
+      const Eigen::Vector3d surface_force_expected =
           expected.surface_forces.values.row(r).segment<3>(static_cast<Eigen::Index>(1 + 3 * k)).transpose();
-      surface_diff = std::max(surface_diff, (fs - fs_expected).cwiseAbs().maxCoeff());
-      surface_invariant = std::max({surface_invariant, std::abs(fs.norm() - fw.norm()), std::abs(fs.z() - fn)});
+      surface_diff = std::max(surface_diff, (surface_force - surface_force_expected).cwiseAbs().maxCoeff());
+      surface_invariant =
+          std::max({surface_invariant, std::abs(surface_force.norm() - fw.norm()), std::abs(surface_force.z() - fn)});
     }
     x.fed = std::max(x.fed, wrench.cwiseAbs().maxCoeff());
     base_diff = std::max(base_diff, (f.trajectory.values.row(r).segment<7>(1) - expected.trajectory.values.row(r).segment<7>(1))
@@ -441,7 +440,7 @@ void compareDenseCheck(const OutputFiles& f, const DenseCheck& dc, const CsvExtr
 OutputCheck checkOutputDirectory(const fs::path& dir) {
   const OutputFiles files = readOutputFiles(dir);
   const RebuiltRun run = rebuildRun(files);
-  const double weight = run.input.model->totalMass() * kGravity;
+  const double weight = run.input.model->weight();
   ForceEvaluator evaluator(run.input, run.force_spline);
 
   OutputCheck out;
