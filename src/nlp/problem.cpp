@@ -14,14 +14,28 @@ namespace {
 std::string str(Eigen::Index i) { return std::to_string(static_cast<long long>(i)); }
 
 // Merge duplicate entries: `raw` in component order -> unique entries sorted by (row, col) and, for
-// each raw entry, its slot in the merged list.
+// each raw entry, its slot in the merged list. Two stable counting sorts (by column, then by row):
+// linear in the number of entries, which matters for problems rebuilt every exchange round.
 void mergeEntries(const std::vector<MatrixEntry>& raw, std::vector<MatrixEntry>& merged,
                   std::vector<Eigen::Index>& map) {
-  std::vector<std::size_t> order(raw.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return raw[a].row != raw[b].row ? raw[a].row < raw[b].row : raw[a].col < raw[b].col;
-  });
+  Eigen::Index rows = 0, cols = 0;
+  for (const MatrixEntry& e : raw) {
+    rows = std::max(rows, e.row + 1);
+    cols = std::max(cols, e.col + 1);
+  }
+  std::vector<std::size_t> start, by_col(raw.size()), order(raw.size());
+  auto countingSort = [&](const std::vector<std::size_t>* input, Eigen::Index keys, auto key,
+                          std::vector<std::size_t>& output) {
+    start.assign(static_cast<std::size_t>(keys) + 1, 0);
+    for (std::size_t i = 0; i < raw.size(); ++i) ++start[static_cast<std::size_t>(key(input ? (*input)[i] : i)) + 1];
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const std::size_t r = input ? (*input)[i] : i;
+      output[start[static_cast<std::size_t>(key(r))]++] = r;
+    }
+  };
+  countingSort(nullptr, cols, [&](std::size_t r) { return raw[r].col; }, by_col);
+  countingSort(&by_col, rows, [&](std::size_t r) { return raw[r].row; }, order);
   merged.clear();
   map.assign(raw.size(), 0);
   for (std::size_t k : order) {

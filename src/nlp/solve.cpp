@@ -131,6 +131,14 @@ class OptionSetter {
 
 }  // namespace
 
+void validateSettings(const SolverSettings& settings) {
+  validate(settings);
+  if (settings.extra_options.empty()) return;  // the typed fields are checked above
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  OptionSetter set(*app);
+  for (const auto& [name, value] : settings.extra_options) set.any(name, value);
+}
+
 SolverResults solve(Problem& problem, const SolverSettings& settings, const SolverResults* warm_start,
                     const ProgressCallback& progress) {
   validate(settings);

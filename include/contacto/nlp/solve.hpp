@@ -17,6 +17,11 @@ namespace contacto::nlp {
 /// Throws InputError for invalid settings / options (naming the field) and when the exact Hessian
 /// is requested but a component provides none; an exception thrown by a component during the solve
 /// is rethrown. Every other outcome is a status in the results (never solved unless IPOPT says so).
+/// The checks solve() makes on the settings, without solving: InputError naming the field (the
+/// extra_options against IPOPT's option registry). For solvers that take IPOPT's settings but
+/// are not IPOPT (the exchange's active-set rounds), so that a bad option is not silently ignored.
+void validateSettings(const SolverSettings& settings);
+
 SolverResults solve(Problem& problem, const SolverSettings& settings, const SolverResults* warm_start = nullptr,
                     const ProgressCallback& progress = {});
 

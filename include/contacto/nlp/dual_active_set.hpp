@@ -1,0 +1,109 @@
+#pragma once
+/// \file
+/// Strictly convex quadratic programs
+///
+///     min 1/2 x^T H x + c^T x   s.t.   g_l <= C x + g_0 <= g_u     (H positive definite)
+///
+/// by the dual active-set method of Goldfarb and Idnani (Math. Programming 27, 1983), in
+/// range-space form: H is factored ONCE (sparse Cholesky), and the active rows N enter only
+/// through V = H^-1 N and the Cholesky factor R of S = N^T H^-1 N, updated by one column per
+/// added row and by Givens rotations per dropped row. The method starts from the unconstrained
+/// minimizer and adds violated rows one at a time, keeping the multipliers of the active rows
+/// non-negative; every iterate is the optimum of the rows active so far.
+///
+/// That is exactly the structure of an exchange (cutting-plane) loop: a round's rows are the
+/// previous round's plus new cuts, so the previous optimum and active set are a valid start of
+/// the next round (the previous rows keep their multipliers, the new ones start at 0) and the
+/// solve continues where it stopped. load() takes the map from the previous rows to the new ones.
+///
+/// The QP is read from an nlp::Problem whose objective is quadratic and whose rows are linear
+/// (checked at the first load of a cost: LogicError otherwise), with unbounded variables and no equality rows.
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "contacto/nlp/problem.hpp"
+#include "contacto/nlp/solver_results.hpp"
+
+namespace contacto::nlp {
+
+struct QpSettings {
+  /// A row whose value is below its bound by more than this, per unit 2-norm of its
+  /// coefficients, is violated (in the row's own units: the force problem's rows are newtons over
+  /// the reference force).
+  double feasibility_tolerance = 1e-9;
+  /// A row whose normal lies in the span of the active rows' up to this relative residual
+  /// (z^T a <= tolerance * a^T H^-1 a) is treated as dependent on them.
+  double dependence_tolerance = 1e-12;
+  int max_iterations = 3000;  ///< added plus dropped rows in one solve
+};
+
+class DualActiveSetQp {
+ public:
+  /// Reads the QP of a finalized problem. `previous_rows`: when the problem extends the one
+  /// loaded before (same variables and cost, rows added), the new index of every previous row
+  /// (-1: gone). The previous active rows that are still present with the same coefficients
+  /// and bound keep the solver's state (a warm start); otherwise, or with an empty map, or when
+  /// the cost changed, the next solve starts cold. H is refactored only when it changed.
+  /// LogicError if the problem is not such a QP (bounded variables, equality rows, a
+  /// non-quadratic objective or a nonlinear row at the initial point, H not positive definite).
+  void load(Problem& problem, std::span<const Eigen::Index> previous_rows = {});
+
+  /// Solves the loaded QP (continuing from the kept state); the problem is only read (bounds).
+  /// Status: Solved; Infeasible when a
+  /// violated row cannot be satisfied together with the active ones (the rows are
+  /// inconsistent); IterationLimit. x, objective (the problem's), g, lambda (IPOPT's sign
+  /// convention: lambda_i <= 0 at an active lower bound, >= 0 at an active upper one), z_lower =
+  /// z_upper = 0, max_constraint_violation and the iterations (rows added or dropped) of this solve.
+  SolverResults solve(const Problem& problem, const QpSettings& settings);
+
+  /// Active rows of the last solve (problem row indices), in the order they were added.
+  std::vector<Eigen::Index> activeRows() const;
+  /// Number of Cholesky factorizations of H so far.
+  int factorizations() const { return factorizations_; }
+  /// Loads that kept the previous active set (warm starts) so far.
+  int warmLoads() const { return warm_loads_; }
+
+ private:
+  struct Row {  // a_k^T x >= b_k with a_k = sign * C.row(row)
+    Eigen::Index row;
+    double sign;
+    double b;
+    double norm;
+  };
+  void coldStart();
+  double normalDot(int k, const Eigen::VectorXd& v) const;
+  void scatterNormal(int k, Eigen::VectorXd& dense) const;
+  void clearNormal(int k, Eigen::VectorXd& dense) const;
+  void appendActive(int k, double multiplier, const Eigen::VectorXd& w, const Eigen::VectorXd& s, double d);
+  void dropActive(Eigen::Index position);
+  void refresh();  // x and u from the active set, exactly (removes the updates' drift)
+
+  Eigen::Index n_ = 0, m_ = 0;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> C_;  // Jacobian of the rows
+  Eigen::VectorXd g0_;                               // the rows at 0
+  Eigen::SparseMatrix<double> H_;                    // lower triangle
+  Eigen::VectorXd hess_values_;                      // the problem's Hessian entries, as read
+  std::vector<MatrixEntry> hess_structure_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
+  Eigen::VectorXd c_;       // gradient at 0
+  double f0_ = 0.0;         // objective at 0
+  Eigen::VectorXd x_free_;  // -H^-1 c
+  std::vector<Row> rows_;   // internal rows (each finite side of a problem row)
+  std::vector<int> lower_of_, upper_of_;  // problem row -> internal row (-1: none)
+  bool have_factor_ = false;
+  int factorizations_ = 0, warm_loads_ = 0;
+
+  // State of the method: active internal rows, their multipliers, V = H^-1 N and R (R^T R = S).
+  std::vector<int> active_;
+  Eigen::VectorXd u_;
+  Eigen::MatrixXd V_, R_;
+  Eigen::VectorXd x_;
+  // Scratch (sized at load, grown with the active set).
+  Eigen::VectorXd a_dense_, w_, y_, r_, z_, slack_;
+};
+
+}  // namespace contacto::nlp
