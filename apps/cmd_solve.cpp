@@ -83,7 +83,8 @@ int runSolve(const SolveOptions& o) {
     std::fprintf(stderr, "%5s %16s %10s %10s   (objective as scaled by the force layer; inf_pr, inf_du: IPOPT)\n", "iter",
                  "objective", "inf_pr", "inf_du");
     progress = [round = 0](const IterationInfo& it) mutable {
-      // The exchange strategy chains IPOPT solves: say when a new one starts, with its rows.
+      // The exchange strategy chains solves (one line per round by the active-set method): say when
+      // a new one starts, with its rows.
       char extra[96] = "";
       if (it.round != round) {
         std::snprintf(extra, sizeof extra, "  [exchange round %d: %ld constraints]", it.round, it.constraints);
@@ -132,7 +133,7 @@ int runSolve(const SolveOptions& o) {
               result.constraints, result.intervals.size(), input.settings.taylor_order,
               toString(input.settings.formulation).c_str());
   if (result.strategy == ContinuousStrategy::Exchange) {
-    std::printf(" (exchange: %d IPOPT solves", result.exchange_rounds);
+    std::printf(" (exchange: %d rounds", result.exchange_rounds);
     if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
     std::printf(")");
   }

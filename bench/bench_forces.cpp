@@ -8,6 +8,9 @@
 
 #include "../tests/forces/scenarios.hpp"
 #include "contacto/forces/force_nlp.hpp"
+#include "contacto/io/scenario.hpp"
+#include "contacto/io/scenario_problem.hpp"
+#include "contacto/nlp/solve.hpp"
 
 namespace {
 
@@ -93,3 +96,40 @@ void BM_ForceCallbacks(benchmark::State& state) {
 BENCHMARK(BM_ForceCallbacks)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// The shipped sways (examples/hrp2_sway.yaml, jvrc1_sway.yaml: 4 s, 40 intervals, friction really
+// used), setup + solve as `contacto solve` runs them (motion generated once, outside the timing).
+// Arg 0: hrp2_sway, 1: jvrc1_sway. The scenarios' solver.max_iterations (500) is IPOPT's.
+const ForceOptimizationInput& swayInput(long which) {
+  static const ForceOptimizationInput hrp2 =
+      io::buildScenarioProblem(io::loadScenario(std::string(CONTACTO_SOURCE_DATA_DIR) + "/../examples/hrp2_sway.yaml"))
+          .input;
+  static const ForceOptimizationInput jvrc1 =
+      io::buildScenarioProblem(io::loadScenario(std::string(CONTACTO_SOURCE_DATA_DIR) + "/../examples/jvrc1_sway.yaml"))
+          .input;
+  return which == 0 ? hrp2 : jvrc1;
+}
+
+void BM_ForceSway(benchmark::State& state) {
+  ForceOptimizationInput in = swayInput(state.range(0));
+  in.settings.exchange_by_ipopt = state.range(1) != 0;
+  double setup = 0, solve = 0;
+  int iterations = 0, solved = 0, runs = 0, rounds = 0;
+  for (auto _ : state) {
+    const ForceOptimizationResult r = optimizeForces(in);
+    setup += r.setup_time_s;
+    solve += r.solve_time_s;
+    iterations += r.solver.iterations;
+    solved += nlp::isSolved(r.solver.status) ? 1 : 0;
+    rounds += r.exchange_rounds;
+    ++runs;
+  }
+  state.SetLabel(std::string(state.range(0) == 0 ? "hrp2_sway" : "jvrc1_sway") +
+                 (state.range(1) ? " ipopt rounds" : " active-set rounds"));
+  state.counters["rounds"] = static_cast<double>(rounds) / runs;
+  state.counters["iterations"] = static_cast<double>(iterations) / runs;
+  state.counters["setup_ms"] = 1e3 * setup / runs;
+  state.counters["solve_ms"] = 1e3 * solve / runs;
+  state.counters["solved"] = static_cast<double>(solved) / runs;
+}
+BENCHMARK(BM_ForceSway)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);

@@ -76,6 +76,7 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
                       : sip::ExchangeRule::WorstPoint;
   exchange.max_rounds = settings.max_exchange_rounds;
   exchange.warm_start = settings.exchange_warm_start;
+  exchange.round_solver = settings.exchange_by_ipopt ? sip::RoundSolver::Ipopt : sip::RoundSolver::DualActiveSet;
   nlp::SolverSettings solver = forceSolverSettings(input.solver);
   // Every exchange row is linear and the cost quadratic: IPOPT may evaluate the constraint
   // Jacobian and the Hessian once.

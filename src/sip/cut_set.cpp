@@ -76,4 +76,21 @@ Eigen::VectorXd CutSet::carryMultipliers(const CutSet& earlier, const Eigen::Vec
   return lambda;
 }
 
+std::vector<Eigen::Index> CutSet::rowMap(const CutSet& earlier, Eigen::Index fixed_rows) const {
+  if (!sameSlots(earlier)) throw LogicError("CutSet::rowMap: the earlier cut set has other families or slots");
+  if (fixed_rows < 0) throw LogicError("CutSet::rowMap: negative fixed rows");
+  std::vector<Eigen::Index> map;
+  map.reserve(static_cast<std::size_t>(earlier.rows() + fixed_rows));
+  Eigen::Index to = 0;
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    const auto old_count = static_cast<Eigen::Index>(earlier.slots_[k].size());
+    if (old_count > static_cast<Eigen::Index>(slots_[k].size()))
+      throw LogicError("CutSet::rowMap: slot " + std::to_string(k) + " lost cuts");
+    for (Eigen::Index c = 0; c < old_count; ++c) map.push_back(to + c);
+    to += static_cast<Eigen::Index>(slots_[k].size());
+  }
+  for (Eigen::Index f = 0; f < fixed_rows; ++f) map.push_back(to + f);
+  return map;
+}
+
 }  // namespace contacto::sip

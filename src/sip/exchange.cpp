@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #include "contacto/core/error.hpp"
+#include "contacto/nlp/dual_active_set.hpp"
 #include "contacto/nlp/solve.hpp"
 
 namespace contacto::sip {
@@ -56,6 +58,40 @@ bool anyViolation(std::span<const SemiInfiniteFamily* const> families, const std
   return false;
 }
 
+// One round by IPOPT; rounds after the first restart from the previous primal-dual point (old
+// rows keep their multipliers, new ones start at 0).
+nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSettings& solver, int iterations,
+                                     double elapsed_s, int round, const ExchangeResult& out,
+                                     const CutSet& solved_cuts, bool warm_start, const ExchangeStart& start,
+                                     const nlp::ProgressCallback& progress) {
+  nlp::SolverSettings round_solver = solver;
+  round_solver.max_iterations = std::max(0, solver.max_iterations - iterations);
+  round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - elapsed_s);
+  const nlp::SolverResults* warm = nullptr;
+  nlp::SolverResults previous;
+  if (round == 0 && start.solver && solver.warm_start && start.solver->lambda.size() == problem.numConstraints()) {
+    warm = start.solver;
+  } else if (round > 0 && warm_start) {
+    previous.x = out.x;
+    previous.z_lower = Eigen::VectorXd::Zero(out.x.size());
+    previous.z_upper = Eigen::VectorXd::Zero(out.x.size());
+    previous.lambda = out.cuts.carryMultipliers(solved_cuts, out.solver.lambda);
+    warm = &previous;
+  }
+  round_solver.warm_start = warm != nullptr;
+  const long rows = static_cast<long>(problem.numConstraints());
+  nlp::ProgressCallback shifted;
+  if (progress)
+    shifted = [&progress, iterations, round, rows](const nlp::IterationInfo& info) {
+      nlp::IterationInfo i = info;
+      i.iteration += iterations;
+      i.round = round + 1;
+      i.constraints = rows;
+      return progress(i);
+    };
+  return nlp::solve(problem, round_solver, warm, shifted);
+}
+
 }  // namespace
 
 ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> families, ExchangeSubproblem& subproblem,
@@ -64,6 +100,9 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
                                const ExchangeStart& start) {
   if (settings.max_rounds < 1)
     throw InputError("exchange: max_rounds = " + std::to_string(settings.max_rounds) + ": expected >= 1");
+  if (settings.max_active_set_changes < 0)
+    throw InputError("exchange: max_active_set_changes = " + std::to_string(settings.max_active_set_changes) +
+                     ": expected >= 0");
   ExchangeResult out;
   out.x = x0;
   out.cuts = CutSet(slotCounts(families));
@@ -86,44 +125,47 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
 
   int iterations = 0;
   const auto solve_start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   CutSet solved_cuts;  // the rows of the previous round
+  nlp::DualActiveSetQp qp;
+  if (settings.round_solver == RoundSolver::DualActiveSet) nlp::validateSettings(solver);
   for (int round = 0; round < settings.max_rounds; ++round) {
     nlp::Problem& problem = subproblem.assemble(out.cuts, out.x);
     if (problem.numConstraints() < out.cuts.rows())
       throw LogicError("exchange: the subproblem has " + std::to_string(problem.numConstraints()) + " rows for " +
                        std::to_string(out.cuts.rows()) + " cuts");
-    nlp::SolverSettings round_solver = solver;
-    round_solver.max_iterations = std::max(0, solver.max_iterations - iterations);
-    round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - secondsSince(solve_start));
-    // Later rounds restart from the previous primal-dual point: old rows keep their multipliers,
-    // new ones start at 0.
-    const nlp::SolverResults* warm = nullptr;
-    nlp::SolverResults previous;
-    if (round == 0 && start.solver && solver.warm_start && start.solver->lambda.size() == problem.numConstraints()) {
-      warm = start.solver;
-    } else if (round > 0 && settings.warm_start) {
-      previous.x = out.x;
-      previous.z_lower = Eigen::VectorXd::Zero(out.x.size());
-      previous.z_upper = Eigen::VectorXd::Zero(out.x.size());
-      previous.lambda = out.cuts.carryMultipliers(solved_cuts, out.solver.lambda);
-      warm = &previous;
-    }
-    round_solver.warm_start = warm != nullptr;
-    const int offset = iterations;
-    const long rows = static_cast<long>(problem.numConstraints());
-    nlp::ProgressCallback shifted;
-    if (progress)
-      shifted = [&progress, offset, round, rows](const nlp::IterationInfo& info) {
-        nlp::IterationInfo i = info;
-        i.iteration += offset;
-        i.round = round + 1;
-        i.constraints = rows;
-        return progress(i);
-      };
-    solved_cuts = out.cuts;
+    nlp::SolverResults res;
     const auto a = Clock::now();
-    nlp::SolverResults res = nlp::solve(problem, round_solver, warm, shifted);
+    if (settings.round_solver == RoundSolver::DualActiveSet) {
+      // Rows are only appended: the previous optimum and active set start this round.
+      const Eigen::Index fixed_rows = problem.numConstraints() - out.cuts.rows();
+      qp.load(problem, round == 0 ? std::vector<Eigen::Index>{} : out.cuts.rowMap(solved_cuts, fixed_rows));
+      nlp::QpSettings qp_settings;
+      qp_settings.max_iterations = std::max(0, settings.max_active_set_changes - iterations);
+      res = qp.solve(problem, qp_settings);
+      if (progress) {
+        nlp::IterationInfo info;
+        info.iteration = iterations + res.iterations;
+        info.objective = res.objective;
+        info.inf_pr = res.max_constraint_violation;
+        info.round = round + 1;
+        info.constraints = static_cast<long>(problem.numConstraints());
+        if (!progress(info) && nlp::isSolved(res.status)) {
+          res.status = nlp::SolverStatus::UserStop;
+          res.message = "exchange: stopped by the progress callback";
+        }
+      }
+      if (nlp::isSolved(res.status) &&
+          static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC > solver.max_cpu_time) {
+        res.status = nlp::SolverStatus::TimeLimit;
+        res.message = "exchange: max_cpu_time reached after round " + std::to_string(round + 1);
+      }
+    } else {
+      res = solveRoundByIpopt(problem, solver, iterations, secondsSince(solve_start), round, out, solved_cuts,
+                              settings.warm_start, start, progress);
+    }
     out.solve_time_s += secondsSince(a);
+    solved_cuts = out.cuts;
     iterations += res.iterations;
     res.iterations = iterations;
     ++out.rounds;

@@ -81,9 +81,11 @@ TEST(Batch, AKilledRunIsReportedAndTheOthersFinish) {
   ct::TempDir dir("batch_killed");
   dir.handToUnprivilegedUser();
   const fs::path out = dir / "out";
-  // 1 s of CPU per process: the 4 s sway (about 3 s of CPU) is killed, the flagship (0.3 s) is not.
+  // 1 s of CPU per process: the 4 s sway with the hull formulation (IPOPT on the direct rows, several
+  // seconds of CPU) is killed, the flagship (0.3 s with hull) is not.
   std::string cmd = "ulimit -t 1; exec " + ct::shellQuote(ct::cliPath()) + " batch " + example("hrp2_sway") + " " +
-                    example("hrp2_double_support") + " --out " + ct::shellQuote(out.string()) + " --no-figures --quiet --jobs 2";
+                    example("hrp2_double_support") + " --out " + ct::shellQuote(out.string()) +
+                    " --formulation hull --no-figures --quiet --jobs 2";
   cmd = "sh -c " + ct::shellQuote(cmd) + " > " + ct::shellQuote((dir / "stdout").string()) + " 2>&1";
   if (ct::runningAsRoot()) cmd = "setpriv --reuid=65534 --regid=65534 --clear-groups " + cmd;
   const int raw = std::system(cmd.c_str());

@@ -121,11 +121,27 @@ TEST(ForceSolve, CentreOfMassOutsideTheSoleIsReportedInfeasible) {
   }
 }
 
+// Near the friction frontier of the test motion (mu = 1.1 x the necessary 0.0101) the exchange
+// needs several rounds.
+ForceOptimizationInput nearFrontierInput() {
+  TestMotionOptions o;
+  o.mu = 0.0111;
+  return makeInput(hrp2Spec(), o);
+}
+
 TEST(ForceSolve, IterationLimitIsReported) {
   ForceOptimizationInput in = makeInput(hrp2Spec());
-  in.solver.max_iterations = 1;
-  const ForceOptimizationResult r = optimizeForces(in);
-  EXPECT_EQ(r.solver.status, SolverStatus::IterationLimit);
+  in.solver.max_iterations = 1;  // IPOPT's limit: the direct rows, or the exchange by IPOPT
+  in.settings.exchange_by_ipopt = true;
+  EXPECT_EQ(optimizeForces(in).solver.status, SolverStatus::IterationLimit);
+  in.settings.strategy = ContinuousStrategy::Direct;
+  EXPECT_EQ(optimizeForces(in).solver.status, SolverStatus::IterationLimit);
+  // The active-set rounds are bounded by the number of rounds.
+  ForceOptimizationInput near = nearFrontierInput();
+  near.settings.max_exchange_rounds = 1;
+  const ForceOptimizationResult r = optimizeForces(near);
+  EXPECT_EQ(r.solver.status, SolverStatus::IterationLimit) << r.solver.message;
+  EXPECT_EQ(r.exchange_rounds, 1);
 }
 
 TEST(ForceSolve, WarmStartConvergesFromThePreviousSolution) {
@@ -142,11 +158,25 @@ TEST(ForceSolve, WarmStartConvergesFromThePreviousSolution) {
 }
 
 TEST(ForceSolve, ProgressCallbackSeesEveryIterationAndCanStop) {
-  const ForceOptimizationInput in = makeInput(hrp2Spec());
+  ForceOptimizationInput in = makeInput(hrp2Spec());
+  in.settings.exchange_by_ipopt = true;  // every IPOPT iteration
   int calls = 0;
   const ForceOptimizationResult r = optimizeForces(in, [&](const IterationInfo&) { return ++calls < 2; });
   EXPECT_EQ(r.solver.status, SolverStatus::UserStop);
   EXPECT_EQ(calls, 2);
+  // The active-set rounds: one call per round, with its number and rows.
+  std::vector<IterationInfo> seen;
+  const ForceOptimizationResult near = optimizeForces(nearFrontierInput(), [&](const IterationInfo& info) {
+    seen.push_back(info);
+    return seen.size() < 2;
+  });
+  EXPECT_EQ(near.solver.status, SolverStatus::UserStop) << near.solver.message;
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(near.exchange_rounds, 2);
+  EXPECT_EQ(seen[0].round, 1);
+  EXPECT_EQ(seen[1].round, 2);
+  EXPECT_GT(seen[1].constraints, seen[0].constraints);
+  EXPECT_EQ(seen[1].iteration, near.solver.iterations);
 }
 
 TEST(ForceSolve, BadInputIsAnInputErrorNamingTheField) {
@@ -258,7 +288,7 @@ TEST(ForceExchange, SolvesNearTheFrictionFrontierAndHoldsDensely) {
     ForceEvaluator ev(near, r.force_spline);
     const DenseCheck dc = denseCheck(ev, near, r, denseTimes(near));
     std::cout << "[ exchange near frontier, mu = " << 1.1 * need << ", " << toString(formulation) << " ] "
-              << r.exchange_rounds << " IPOPT solves, " << r.solver.iterations << " iterations, " << r.constraints
+              << r.exchange_rounds << " rounds, " << r.solver.iterations << " iterations, " << r.constraints
               << " rows, Taylor-model margin " << r.taylor_min_margin << " N, dense margin " << dc.min_cone_margin
               << " N, max ratio " << dc.max_cone_ratio << "\n";
     EXPECT_GE(r.taylor_min_margin, -near.settings.exchange_tolerance);
@@ -268,6 +298,12 @@ TEST(ForceExchange, SolvesNearTheFrictionFrontierAndHoldsDensely) {
     EXPECT_LE(dc.max_fed_residual, 1e-9 * in.model->weight());
     EXPECT_EQ(r.strategy, ContinuousStrategy::Exchange);
     EXPECT_GT(r.exchange_cuts.rows(), 0);
+    // The same loop with IPOPT per round (a second method for the rounds' QPs).
+    ForceOptimizationInput by_ipopt = near;
+    by_ipopt.settings.exchange_by_ipopt = true;
+    const ForceOptimizationResult b = optimizeForces(by_ipopt);
+    ASSERT_TRUE(nlp::isSolved(b.solver.status)) << b.solver.message;
+    EXPECT_NEAR(r.solver.objective, b.solver.objective, 1e-6 * b.solver.objective);
   }
 }
 

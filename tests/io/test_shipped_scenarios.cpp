@@ -56,7 +56,7 @@ TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
     const DenseCheck dc = denseCheck(ev, in, r, denseTimes(in));
     const double weight = in.model->weight();
     std::cout << "[ " << name << " ] " << toString(in.settings.formulation) << ", " << r.exchange_rounds
-              << " IPOPT solves, " << r.solver.iterations << " iterations, " << r.constraints << " rows, setup "
+              << " rounds, " << r.solver.iterations << " iterations, " << r.constraints << " rows, setup "
               << r.setup_time_s << " s, solve " << r.solve_time_s << " s; max FED residual " << dc.max_fed_residual
               << " N (" << dc.max_fed_residual / weight << " of the weight), min f_n " << dc.min_normal_force
               << " N, min cone margin " << dc.min_cone_margin << " N\n";
@@ -69,6 +69,33 @@ TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+// The exchange rounds are strictly convex QPs solved by the dual active-set method; the same
+// loop with IPOPT per round (the earlier path) is a second method: same status, objectives
+// within 1e-6 relative (both meet the exchange tolerance; the cut sets may differ slightly).
+TEST(ShippedScenarios, ActiveSetRoundsAgreeWithIpoptRounds) {
+  int compared = 0;
+  for (const auto& file : shippedScenarios()) {
+    const std::string name = file.stem().string();
+    const io::Scenario sc = io::loadScenario(file);
+    const io::ScenarioProblem pb = io::buildScenarioProblem(sc);
+    if (!continuous(pb.input.settings.formulation) || pb.input.settings.strategy != ContinuousStrategy::Exchange)
+      continue;
+    SCOPED_TRACE(name);
+    ForceOptimizationInput by_ipopt = pb.input;
+    by_ipopt.settings.exchange_by_ipopt = true;
+    const ForceOptimizationResult a = optimizeForces(pb.input), b = optimizeForces(by_ipopt);
+    std::cout << "[ " << name << " ] active set: " << a.exchange_rounds << " rounds, " << a.solver.iterations
+              << " changes, objective " << a.solver.objective << "; IPOPT: " << b.exchange_rounds << " rounds, "
+              << b.solver.iterations << " iterations, objective " << b.solver.objective << "\n";
+    EXPECT_EQ(a.solver.status, b.solver.status);
+    if (nlp::isSolved(b.solver.status)) {
+      EXPECT_NEAR(a.solver.objective, b.solver.objective, 1e-6 * std::abs(b.solver.objective));
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
 }
 
 TEST(ShippedScenarios, TheInfeasibleExampleIsReportedInfeasible) {

@@ -263,6 +263,11 @@ TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
   expected << 1, 2, 0, 3, 4, 5, 0, 9;
   EXPECT_EQ(lambda, expected);
   EXPECT_THROW(earlier.carryMultipliers(cuts, expected), LogicError);  // not a prefix
+  // The same correspondence as row indices (the active-set rounds' warm start).
+  const std::vector<Eigen::Index> map = cuts.rowMap(earlier, 1);
+  EXPECT_EQ(map, (std::vector<Eigen::Index>{0, 1, 3, 4, 5, 7}));
+  for (std::size_t i = 0; i < map.size(); ++i) EXPECT_EQ(lambda[map[i]], old_lambda[static_cast<Eigen::Index>(i)]);
+  EXPECT_THROW(earlier.rowMap(cuts, 0), LogicError);
   EXPECT_THROW(cuts.cuts(2, 0), LogicError);
   EXPECT_THROW(cuts.add(0, 5, {0.0}, 1.0), LogicError);
 }

@@ -152,7 +152,10 @@ TEST(StudyFit, PowerLawRecoversTheExponent) {
 // The study's bounds on a solve: the iteration cap and the wall-clock limit end the solve with
 // the matching status (never "solved"), and bad limits are rejected.
 TEST(StudyLimits, CapsEndTheSolveWithTheirStatus) {
-  const ForceOptimizationInput& in = shipped("hrp2_double_support").input;
+  // The caps are IPOPT's: the exchange rounds by IPOPT (the default active-set rounds need no
+  // iteration at all on this problem).
+  ForceOptimizationInput in = shipped("hrp2_double_support").input;
+  in.settings.exchange_by_ipopt = true;
   const FormulationCase critical = caseNamed("continuous-critical");  // ~20 iterations uncapped
   SolveLimits capped;
   capped.max_iterations = 2;

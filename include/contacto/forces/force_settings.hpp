@@ -57,8 +57,13 @@ struct ForceProblemSettings {
   double exchange_tolerance = 1e-4;
   /// Exchange: start each round from the previous primal-dual point (IPOPT warm start).
   bool exchange_warm_start = true;
-  /// Exchange: at most this many IPOPT solves (then status IterationLimit).
+  /// Exchange: at most this many rounds (then status IterationLimit).
   int max_exchange_rounds = 40;
+  /// Exchange: what solves a round. Every round is a strictly convex QP (linear rows, the cost's
+  /// constant positive definite Hessian), so by default the dual active-set method
+  /// (nlp::DualActiveSetQp), each round continuing from the previous one's optimum and active
+  /// set; Ipopt: nlp::solve per round (the earlier path, kept as a second method).
+  bool exchange_by_ipopt = false;
   /// Safety margin delta [N]: the constraints ask mu f_n - |f_t| >= delta (and f_n >= delta / mu)
   /// instead of >= 0, by shifting u_n by delta / mu in every constraint function. It absorbs
   /// the Taylor model's error (order h^(K+1)) and IPOPT's feasibility tolerance, so that the

@@ -57,6 +57,9 @@ class CutSet {
   /// the same in both) are copied. earlier_lambda.size() == earlier.rows() + fixed rows;
   /// LogicError when `earlier` is not a prefix of this set.
   Eigen::VectorXd carryMultipliers(const CutSet& earlier, const Eigen::VectorXd& earlier_lambda) const;
+  /// The same correspondence as row indices: for every row of `earlier` (its cut rows, then
+  /// `fixed_rows` fixed rows), its index in this set's rows. LogicError as carryMultipliers.
+  std::vector<Eigen::Index> rowMap(const CutSet& earlier, Eigen::Index fixed_rows) const;
 
  private:
   std::size_t index(std::size_t family, std::size_t slot) const;

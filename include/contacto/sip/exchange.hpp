@@ -76,8 +76,20 @@ class ExchangeSubproblem {
   virtual nlp::Problem& assemble(const CutSet& cuts, const Eigen::VectorXd& x) = 0;
 };
 
+/// What solves a round.
+enum class RoundSolver {
+  Ipopt,          ///< nlp::solve, warm-started from the previous primal-dual point
+  DualActiveSet,  ///< nlp::DualActiveSetQp: every round must be a strictly convex QP with
+                  ///< inequality rows and free variables; each round continues from the previous
+                  ///< round's optimum and active set (the Hessian is factored once)
+};
+
 struct ExchangeSettings {
   ExchangeRule rule = ExchangeRule::WorstPoint;
+  RoundSolver round_solver = RoundSolver::Ipopt;
+  /// DualActiveSet: at most this many active-set changes over all rounds (then IterationLimit);
+  /// solver.max_iterations counts IPOPT iterations and does not apply to these rounds.
+  int max_active_set_changes = 100000;
   int max_rounds = 40;      ///< at most this many solves (then IterationLimit)
   bool warm_start = true;   ///< rounds after the first start from the previous primal-dual point
 };
@@ -103,7 +115,10 @@ struct ExchangeResult {
 
 /// Runs the exchange from x0 (families: the order of their rows). solver.max_iterations and
 /// solver.max_cpu_time bound all rounds together. progress sees every IPOPT iteration with
-/// `iteration` counted over all rounds, `round` (1-based) and `constraints` set.
+/// `iteration` counted over all rounds, `round` (1-based) and `constraints` set. With
+/// RoundSolver::DualActiveSet an iteration is one active-set change (settings.max_active_set_changes
+/// bounds them), progress is called once per round, solver.max_cpu_time is checked between
+/// rounds, and no other IPOPT setting applies (they are validated all the same).
 ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> families, ExchangeSubproblem& subproblem,
                                const Eigen::VectorXd& x0, const ExchangeSettings& settings,
                                const nlp::SolverSettings& solver, const nlp::ProgressCallback& progress = {},
