@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 struct SolveOptions {
   std::string scenario, out, formulation;
   double mu = 0.0;
+  bool mu_given = false, formulation_given = false;  // given on the command line (even as 0 or "")
   bool quiet = false, verbose = false, no_figures = false, view = false;
 };
 
@@ -57,8 +58,8 @@ int exitCodeFor(SolverStatus status) {
 int runSolve(const SolveOptions& o) {
   validateOutOption(o.out, {o.scenario});
   io::ScenarioOverrides overrides;
-  if (!o.formulation.empty()) overrides.formulation = o.formulation;
-  if (o.mu != 0.0) overrides.mu = o.mu;
+  if (o.formulation_given) overrides.formulation = o.formulation;
+  if (o.mu_given) overrides.mu = o.mu;
   io::Scenario scenario = io::applyOverrides(io::loadScenario(o.scenario), overrides);
   if (o.no_figures) scenario.output.figures = false;
   if (o.verbose && scenario.solver.print_level == 0) scenario.solver.print_level = 5;
@@ -78,6 +79,15 @@ int runSolve(const SolveOptions& o) {
                  static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
                  toString(input.settings.formulation).c_str());
 
+  if (problem->csv_fit && !o.quiet) {
+    const MotionFit& f = *problem->csv_fit;
+    std::fprintf(stderr,
+                 "contacto solve: CSV fit: max joint error %.3g rad (%s), base %.3g m / %.3g rad, %d control points "
+                 "(%d refinements; the requested knots gave %.3g rad, %.3g m)\n",
+                 f.error.max_joint_rad, f.error.joint.c_str(), f.error.max_base_m, f.error.max_base_rad,
+                 f.spline.numControlPoints(), f.refinements, f.initial_error.max_joint_rad, f.initial_error.max_base_m);
+  }
+
   ProgressCallback progress;
   if (!o.quiet && !o.verbose) {
     std::fprintf(stderr, "%5s %16s %10s %10s   (objective as scaled by the force layer; inf_pr, inf_du: IPOPT)\n", "iter",
@@ -95,7 +105,15 @@ int runSolve(const SolveOptions& o) {
       return true;
     };
   }
-  const ForceOptimizationResult result = optimizeForces(input, progress);
+  const ForceOptimizationResult result = [&] {
+    try {
+      return optimizeForces(input, progress);
+    } catch (const InputError& e) {
+      // The force layer sees contact points and a motion, not the file: say which fields made them.
+      throw InputError(scenario.path.string() + ": contacts (contacts.file, contacts.root, contacts.scale) and " +
+                       "robot.base_pose: " + e.what());
+    }
+  }();
 
   io::SolveRun run;
   run.scenario = &scenario;
@@ -138,6 +156,12 @@ int runSolve(const SolveOptions& o) {
     std::printf(")");
   }
   std::printf("\n");
+  if (problem->csv_fit) {
+    const MotionFit& f = *problem->csv_fit;
+    std::printf("motion fit    max joint error %.3g rad (%s, t = %.4f s), base %.3g m / %.3g rad, %d control points\n",
+                f.error.max_joint_rad, f.error.joint.c_str(), f.error.t_joint + problem->csv_time_offset,
+                f.error.max_base_m, f.error.max_base_rad, f.spline.numControlPoints());
+  }
   std::printf("solver        %d iterations, objective %.9g, setup %.4f s, solve %.4f s\n", result.solver.iterations,
               result.solver.objective, result.setup_time_s, result.solve_time_s);
   std::printf("dense check   %d samples: max FED residual %.3g (%.3g of the weight), min f_n %.6g N,\n",
@@ -169,12 +193,16 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--out,-o", o->out, "Output directory (replaced atomically when the run completes)")->required();
       auto* quiet = sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
       sub.add_flag("--verbose,-v", o->verbose, "Show IPOPT's own output (print level 5)")->excludes(quiet);
-      sub.add_option("--formulation", o->formulation,
+      CLI::Option* formulation = sub.add_option("--formulation", o->formulation,
                      "Override constraints.formulation: continuous-min, continuous-critical, sampled, hull");
-      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      CLI::Option* mu = sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
       sub.add_flag("--no-figures", o->no_figures, "Do not draw the figures");
       sub.add_flag("--view", o->view, "Also write view.html, the run in 3D in the browser (as `contacto view DIR`)");
-      return [o] { return runSolve(*o); };
+      return [o, formulation, mu] {
+        o->formulation_given = formulation->count() > 0;
+        o->mu_given = mu->count() > 0;
+        return runSolve(*o);
+      };
     }}};
 
 }  // namespace

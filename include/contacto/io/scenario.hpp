@@ -61,6 +61,8 @@ struct CsvMotionParams {
   int degree = 5;
   int control_points = 0;       ///< 0: one knot span per span_duration
   double span_duration = 0.2;
+  double tolerance = 1e-4;        ///< fit: max joint error [rad], base position [m] and orientation [rad]
+  int max_control_points = 2000;  ///< fit: cap of the automatic knot refinement
 };
 
 struct ScenarioMotion {
@@ -129,6 +131,10 @@ Scenario loadScenario(const std::filesystem::path& path);
 
 /// Same from YAML text; relative paths are resolved against `base_dir`; `file` names it in messages.
 Scenario parseScenario(const std::string& yaml, const std::string& file, const std::filesystem::path& base_dir);
+/// The sizes that follow from the motion's duration (interval count = duration / intervals.max_length,
+/// output samples = output.rate x duration) within io/input_limits.hpp; InputError naming the field.
+/// parseScenario checks them for generated motions; CSV motions once their duration is known.
+void checkScenarioSizes(const Scenario& scenario, double duration);
 
 /// Accepted values (for docs and the CLI's --formulation).
 const std::vector<std::string>& formulationNames();
