@@ -79,12 +79,13 @@ TEST(Batch, AKilledRunIsReportedAndTheOthersFinish) {
   CONTACTO_REQUIRE_CLI();
   ct::TempDir dir("batch_killed");
   const fs::path out = dir / "out";
-  // 1 s of CPU per process: the 4 s sway (about 3 s of CPU) is killed, the flagship (0.3 s) is not.
+  // 1 s of CPU per process: the 4 s sway with the hull formulation (IPOPT on the direct rows, several
+  // seconds of CPU) is killed, the flagship (0.3 s with hull) is not.
   ct::CliOptions options;
   options.unprivileged_in = &dir;
   options.cpu_limit_s = 1;
   const ct::CliResult r = ct::runCli("batch " + example("hrp2_sway") + " " + example("hrp2_double_support") + " --out " +
-                                         ct::shellQuote(out.string()) + " --no-figures --quiet --jobs 2",
+                                         ct::shellQuote(out.string()) + " --formulation hull --no-figures --quiet --jobs 2",
                                      options);
   EXPECT_EQ(r.code, 7) << r.all();
   auto s = summaryByName(out / "summary" / "summary.json");
