@@ -20,6 +20,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "diagnosis_report.hpp"
 #include "contacto/viewer/html_page.hpp"
 #include "contacto/viewer/view_data.hpp"
 
@@ -115,6 +116,11 @@ int runSolve(const SolveOptions& o) {
     ForceEvaluator evaluator(input, result.force_spline);
     run.dense = denseCheck(evaluator, input, result, run.times);
   }
+  // The per-instant check (docs/diagnosis.md): whether the motion itself is feasible, so that an
+  // unsolved run says why. Its advice depends on the outcome.
+  FrictionDiagnosis diagnosis = diagnoseFriction(input, run.times);
+  diagnosis.advice = diagnosisAdvice(diagnosis, input, nlp::isSolved(result.solver.status));
+  run.diagnosis = &diagnosis;
   // --view: the page is made from the files just written, inside the same atomic directory write.
   // Like the figures, a page that cannot be made is a warning (in report.json), not a lost solve.
   std::string view_note;
@@ -160,6 +166,7 @@ int runSolve(const SolveOptions& o) {
   std::printf("              min cone margin %.6g N (t = %.4f s), max cone ratio %.6g: %s\n", run.dense.min_cone_margin,
               run.dense.t_min_cone_margin, run.dense.max_cone_ratio,
               io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
+  if (!nlp::isSolved(result.solver.status)) printDiagnosis(diagnosis);
   std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json}\n",
               o.out.c_str());
   if (figures.made) {

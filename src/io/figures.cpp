@@ -23,7 +23,8 @@ std::string shellQuote(const std::string& s) {
 }
 }  // namespace
 
-FigureResult makeFigures(const fs::path& script, const fs::path& dir, const fs::path& log) {
+FigureResult makeFigures(const fs::path& script, const fs::path& dir, const fs::path& log,
+                         const std::vector<std::string>& expected) {
   FigureResult r;
   const fs::path python = figurePython();
   if (!fs::exists(python)) {
@@ -59,9 +60,9 @@ FigureResult makeFigures(const fs::path& script, const fs::path& dir, const fs::
     r.note = "plot script failed (exit " + std::to_string(rc) + "): " + output;
     return r;
   }
-  for (const char* f : {"cone_ratio.png", "contact_forces.png"})
+  for (const std::string& f : expected)
     if (fs::is_regular_file(dir / f)) r.files.emplace_back(f);
-  r.made = r.files.size() == 2;
+  r.made = r.files.size() == expected.size();
   if (!r.made) r.note = "plot script exited 0 but did not write every figure";
   return r;
 }

@@ -38,6 +38,24 @@ std::string readText(const fs::path& p) {
 }
 }  // namespace
 
+nlohmann::json diagnosisJson(const FrictionDiagnosis& d) {
+  int refined = 0;
+  for (const InstantDiagnosis& i : d.instants) refined += i.refined;
+  return nlohmann::json{{"per_instant_feasible", d.per_instant_feasible},
+                        {"scenario_mu", d.scenario_mu},
+                        {"max_instant_mu", number(d.max_instant_mu)},  // null: no forces at some instant
+                        {"t_max_instant_mu", d.t_max_instant_mu},
+                        {"forces_exist", d.forces_exist},
+                        {"worst_instants", d.worst_instants},
+                        {"infeasible_instants", d.infeasible_instants},
+                        {"not_converged_instants", d.not_converged_instants},
+                        {"suggested_control_points", d.suggested_control_points},
+                        {"advice", d.advice},
+                        {"instants", static_cast<int>(d.instants.size())},
+                        {"refined_maxima", refined},
+                        {"time_s", d.time_s}};
+}
+
 nlohmann::json fitErrorJson(const MotionFit& fit, double time_offset) {
   auto one = [&](const MotionFitError& e) {
     return nlohmann::json{{"max_joint_rad", number(e.max_joint_rad)},
@@ -297,6 +315,7 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   j["overrides"] = ov;
   j["output_rate_hz"] = sc.output.rate;
   j["output_samples"] = static_cast<int>(run.times.size());
+  if (run.diagnosis) j["diagnosis"] = diagnosisJson(*run.diagnosis);
   return j;
 }
 

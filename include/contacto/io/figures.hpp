@@ -20,7 +20,9 @@ std::filesystem::path figurePython();
 
 /// Runs `python script dir` (stdout/stderr of the script go to `log`, a file path, or are
 /// discarded when log is empty). Never throws for a missing interpreter, matplotlib or script.
+/// `expected`: the figure files the script must write (default: the solve's two figures).
 FigureResult makeFigures(const std::filesystem::path& script, const std::filesystem::path& dir,
-                         const std::filesystem::path& log = {});
+                         const std::filesystem::path& log = {},
+                         const std::vector<std::string>& expected = {"cone_ratio.png", "contact_forces.png"});
 
 }  // namespace contacto::io

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/friction_diagnosis.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/figures.hpp"
 #include "contacto/io/scenario.hpp"
@@ -64,7 +65,12 @@ struct SolveRun {
   const ForceOptimizationResult* result = nullptr;
   DenseCheck dense;
   std::vector<double> times;
+  const FrictionDiagnosis* diagnosis = nullptr;  ///< the per-instant check (report.json "diagnosis"), if run
 };
+
+/// report.json's "diagnosis": per_instant_feasible, max_instant_mu, t_max_instant_mu,
+/// worst_instants, advice, and how it was computed (instants, refined maxima, time).
+nlohmann::json diagnosisJson(const FrictionDiagnosis& diagnosis);
 
 /// report.json content (without the "figures" entry).
 nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables);
