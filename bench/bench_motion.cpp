@@ -35,7 +35,7 @@ void BM_GenerateMotion(benchmark::State& state, const std::string& name) {
 // One IK solve from half-sitting: CoM 4 cm sideways and 6 cm down, left sole held, posture.
 void BM_WholeBodyIkSolve(benchmark::State& state, const std::string& robot) {
   const Model& m = model(robot);
-  const ShippedRobot info = shippedRobot(robot, robotDir(robot));
+  const ShippedRobot info = shippedRobot(robot);
   const Eigen::VectorXd q0 = loadPosture(m, robotDir(robot) + "/halfsitting.yaml");
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = info.base_height;

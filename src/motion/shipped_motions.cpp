@@ -1,91 +1,37 @@
 #include "contacto/motion/shipped_motions.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include <yaml-cpp/yaml.h>
-
 #include "contacto/core/error.hpp"
 #include "contacto/model/posture.hpp"
 
 namespace contacto {
 
-namespace {
-
-/// "<file>: <key>: <what>" for the shipped-motion files.
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw InputError(file + ": " + key + ": " + what);
-}
-
-double number(const YAML::Node& root, const std::string& file, const std::string& key) {
-  const YAML::Node n = root[key];
-  if (!n) fail(file, key, "missing (expected a number)");
-  try {
-    const double v = n.as<double>();
-    if (!std::isfinite(v)) fail(file, key, "expected a finite number");
-    return v;
-  } catch (const YAML::Exception&) {
-    fail(file, key, "expected a number");
-  }
-}
-
-std::string text(const YAML::Node& root, const std::string& file, const std::string& key) {
-  const YAML::Node n = root[key];
-  if (!n || !n.IsScalar() || n.as<std::string>().empty()) fail(file, key, "missing (expected a link name)");
-  return n.as<std::string>();
-}
-
-}  // namespace
-
-ShippedRobot shippedRobot(const std::string& name, const std::string& robot_dir) {
-  if (name != "hrp2" && name != "jvrc1") throw InputError("shipped robot '" + name + "': expected hrp2 or jvrc1");
-  const std::string file = robot_dir + "/shipped_motions.yaml";
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open (the shipped motions' robot values, data/robots/<robot>/)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ": malformed YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw InputError(file + ": expected a map of keys");
-  static const std::vector<std::string> keys{"urdf_root_link", "base_height", "right_sole",     "left_sole",
-                                             "right_wrist",    "right_sole_centre", "sway_amplitude", "posture_weights"};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) fail(file, key, "unknown key");
-  }
+ShippedRobot shippedRobot(const std::string& name) {
   ShippedRobot r;
   r.name = name;
-  r.urdf_root_link = text(root, file, "urdf_root_link");
-  r.base_height = number(root, file, "base_height");
-  r.right_sole = text(root, file, "right_sole");
-  r.left_sole = text(root, file, "left_sole");
-  r.right_wrist = text(root, file, "right_wrist");
-  const YAML::Node c = root["right_sole_centre"];
-  if (!c || !c.IsSequence() || c.size() != 3) fail(file, "right_sole_centre", "expected a list of 3 numbers (m)");
-  try {
-    for (int i = 0; i < 3; ++i) r.right_sole_centre[i] = c[i].as<double>();
-  } catch (const YAML::Exception&) {
-    fail(file, "right_sole_centre", "expected a list of 3 numbers (m)");
-  }
-  if (!r.right_sole_centre.allFinite()) fail(file, "right_sole_centre", "expected finite numbers");
-  r.sway_amplitude = number(root, file, "sway_amplitude");
-  if (!(r.sway_amplitude > 0.0)) fail(file, "sway_amplitude", "expected a number > 0 (m)");
-  const YAML::Node w = root["posture_weights"];
-  if (w && !w.IsNull()) {
-    if (!w.IsMap()) fail(file, "posture_weights", "expected a map joint: weight");
-    for (const auto& kv : w) {
-      const std::string joint = kv.first.as<std::string>();
-      double v = 0.0;
-      try {
-        v = kv.second.as<double>();
-      } catch (const YAML::Exception&) {
-        fail(file, "posture_weights." + joint, "expected a number >= 0");
-      }
-      if (!(v >= 0.0) || !std::isfinite(v)) fail(file, "posture_weights." + joint, "expected a number >= 0");
-      r.posture_weights.emplace_back(joint, v);
-    }
+  if (name == "hrp2") {
+    r.urdf_root_link = "BODY";
+    r.base_height = 0.648702;  // halfsitting.yaml header (sot-hrp2 free-flyer; soles at z = 0)
+    r.right_sole = "RLEG_LINK5";
+    r.left_sole = "LLEG_LINK5";
+    r.right_wrist = "RARM_LINK6";
+    // Corners x in [-0.1, 0.13], y in [-0.075, 0.056], z = -0.105 (contacts.yaml RightFoot).
+    r.right_sole_centre = Eigen::Vector3d(0.015, -0.0095, -0.105);
+    // CoP peaks at |y| ~ 0.137 m (outer sole edges at |y| = 0.170 m): see docs/motion.md.
+    r.sway_amplitude = 0.025;
+    // The chest pitch (limit -5 deg backwards) would otherwise lean back into its limit.
+    r.posture_weights = {{"CHEST_JOINT0", 20.0}, {"CHEST_JOINT1", 20.0}};
+  } else if (name == "jvrc1") {
+    r.urdf_root_link = "base_link";
+    r.base_height = 0.8275;  // halfsitting.yaml header (mc_rtc _default_attitude)
+    r.right_sole = "R_ANKLE_P_S";
+    r.left_sole = "L_ANKLE_P_S";
+    r.right_wrist = "r_wrist";
+    // contacts.yaml RightFoot surface_origin = centre of its corners.
+    r.right_sole_centre = Eigen::Vector3d(0.030310330912470818, -0.001216750591993332, -0.10773589462041855);
+    // Higher CoM and narrower soles than HRP-2: CoP peaks at |y| ~ 0.116 m (edges at 0.144 / 0.149 m).
+    r.sway_amplitude = 0.02;
+  } else {
+    throw InputError("shipped robot '" + name + "': expected hrp2 or jvrc1");
   }
   return r;
 }
@@ -142,7 +88,7 @@ MotionSpec shippedMotionSpec(const Model& model, const std::string& motion_name,
     for (MotionKind k : {MotionKind::LowerCom, MotionKind::SingleSupportLowerCom, MotionKind::SwayCom})
       if (motion_name == std::string(robot) + "_" + toString(k)) {
         const Eigen::VectorXd q = loadPosture(model, robot_dir + "/halfsitting.yaml");
-        return shippedMotionSpec(shippedRobot(robot, robot_dir), k, q);
+        return shippedMotionSpec(shippedRobot(robot), k, q);
       }
   std::string names;
   for (const auto& n : shippedMotionNames()) names += " " + n;

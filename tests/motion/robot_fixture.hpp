@@ -20,7 +20,7 @@ struct RobotSetup {
   Eigen::Isometry3d right_sole_pose;
 
   explicit RobotSetup(const std::string& name)
-      : info(shippedRobot(name, contacto::testing::dataDir() + "/robots/" + name)),
+      : info(shippedRobot(name)),
         model(Model::fromUrdfFile(contacto::testing::robotFile(name, name + ".urdf"))),
         half_sitting(loadPosture(model, contacto::testing::robotFile(name, "halfsitting.yaml"))) {
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();

@@ -155,39 +155,3 @@ TEST(MotionGenerator, InconsistentSpecsAreInputErrors) {
   EXPECT_THROW(motionKindFromString("walk"), InputError);
   EXPECT_THROW(shippedMotionSpec(r.model, "jvrc1_walk", r.robotDir()), InputError);
 }
-
-// Issue 11: the shipped motions' robot values live in data/robots/<robot>/shipped_motions.yaml,
-// loaded with errors naming the file and the key.
-TEST(ShippedMotions, RobotValuesComeFromDataWithClearErrors) {
-  const std::string dir = contacto::testing::dataDir() + "/robots/hrp2";
-  const ShippedRobot h = shippedRobot("hrp2", dir);
-  EXPECT_EQ(h.urdf_root_link, "BODY");
-  EXPECT_EQ(h.right_sole, "RLEG_LINK5");
-  EXPECT_EQ(h.posture_weights.size(), 2u);
-  EXPECT_EQ(h.right_sole_centre, Eigen::Vector3d(0.015, -0.0095, -0.105));
-  EXPECT_TRUE(shippedRobot("jvrc1", contacto::testing::dataDir() + "/robots/jvrc1").posture_weights.empty());
-  auto expectError = [](const std::string& robot, const std::string& folder, const std::string& needle) {
-    try {
-      shippedRobot(robot, folder);
-      FAIL() << "expected InputError mentioning " << needle;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
-  expectError("hrp2", "/nonexistent", "/nonexistent/shipped_motions.yaml: cannot open");
-  expectError("atlas", dir, "expected hrp2 or jvrc1");
-  const contacto::testing::TempDir tmp("shipped_robot");
-  auto write = [&](const std::string& text) {
-    std::ofstream(tmp.path / "shipped_motions.yaml") << text;
-    return tmp.path.string();
-  };
-  const std::string good = contacto::testing::readText(dir + "/shipped_motions.yaml");
-  expectError("hrp2", write(good + "colour: red\n"), "shipped_motions.yaml: colour: unknown key");
-  expectError("hrp2", write("urdf_root_link: BODY\n"), "base_height: missing");
-  std::string bad = good;
-  bad.replace(bad.find("sway_amplitude: 0.025"), 21, "sway_amplitude: wide");
-  expectError("hrp2", write(bad), "sway_amplitude: expected a number");
-  bad = good;
-  bad.replace(bad.find("[0.015, -0.0095, -0.105]"), 24, "[0.015, -0.0095]");
-  expectError("hrp2", write(bad), "right_sole_centre: expected a list of 3 numbers");
-}

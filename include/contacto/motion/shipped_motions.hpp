@@ -10,7 +10,7 @@
 
 namespace contacto {
 
-/// Robot-specific names and numbers the shipped motions need (data/robots/<robot>/shipped_motions.yaml).
+/// Robot-specific names and numbers the shipped motions need (from data/robots/<robot>/).
 struct ShippedRobot {
   std::string name;            ///< "hrp2", "jvrc1"
   std::string urdf_root_link;  ///< BODY, base_link
@@ -21,10 +21,8 @@ struct ShippedRobot {
   double sway_amplitude = 0.0;  ///< lateral CoM amplitude of the 1 Hz sway [m] (CoP peak well inside the soles)
 };
 
-/// "hrp2" or "jvrc1", with its values read from `robot_dir`/shipped_motions.yaml
-/// (data/robots/<robot>/); InputError naming the file and key for a missing file, an unknown
-/// robot, a missing, unknown or malformed key.
-ShippedRobot shippedRobot(const std::string& name, const std::string& robot_dir);
+/// "hrp2" or "jvrc1"; InputError otherwise.
+ShippedRobot shippedRobot(const std::string& name);
 
 /// The names of the shipped motions: "<robot>_lower_com", "<robot>_single_support_lower_com", "<robot>_sway_com".
 std::vector<std::string> shippedMotionNames();
