@@ -32,6 +32,7 @@ namespace fs = std::filesystem;
 struct SolveOptions {
   std::string scenario, out, formulation;
   double mu = 0.0;
+  bool mu_given = false, formulation_given = false;  // given on the command line (even as 0 or "")
   bool quiet = false, verbose = false, no_figures = false, view = false;
 };
 
@@ -58,8 +59,8 @@ int exitCodeFor(SolverStatus status) {
 int runSolve(const SolveOptions& o) {
   validateOutOption(o.out, {o.scenario});
   io::ScenarioOverrides overrides;
-  if (!o.formulation.empty()) overrides.formulation = o.formulation;
-  if (o.mu != 0.0) overrides.mu = o.mu;
+  if (o.formulation_given) overrides.formulation = o.formulation;
+  if (o.mu_given) overrides.mu = o.mu;
   io::Scenario scenario = io::applyOverrides(io::loadScenario(o.scenario), overrides);
   if (o.no_figures) scenario.output.figures = false;
   if (o.verbose && scenario.solver.print_level == 0) scenario.solver.print_level = 5;
@@ -104,7 +105,15 @@ int runSolve(const SolveOptions& o) {
       return true;
     };
   }
-  const ForceOptimizationResult result = optimizeForces(input, progress);
+  const ForceOptimizationResult result = [&] {
+    try {
+      return optimizeForces(input, progress);
+    } catch (const InputError& e) {
+      // The force layer sees contact points and a motion, not the file: say which fields made them.
+      throw InputError(scenario.path.string() + ": contacts (contacts.file, contacts.root, contacts.scale) and " +
+                       "robot.base_pose: " + e.what());
+    }
+  }();
 
   io::SolveRun run;
   run.scenario = &scenario;
@@ -190,12 +199,16 @@ const CommandRegistrar registrar{Command{
       sub.add_option("--out,-o", o->out, "Output directory (replaced atomically when the run completes)")->required();
       auto* quiet = sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
       sub.add_flag("--verbose,-v", o->verbose, "Show IPOPT's own output (print level 5)")->excludes(quiet);
-      sub.add_option("--formulation", o->formulation,
+      CLI::Option* formulation = sub.add_option("--formulation", o->formulation,
                      "Override constraints.formulation: continuous-min, continuous-critical, sampled, hull");
-      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      CLI::Option* mu = sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
       sub.add_flag("--no-figures", o->no_figures, "Do not draw the figures");
       sub.add_flag("--view", o->view, "Also write view.html, the run in 3D in the browser (as `contacto view DIR`)");
-      return [o] { return runSolve(*o); };
+      return [o, formulation, mu] {
+        o->formulation_given = formulation->count() > 0;
+        o->mu_given = mu->count() > 0;
+        return runSolve(*o);
+      };
     }}};
 
 }  // namespace
