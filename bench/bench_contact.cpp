@@ -1,9 +1,15 @@
-// Benchmarks of the contact layer: FED-compatible parametrization setup (QR) and evaluation.
+// Benchmarks of the contact layer: FED-compatible parametrization setup (QR) and evaluation;
+// the per-instant smallest friction coefficient.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <vector>
+
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "contacto/contact/fed_parametrization.hpp"
+#include "contacto/contact/instant_friction.hpp"
 
 namespace {
 
@@ -107,3 +113,60 @@ void BM_FrictionCone8PointsJet5(benchmark::State& state) {
 BENCHMARK(BM_FrictionCone8PointsJet5);
 
 }  // namespace
+
+// The per-instant smallest friction coefficient (contact/instant_friction.hpp): HRP-2 double
+// support corners (8 points), a smooth 4 s wrench sequence (a lateral sway with tangential forces
+// and a yaw moment, centre of pressure inside the support), N instants solved in time order (warm
+// start across instants) per iteration; and one instant solved cold.
+namespace {
+Eigen::Matrix<double, 6, 1> swayWrench(double t) {
+  const Eigen::Vector3d F(40 * std::sin(3 * t), 30 * std::cos(2 * t), 550 + 50 * std::sin(5 * t));
+  const Eigen::Vector3d p(0.015 + 0.03 * std::sin(t), 0.08 * std::sin(1.5 * t), 0.8);
+  Eigen::Matrix<double, 6, 1> d;
+  d << F, p.cross(F) + Eigen::Vector3d(0, 0, 6 * std::sin(4 * t));
+  return d;
+}
+contacto::InstantContacts doubleSupport() {
+  contacto::InstantContacts c;
+  c.positions.resize(3, 8);
+  c.positions << rootCorners(), movingCorners();
+  c.normals = Eigen::Matrix3Xd::Zero(3, 8);
+  c.normals.row(2).setOnes();
+  return c;
+}
+}  // namespace
+
+void BM_InstantFrictionSequence(benchmark::State& state) {
+  const contacto::InstantContacts c = doubleSupport();
+  const long n = state.range(0);
+  std::vector<Eigen::Matrix<double, 6, 1>> wrenches;
+  for (long i = 0; i < n; ++i) wrenches.push_back(swayWrench(4.0 * static_cast<double>(i) / static_cast<double>(n)));
+  contacto::InstantFrictionSolver solver;
+  long lps = 0, pivots = 0, bounded = 0;
+  for (auto _ : state) {
+    solver.resetWarmStart();
+    for (const auto& d : wrenches) {
+      const contacto::InstantFrictionResult& r = solver.solve(c, d);
+      lps += r.rounds;
+      pivots += r.pivots;
+      bounded += r.status == contacto::InstantFrictionStatus::Bounded;
+      benchmark::DoNotOptimize(r.mu);
+    }
+  }
+  const double instants = static_cast<double>(state.iterations()) * static_cast<double>(n);
+  state.counters["LPs_per_instant"] = static_cast<double>(lps) / instants;
+  state.counters["pivots_per_instant"] = static_cast<double>(pivots) / instants;
+  state.counters["bounded_fraction"] = static_cast<double>(bounded) / instants;
+}
+BENCHMARK(BM_InstantFrictionSequence)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+void BM_InstantFrictionCold(benchmark::State& state) {
+  const contacto::InstantContacts c = doubleSupport();
+  const Eigen::Matrix<double, 6, 1> d = swayWrench(0.7);
+  contacto::InstantFrictionSolver solver;
+  for (auto _ : state) {
+    solver.resetWarmStart();
+    benchmark::DoNotOptimize(solver.solve(c, d).mu);
+  }
+}
+BENCHMARK(BM_InstantFrictionCold)->Unit(benchmark::kMicrosecond);
