@@ -32,6 +32,7 @@ namespace fs = std::filesystem;
 struct DiagnoseOptions {
   std::string scenario, out;
   double mu = 0.0, rate = 0.0;
+  bool mu_given = false, rate_given = false;  // given on the command line (even as 0)
   bool no_figures = false, quiet = false;
 };
 
@@ -43,9 +44,9 @@ fs::path plotScript() {
 int runDiagnose(const DiagnoseOptions& o) {
   if (!o.out.empty()) validateOutOption(o.out, {o.scenario});
   io::ScenarioOverrides overrides;
-  if (o.mu != 0.0) overrides.mu = o.mu;
+  if (o.mu_given) overrides.mu = o.mu;
   io::Scenario scenario = io::applyOverrides(io::loadScenario(o.scenario), overrides);
-  if (o.rate != 0.0) {
+  if (o.rate_given) {
     if (!(o.rate > 0.0) || !(o.rate <= 1e5)) throw InputError("--rate: expected a rate in (0, 100000] Hz");
     scenario.output.rate = o.rate;
   }
@@ -111,11 +112,15 @@ const CommandRegistrar registrar{Command{
       auto o = std::make_shared<DiagnoseOptions>();
       sub.add_option("scenario", o->scenario, "Scenario file (YAML, docs/scenarios.md)")->required();
       sub.add_option("--out,-o", o->out, "Output directory (diagnosis.json, diagnosis.csv, friction_needed.png)");
-      sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
-      sub.add_option("--rate", o->rate, "Sampling rate [Hz] (default: the scenario's output.rate)");
+      CLI::Option* mu = sub.add_option("--mu", o->mu, "Override the friction coefficient of every contact (> 0)");
+      CLI::Option* rate = sub.add_option("--rate", o->rate, "Sampling rate [Hz] (default: the scenario's output.rate)");
       sub.add_flag("--no-figures", o->no_figures, "Do not draw the figure");
       sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
-      return [o] { return runDiagnose(*o); };
+      return [o, mu, rate] {
+        o->mu_given = mu->count() > 0;
+        o->rate_given = rate->count() > 0;
+        return runDiagnose(*o);
+      };
     }}};
 
 }  // namespace

@@ -4,10 +4,14 @@
 // motion is the test motion of tests/forces/scenarios.hpp (upper body moving in double support)
 // at two friction coefficients: mu = 0.7 (constraints inactive at the optimum) and mu = 1.5x the
 // smallest feasible one (constraints near active).
+#include <cmath>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "../tests/forces/scenarios.hpp"
 #include "contacto/forces/force_nlp.hpp"
+#include "contacto/forces/friction_diagnosis.hpp"
 
 namespace {
 
@@ -93,3 +97,25 @@ void BM_ForceCallbacks(benchmark::State& state) {
 BENCHMARK(BM_ForceCallbacks)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// The per-instant friction diagnosis (forces/friction_diagnosis.hpp) of the same motion at 1 kHz:
+// d_f and the contact points at every sample and interval end (the exact evaluator), mu*(t) by
+// the LP solver warm-started along the motion, the golden-section refinement of interior maxima.
+void BM_DiagnoseFriction(benchmark::State& state) {
+  const contacto::ForceOptimizationInput& in = baseInput(false);
+  std::vector<double> times;
+  const double t0 = in.motion.t0(), t1 = in.motion.t1();
+  const long n = static_cast<long>(std::round((t1 - t0) * 1000.0));
+  for (long i = 0; i <= n; ++i) times.push_back(t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n));
+  std::size_t instants = 0;
+  long lps = 0;
+  for (auto _ : state) {
+    const contacto::FrictionDiagnosis d = contacto::diagnoseFriction(in, times);
+    instants = d.instants.size();
+    lps = d.linear_programs;
+    benchmark::DoNotOptimize(d.max_instant_mu);
+  }
+  state.counters["instants"] = static_cast<double>(instants);
+  state.counters["LPs_per_instant"] = static_cast<double>(lps) / static_cast<double>(instants);
+}
+BENCHMARK(BM_DiagnoseFriction)->Unit(benchmark::kMillisecond);

@@ -14,8 +14,6 @@ namespace contacto {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// mu*(t) <= mu (1 + this) counts as feasible at mu (the solver's own relative tolerance is 1e-6).
-constexpr double kFeasibilityRelativeTolerance = 1e-6;
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -44,10 +42,12 @@ class InstantEvaluator {
       contacts_.friction_scale[i] = p.mu / mu_max;
     }
     const InstantFrictionResult& r = solver_.solve(contacts_, sample_.wrench_df);
-    steps_ += r.newton_steps;
+    steps_ += r.pivots;
+    lps_ += r.rounds;
     return InstantDiagnosis{t, r.mu, r.lower, r.status, false};
   }
   long steps() const { return steps_; }
+  long lps() const { return lps_; }
 
  private:
   static BSpline zeroForceSpline(const ForceOptimizationInput& input) {
@@ -60,7 +60,7 @@ class InstantEvaluator {
   InstantFrictionSolver solver_;
   ForceSample sample_;
   InstantContacts contacts_;
-  long steps_ = 0;
+  long steps_ = 0, lps_ = 0;
 };
 
 /// The optimization's constraint intervals (same rule as the force problem's setup).
@@ -154,7 +154,6 @@ FrictionDiagnosis diagnoseFriction(const ForceOptimizationInput& input, const st
             [](const InstantDiagnosis& a, const InstantDiagnosis& b) { return a.t < b.t; });
 
   // Summary: the largest mu*, feasibility at the scenario's mu, the worst run of infeasible instants.
-  const double limit = out.scenario_mu * (1.0 + kFeasibilityRelativeTolerance);
   std::vector<InstantDiagnosis> run_worst;  // the worst instant of every run of infeasible instants
   bool in_run = false;
   for (const InstantDiagnosis& d : out.instants) {
@@ -164,7 +163,9 @@ FrictionDiagnosis diagnoseFriction(const ForceOptimizationInput& input, const st
     }
     if (d.status == InstantFrictionStatus::NoForces) out.forces_exist = false;
     if (d.status == InstantFrictionStatus::NotConverged) ++out.not_converged_instants;
-    const bool infeasible = d.mu > limit;
+    // Infeasible when the certified lower bound exceeds the scenario's mu (the bracket is
+    // relative_tolerance wide: an instant whose bracket straddles mu counts as feasible).
+    const bool infeasible = d.lower > out.scenario_mu;
     if (infeasible) {
       if (out.infeasible_instants == 0) out.first_infeasible_t = d.t;
       ++out.infeasible_instants;
@@ -183,7 +184,8 @@ FrictionDiagnosis diagnoseFriction(const ForceOptimizationInput& input, const st
   const int motion_spans = input.motion.numControlPoints() - input.motion.degree();
   out.suggested_control_points = std::max(input.settings.force_control_points + 1,
                                           motion_spans + input.settings.force_degree);
-  out.newton_steps = evaluate.steps();
+  out.simplex_pivots = evaluate.steps();
+  out.linear_programs = evaluate.lps();
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.advice = diagnosisAdvice(out, input, false);
   return out;

@@ -171,6 +171,12 @@ TEST(Cli, FlagshipSolvesAndCheckAcceptsAndRejectsTampering) {
     EXPECT_TRUE(report["dense_check"].contains(key)) << key;
   EXPECT_EQ(report["status"], "solved");
   EXPECT_EQ(report["method"], "continuous-min");
+  // The per-instant check is in every report; a solved run's advice only states the figures.
+  ASSERT_TRUE(report.contains("diagnosis"));
+  EXPECT_TRUE(report["diagnosis"]["per_instant_feasible"].get<bool>());
+  EXPECT_LE(report["diagnosis"]["max_instant_mu"].get<double>(), 0.7);
+  EXPECT_NE(report["diagnosis"]["advice"].get<std::string>().find("every instant is feasible"), std::string::npos);
+  EXPECT_EQ(r.out.find("advice "), std::string::npos) << "the diagnosis is printed only after an unsuccessful solve";
   EXPECT_EQ(report["variables"], 18 * 20);  // 3k - 6 = 18 components, 20 control points (paper: 360)
   EXPECT_EQ(report["taylor_order"], 5);
   ASSERT_EQ(report["contacts"].size(), 2u);
@@ -270,6 +276,16 @@ TEST(Cli, InfeasibleExampleExitsThreeAndStillWritesOutputs) {
   EXPECT_EQ(report["status"], "infeasible");
   EXPECT_FALSE(report["dense_check"]["passed"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "forces.csv"));
+  // Issue 10 §4: the per-instant check says the motion itself is infeasible (mu = 0.02 is below
+  // what some instants need), in report.json and on stdout after the unsuccessful solve.
+  const nlohmann::json& diagnosis = report["diagnosis"];
+  EXPECT_FALSE(diagnosis["per_instant_feasible"].get<bool>());
+  // (null: no forces at all at some instant, mu* infinite)
+  EXPECT_TRUE(diagnosis["max_instant_mu"].is_null() ||
+              diagnosis["max_instant_mu"].get<double>() > report["contacts"][0]["mu"].get<double>());
+  EXPECT_FALSE(diagnosis["worst_instants"].empty());
+  EXPECT_NE(diagnosis["advice"].get<std::string>().find("the motion itself is infeasible at t = "), std::string::npos);
+  EXPECT_NE(r.out.find("advice        the motion itself is infeasible at t = "), std::string::npos) << r.out;
   // check reports the violation.
   EXPECT_EQ(runCli("check " + quote(out.string()), dir).code, 6);
 }

@@ -29,8 +29,10 @@ io::ScenarioProblem problemOf(const std::string& name) {
 }
 
 /// The net-wrench bound of tests/study/test_study.cpp (one flat support, or coplanar ones with a
-/// common normal): mu >= max(|F_t|, |M_n(c)| / r_max) / F_n at every instant.
-double netWrenchBound(const ForceOptimizationInput& input, const std::vector<double>& times) {
+/// common normal): mu >= max(|F_t|, |M_n(c)| / r_max) / F_n at every instant where its premise
+/// holds (every normal equal to the first within 1e-9, every point on its plane within 1e-9 m);
+/// `applicable` counts those instants.
+double netWrenchBound(const ForceOptimizationInput& input, const std::vector<double>& times, int* applicable = nullptr) {
   const int dim = static_cast<int>(input.contacts.reducedDimension());
   const int p = input.settings.force_degree, n = input.settings.force_control_points;
   ForceEvaluator evaluator(input, BSpline(p, BSpline::clampedUniformKnots(p, n, input.motion.t0(), input.motion.t1()),
@@ -42,6 +44,11 @@ double netWrenchBound(const ForceOptimizationInput& input, const std::vector<dou
     const Eigen::Vector3d nrm = s.points.front().normal_inward;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const PointSample& q : s.points) c += q.position / static_cast<double>(s.points.size());
+    bool flat = true;
+    for (const PointSample& q : s.points)
+      flat = flat && (q.normal_inward - nrm).norm() <= 1e-9 && std::abs((q.position - c).dot(nrm)) <= 1e-9;
+    if (!flat) continue;
+    if (applicable) ++*applicable;
     double r_max = 0.0;
     for (const PointSample& q : s.points) {
       const Eigen::Vector3d d = q.position - c;
@@ -62,13 +69,14 @@ TEST(Diagnosis, ShippedMotionsNeedAtLeastTheNetWrenchBoundAndAreFastToCheck) {
     const io::ScenarioProblem p = problemOf(name);
     const auto times = io::outputTimes(p.input.motion.t0(), p.input.motion.t1(), 1000.0);
     const FrictionDiagnosis d = diagnoseFriction(p.input, times);
-    const double bound = netWrenchBound(p.input, times);
+    int applicable = 0;
+    const double bound = netWrenchBound(p.input, times, &applicable);
     int refined = 0;
     for (const InstantDiagnosis& i : d.instants) refined += i.refined;
-    std::printf("%-22s max mu* %.6g at t = %.4f s, net-wrench bound %.6g, %zu instants (%d refined) in %.3f s, "
-                "%ld Newton steps\n",
-                name.c_str(), d.max_instant_mu, d.t_max_instant_mu, bound, d.instants.size(), refined, d.time_s,
-                d.newton_steps);
+    std::printf("%-22s max mu* %.6g at t = %.4f s, net-wrench bound %.6g (%d flat instants), %zu instants (%d "
+                "refined) in %.3f s, %ld LPs, %ld pivots\n",
+                name.c_str(), d.max_instant_mu, d.t_max_instant_mu, bound, applicable, d.instants.size(), refined,
+                d.time_s, d.linear_programs, d.simplex_pivots);
     EXPECT_TRUE(d.per_instant_feasible);  // mu = 0.7 everywhere
     EXPECT_TRUE(d.forces_exist);
     EXPECT_EQ(d.not_converged_instants, 0);
@@ -138,17 +146,55 @@ TEST(Diagnosis, ContinuousMinFrontierIsAtLeastTheLargestInstantMu) {
   EXPECT_FALSE(solvesDensely(d.max_instant_mu * 0.98));
 }
 
+/// The first time the centre of pressure, computed from d_f alone for forces on the ground z = 0
+/// (y_cop = M_x / F_z), leaves [min, max] of the contact points' y (two axis-aligned rectangular
+/// soles side by side: their hull spans that y range at the CoP's x); -1 if it never does.
+double firstCopOutside(const ForceOptimizationInput& input, const std::vector<double>& times) {
+  const int dim = static_cast<int>(input.contacts.reducedDimension());
+  const int fp = input.settings.force_degree, fn = input.settings.force_control_points;
+  ForceEvaluator ev(input, BSpline(fp, BSpline::clampedUniformKnots(fp, fn, input.motion.t0(), input.motion.t1()),
+                                   Eigen::MatrixXd::Zero(dim, fn)));
+  ForceSample sample;
+  for (double t : times) {
+    ev.evaluate(t, sample);
+    double y_min = 1e9, y_max = -1e9;
+    for (const PointSample& q : sample.points) {
+      y_min = std::min(y_min, q.position.y());
+      y_max = std::max(y_max, q.position.y());
+    }
+    const double y_cop = sample.wrench_df[3] / sample.wrench_df[2];  // M_x = y F_z for forces on z = 0
+    if (y_cop < y_min || y_cop > y_max) return t;
+  }
+  return -1.0;
+}
+
+double firstNoForces(const FrictionDiagnosis& d) {
+  for (const InstantDiagnosis& i : d.instants)
+    if (i.status == InstantFrictionStatus::NoForces) return i.t;
+  return -1.0;
+}
+
+// The shipped infeasible example (mu = 0.02, a 2 s sway): infeasible as a motion. Which way is
+// decided independently by the CoP computed here: where it leaves the soles no forces exist at all.
 TEST(Diagnosis, TheInfeasibleSwayIsInfeasibleAsAMotion) {
   const io::ScenarioProblem p = problemOf("hrp2_sway_infeasible");
   const auto times = io::outputTimes(p.input.motion.t0(), p.input.motion.t1(), 1000.0);
   const FrictionDiagnosis d = diagnoseFriction(p.input, times);
   EXPECT_FALSE(d.per_instant_feasible);
-  EXPECT_TRUE(d.forces_exist);  // forces exist, but they need more friction than mu = 0.02
   EXPECT_GT(d.max_instant_mu, 0.02);
   ASSERT_FALSE(d.worst_instants.empty());
   EXPECT_NE(d.advice.find("the motion itself is infeasible at t = "), std::string::npos) << d.advice;
-  EXPECT_NE(d.advice.find("within the friction cones"), std::string::npos) << d.advice;
-  std::printf("%s\n", d.advice.c_str());
+  const double t_out = firstCopOutside(p.input, times);
+  std::printf("CoP leaves the support at t = %.4f s (-1: never); no forces from t = %.4f s\n%s\n", t_out,
+              firstNoForces(d), d.advice.c_str());
+  if (t_out >= 0.0) {
+    EXPECT_FALSE(d.forces_exist);
+    EXPECT_NEAR(firstNoForces(d), t_out, 1.5e-3);
+    EXPECT_NE(d.advice.find("whatever the friction"), std::string::npos) << d.advice;
+  } else {
+    EXPECT_TRUE(d.forces_exist);
+    EXPECT_NE(d.advice.find("within the friction cones"), std::string::npos) << d.advice;
+  }
 }
 
 // Shrunken soles (scale 0.45): the sway's centre of pressure (computed here from d_f, ground at
@@ -159,36 +205,12 @@ TEST(Diagnosis, ACentreOfPressureOutsideTheSupportIsFoundAtTheRightTime) {
   const io::ScenarioProblem p = io::buildScenarioProblem(s);
   const auto times = io::outputTimes(p.input.motion.t0(), p.input.motion.t1(), 1000.0);
   const FrictionDiagnosis d = diagnoseFriction(p.input, times);
-  // Independent: CoP y against the hull, which for two axis-aligned rectangular soles side by side
-  // spans y in [min corner y, max corner y] at the CoP's x (the CoP x stays near the middle).
-  const int dim = static_cast<int>(p.input.contacts.reducedDimension());
-  const int fp = p.input.settings.force_degree, fn = p.input.settings.force_control_points;
-  ForceEvaluator ev(p.input, BSpline(fp, BSpline::clampedUniformKnots(fp, fn, p.input.motion.t0(), p.input.motion.t1()),
-                                     Eigen::MatrixXd::Zero(dim, fn)));
-  ForceSample sample;
-  double first_outside = -1.0;
-  for (double t : times) {
-    ev.evaluate(t, sample);
-    double y_min = 1e9, y_max = -1e9;
-    for (const PointSample& q : sample.points) {
-      y_min = std::min(y_min, q.position.y());
-      y_max = std::max(y_max, q.position.y());
-    }
-    const double y_cop = sample.wrench_df[3] / sample.wrench_df[2];  // M_x = y F_z for forces on z = 0
-    if (y_cop < y_min || y_cop > y_max) {
-      first_outside = t;
-      break;
-    }
-  }
+  // Independent: CoP y against the hull of the sole corners.
+  const double first_outside = firstCopOutside(p.input, times);
   ASSERT_GT(first_outside, 0.0) << "test setup: the CoP should leave the shrunken support";
   EXPECT_FALSE(d.forces_exist);
   EXPECT_FALSE(d.per_instant_feasible);
-  double first_none = -1.0;
-  for (const InstantDiagnosis& i : d.instants)
-    if (i.status == InstantFrictionStatus::NoForces) {
-      first_none = i.t;
-      break;
-    }
+  const double first_none = firstNoForces(d);
   std::printf("CoP leaves the support at t = %.4f s; diagnosis: no forces from t = %.4f s\n%s\n", first_outside,
               first_none, d.advice.c_str());
   EXPECT_NEAR(first_none, first_outside, 1.5e-3);

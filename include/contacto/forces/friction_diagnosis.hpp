@@ -49,7 +49,8 @@ struct FrictionDiagnosis {
   int suggested_control_points = 0;        ///< f~ control points giving f~ the motion's knot count
   std::string advice;                      ///< one or two sentences with the figures
   double time_s = 0.0;                     ///< CPU-independent wall time of the sweep
-  long newton_steps = 0;
+  long linear_programs = 0;                ///< LPs of the per-instant solver, all instants
+  long simplex_pivots = 0;                 ///< their simplex pivots
 };
 
 /// The per-instant check on `times` (increasing, inside the motion) plus the refined interior
