@@ -10,6 +10,7 @@
 // The whole directory is written atomically (writeDirectoryAtomically).
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,8 @@ struct SolveRun {
   DenseCheck dense;
   std::vector<double> times;
   const FrictionDiagnosis* diagnosis = nullptr;  ///< the per-instant check (report.json "diagnosis"), if run
+  /// report.json `certificate` (io/certify_outputs.hpp), when the scenario asked for one.
+  std::optional<nlohmann::json> certificate;
 };
 
 /// report.json's "diagnosis": per_instant_feasible, max_instant_mu, t_max_instant_mu,
