@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "contacto/forces/force_evaluation.hpp"
+#include "contacto/forces/force_optimization.hpp"
+#include "contacto/forces/friction_diagnosis.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/figures.hpp"
 #include "contacto/io/scenario.hpp"
@@ -65,9 +67,14 @@ struct SolveRun {
   const ForceOptimizationResult* result = nullptr;
   DenseCheck dense;
   std::vector<double> times;
+  const FrictionDiagnosis* diagnosis = nullptr;  ///< the per-instant check (report.json "diagnosis"), if run
   /// report.json `certificate` (io/certify_outputs.hpp), when the scenario asked for one.
   std::optional<nlohmann::json> certificate;
 };
+
+/// report.json's "diagnosis": per_instant_feasible, max_instant_mu, t_max_instant_mu,
+/// worst_instants, advice, and how it was computed (instants, refined maxima, time).
+nlohmann::json diagnosisJson(const FrictionDiagnosis& diagnosis);
 
 /// report.json content (without the "figures" entry).
 nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables);
