@@ -240,7 +240,7 @@ TEST_P(TorquesOnRobots, EulerLagrangeEquationsWithExternalForces) {
   };
   auto V = [&](const Eigen::VectorXd& q) {
     forwardKinematics(m, root, d, q);
-    return -m.totalMass() * kGravity.dot(centerOfMass(m, d));
+    return -m.totalMass() * detail::modelGravity(m).dot(centerOfMass(m, d));
   };
   auto contactWork = [&](const Eigen::VectorXd& q, const Eigen::Matrix3Xd& f) {  // sum f_k . p_k(q), f fixed
     forwardKinematics(m, root, d, q);
@@ -304,7 +304,7 @@ TEST_P(TorquesOnRobots, PowerBalance) {
       contact_power += f.col(k).dot(v);
     }
     const Vector6<double> h = momentum(m, d, Vector3<double>(Vector3<double>::Zero()));
-    const double gravity_power = kGravity.dot(h.head<3>());  // M g . c'
+    const double gravity_power = detail::modelGravity(m).dot(h.head<3>());  // M g . c'
     const double joint_power = tau.dot(mo.qd(t));
     const double dKdt = (Kp - Km) / (2 * dt);
     EXPECT_NEAR(joint_power + contact_power + gravity_power, dKdt, 1e-6 * (1 + std::abs(joint_power)))

@@ -51,6 +51,7 @@
 #include "contacto/model/detail/small_ops.hpp"
 #include "contacto/model/dynamics.hpp"
 #include "contacto/model/fixed_root.hpp"
+#include "contacto/model/joint_torques.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 
@@ -269,10 +270,10 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
 
 /// Fills `out` (values and partial derivatives, see DynamicsDerivatives; everything but the
 /// contact torques) for the state in `data` (forwardKinematics with velocities and accelerations,
-/// or expandOnInterval), gravity `gravity`. No allocation.
+/// or expandOnInterval); gravity: the model's unless overridden. No allocation.
 template <class Scalar>
 void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
-                         DynamicsDerivatives<Scalar>& out, const Eigen::Vector3d& gravity = kGravity) {
+                         DynamicsDerivatives<Scalar>& out, const Eigen::Vector3d* gravity_override = nullptr) {
   using namespace spatial;
   using detail::cross;
   using S = Scalar;
@@ -283,6 +284,7 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   if (out.inertia.size() != nb || out.X.size() != ns || out.torqueInertial.size() != nq)
     throw NumericError("dynamicsDerivatives: workspace built for another model or root");
   const S zero(0.0);
+  const Eigen::Vector3d& gravity = gravity_override ? *gravity_override : detail::modelGravity(model);
   out.gravity = gravity;
   const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-gravity))};
 

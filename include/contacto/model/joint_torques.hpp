@@ -48,6 +48,9 @@ enum class TorqueTerms {
 
 namespace detail {
 
+/// The gravity the dynamics of `model` use (one place to follow the model layer's definition).
+inline const Eigen::Vector3d& modelGravity(const Model& /*model*/) { return kGravity; }
+
 /// Per-body wrench [m (c'' - g); m c x (c'' - g) + I^w w' + w x I^w w] (moments about the origin),
 /// with `inertial` selecting the c'', w', w terms (false: the gravity wrench's negative only).
 template <class S>
@@ -77,17 +80,19 @@ void bodyWrench(const Body& body, const Data<S>& data, std::size_t b, const Eige
 
 /// Generalized joint forces (size nq, Model::jointNames() order, URDF sign convention) of the
 /// motion in `data` with the world forces `forces` (3 x k, column k = force on the robot at
-/// `points[k]`) applied as external forces, gravity `gravity`. `terms` selects what enters (see
+/// `points[k]`) applied as external forces. `terms` selects what enters (see
 /// TorqueTerms; All and Inertial need forwardKinematics with velocities and accelerations). Forces
 /// on the root body do not change the torques; they enter `root_residual` (if not null), which
-/// receives d_f - sum_k [f_k; p_k x f_k], the free-flyer rows. tau must have size nq (NumericError
+/// receives d_f - sum_k [f_k; p_k x f_k], the free-flyer rows. Gravity: the model's, unless
+/// `gravity_override` points to another vector. tau must have size nq (NumericError
 /// otherwise), forces 3 x points.size(); both of the Data's scalar. No allocation.
 template <class Scalar, class DF, class DT>
 void jointTorques(const Model& model, const FixedRoot& root, Data<Scalar>& data, const std::vector<LinkPoint>& points,
                   const Eigen::MatrixBase<DF>& forces, const Eigen::MatrixBase<DT>& tau_out,
                   std::type_identity_t<Vector6<Scalar>>* root_residual = nullptr, TorqueTerms terms = TorqueTerms::All,
-                  const Eigen::Vector3d& gravity = kGravity) {
+                  const Eigen::Vector3d* gravity_override = nullptr) {
   using namespace detail;
+  const Eigen::Vector3d& gravity = gravity_override ? *gravity_override : modelGravity(model);
   auto& tau = const_cast<Eigen::MatrixBase<DT>&>(tau_out).derived();
   if (tau.size() != model.nq())
     throw NumericError("jointTorques: expected tau of size nq = " + std::to_string(model.nq()) + ", got " +

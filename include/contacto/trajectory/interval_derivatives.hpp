@@ -172,7 +172,7 @@ IntervalDerivatives<K>::IntervalDerivatives(const Model& model, const FixedRoot&
 /// once `out` is built.
 template <int K>
 void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpline& q, double s_a, double s_b,
-                           double duration, IntervalDerivatives<K>& out, const Eigen::Vector3d& gravity = kGravity) {
+                           double duration, IntervalDerivatives<K>& out) {
   const int nq = model.nq();
   const int p = q.degree();
   if (q.dimension() != nq || (p + 1) * nq != out.localColumns)
@@ -202,7 +202,7 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
   static const std::vector<LinkPoint> kNoPoints;
   expandOnInterval<K>(model, root, out.data, out.taylor, kNoPoints, out.expansion);
   DynamicsDerivatives<Jet<K>>& d = out.partials;
-  dynamicsDerivatives(model, root, out.data, d, gravity);
+  dynamicsDerivatives(model, root, out.data, d);
   constexpr int R = K + 1;
   const double dlambda = -2.0 / (duration * duration * duration);
   for (int i = 0; i < 6; ++i) {
