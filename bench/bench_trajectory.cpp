@@ -15,7 +15,9 @@
 #include "contacto/model/model.hpp"
 #include "contacto/model/posture.hpp"
 #include "contacto/trajectory/dual.hpp"
+#include "contacto/contact/contacts_yaml.hpp"
 #include "contacto/trajectory/interval_derivatives.hpp"
+#include "contacto/trajectory/interval_forces.hpp"
 
 namespace {
 
@@ -185,5 +187,52 @@ void BM_Traj_Hrp2DualControlPointsChunk6(benchmark::State& state) { dualChunks<6
 void BM_Traj_Hrp2DualPerInstantChunk3(benchmark::State& state) { dualChunks<3>(state, hrp2()); }
 BENCHMARK(BM_Traj_Hrp2DualControlPointsChunk6);
 BENCHMARK(BM_Traj_Hrp2DualPerInstantChunk3);
+
+}  // namespace
+
+namespace {
+
+// ---- the whole interval: kinematics, forces (f, u) and torques with every Jacobian -------------
+
+void intervalEverything(benchmark::State& state, const std::string& robot, bool torques) {
+  using namespace contacto;
+  const bool hrp2 = robot == "hrp2";
+  const Model m = Model::fromUrdfFile(robotFile(robot, robot + ".urdf"));
+  const Eigen::VectorXd q0 = loadPosture(m, robotFile(robot, "halfsitting.yaml"));
+  ContactSetOptions o;
+  o.mu = 0.7;
+  o.root = "RightFoot";
+  const ContactSet cs = loadContactSet(robotFile(robot, "contacts.yaml"), o);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = hrp2 ? 0.648702 : 0.8275;
+  const std::string foot = hrp2 ? "RLEG_LINK5" : "R_ANKLE_P_S";
+  const Eigen::Isometry3d pose = linkPoseFromBase(m, m.linkIndex(foot), base, q0);
+  const FixedRoot root(m, foot, pose);
+  const TrajectoryContacts tc(m, cs, pose);
+  Eigen::MatrixXd P(m.nq(), 16);
+  for (int i = 0; i < m.nq(); ++i)
+    for (int k = 0; k < 16; ++k) P(i, k) = q0[i] + 0.05 * std::sin(0.9 * i + 1.3 * k);
+  const BSpline q(5, BSpline::clampedUniformKnots(5, 16, 0.0, 1.0), P);  // 11 spans
+  Eigen::MatrixXd F = Eigen::MatrixXd::Constant(tc.reducedDimension, 14, 60.0);
+  const BSpline ft(3, BSpline::clampedUniformKnots(3, 14, 0.0, 1.0), F);  // 11 spans, same knots
+  IntervalDerivatives<K> kin(m, root, tc.points, q.degree());
+  IntervalForces<K> forces(tc, m.nq(), q.degree(), ft.degree());
+  const double sa = 2.0 / 11.0, sb = 3.0 / 11.0;
+  for (auto _ : state) {
+    expandWithDerivatives<K>(m, root, q, sa, sb, 2.2, kin);
+    forcesWithDerivatives<K>(m, root, tc, ft, sa, sb, kin, forces);
+    if (torques) torquesWithDerivatives<K>(m, root, forces.worldMatrix, kin);
+    benchmark::DoNotOptimize(forces.local_q[0].data());
+    benchmark::DoNotOptimize(kin.torque_x.data());
+  }
+  state.counters["q_columns"] = kin.localColumns;
+  state.counters["f_columns"] = forces.fColumns;
+}
+void BM_Traj_Hrp2IntervalForces(benchmark::State& state) { intervalEverything(state, "hrp2", false); }
+void BM_Traj_Hrp2IntervalForcesAndTorques(benchmark::State& state) { intervalEverything(state, "hrp2", true); }
+void BM_Traj_Jvrc1IntervalForcesAndTorques(benchmark::State& state) { intervalEverything(state, "jvrc1", true); }
+BENCHMARK(BM_Traj_Hrp2IntervalForces);
+BENCHMARK(BM_Traj_Hrp2IntervalForcesAndTorques);
+BENCHMARK(BM_Traj_Jvrc1IntervalForcesAndTorques);
 
 }  // namespace
