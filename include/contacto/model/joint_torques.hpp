@@ -49,7 +49,7 @@ enum class TorqueTerms {
 namespace detail {
 
 /// The gravity the dynamics of `model` use (one place to follow the model layer's definition).
-inline const Eigen::Vector3d& modelGravity(const Model& /*model*/) { return kGravity; }
+inline const Eigen::Vector3d& modelGravity(const Model& model) { return model.gravity(); }
 
 /// Per-body wrench [m (c'' - g); m c x (c'' - g) + I^w w' + w x I^w w] (moments about the origin),
 /// with `inertial` selecting the c'', w', w terms (false: the gravity wrench's negative only).
