@@ -56,7 +56,7 @@ contacto_add_layer(nlp         DEPS contacto_core PkgConfig::IPOPT)
 contacto_add_layer(sip         DEPS contacto_constraints contacto_nlp)
 contacto_add_layer(forces      DEPS contacto_contact contacto_sip contacto_motion)
 contacto_add_layer(trajectory  DEPS contacto_model contacto_spline contacto_motion contacto_contact contacto_sip)
-contacto_add_layer(io          DEPS contacto_forces yaml-cpp nlohmann_json::nlohmann_json)
+contacto_add_layer(io          DEPS contacto_forces contacto_trajectory yaml-cpp nlohmann_json::nlohmann_json)
 contacto_add_layer(study       DEPS contacto_io)
 contacto_add_layer(viewer      DEPS contacto_io urdfdom::urdfdom_model)
 # The viewer page's own HTML / CSS / JavaScript, compiled into the library (one self-contained file).
@@ -72,6 +72,10 @@ add_library(contacto::contacto ALIAS contacto)
 
 if(CONTACTO_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+# The trajectory problem's solve test checks its forces with the force layer's exact evaluator.
+if(TARGET contacto_trajectory_tests)
+  target_link_libraries(contacto_trajectory_tests PRIVATE contacto_forces)
 endif()
 # The motion tests also run the built `contacto motion` command (tests/motion/test_cli_motion.cpp).
 if(TARGET contacto_cli AND TARGET contacto_motion_tests)

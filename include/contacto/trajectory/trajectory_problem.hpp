@@ -1,0 +1,235 @@
+#pragma once
+/// \file
+/// The trajectory optimization problem (issue 12, TRAJECTORY.md): the joint motion, the contact
+/// forces and (later) the duration as variables of one NLP, every semi-infinite constraint held on
+/// every interval through the exchange driver (sip::solveByExchange).
+///
+/// Variables (nlp::VariableLayout):
+///   "C_q"  the free joint control points P_3 .. P_{n-1} (nq each); P_0 = P_1 = P_2 = q0 are fixed,
+///          which is "start at rest from q0" exactly (Q_s(0) = Q_ss(0) = 0 on a clamped spline);
+///   "C_f"  the f~ control points (D = 3k - 6 each) in units of W = weight / k (so that both
+///          blocks are O(1) for the L-BFGS Hessian), f = Y d_f(q, q', q'') + Z(q) W C_f (eq. 11).
+/// The duration T is fixed (settings.duration).
+///
+/// Semi-infinite families (one slot per interval and function; rows at the exchange's cuts, each
+/// the truncated order-K Taylor model of the function at the cut's tau, scaled to O(1)):
+///   friction  per point: the normal force u_n / W >= 0 and the cone through its tangent plane at
+///             the cut's direction (mu u_n - cos th u_1 - sin th u_2) / W >= 0 (ExactCone), or the
+///             4 faces of the inscribed pyramid (Pyramid); W = weight / k;
+///   torque    per actuated joint with a finite effort limit: 1 -+ tau_j / (scale tau_max,j) >= 0;
+///   drift     per non-root surface, 3 points x 3 axes: 1 -+ (p_a(t) - p_a(0)) / eps >= 0.
+/// Fixed rows (every round): joint velocity limits on the control points of Q_s (linear; by the
+/// convex-hull property of B-splines a sufficient condition for |q'| <= scale v_max at every
+/// instant), rest at the end (P_{n-1} = P_{n-2} = P_{n-3}, exact: Q_s(1) = Q_ss(1) = 0) and the CoM
+/// goal |CoM(Q(1)) - CoM(q0) - offset|_inf <= tol. Joint position limits are the bounds of C_q
+/// (convex hull again: sufficient at every instant).
+///
+/// Cost (each term exact in C_f and C_q up to the Taylor truncation of the integrands):
+///   w_f  int |f|^2 dt / (W^2 k)  +  w_tau int sum_j (tau_j / tau_max,j)^2 dt / nq'  +  w_jerk int |q'''|^2 dt
+/// the first two by Gauss–Legendre on each interval's Taylor models, the jerk exactly (Gram matrix).
+///
+/// Derivatives: exact first derivatives of every row and cost term (IntervalDerivatives,
+/// IntervalForces: analytic, tests against central differences). Hessian strategy (chosen by
+/// measurement, docs/trajectory.md): Gauss–Newton of the cost (sum over quadrature nodes of
+/// 2 w g g^T: exact in the f~ block, where the integrands are linear, and for the jerk), the
+/// constraints' curvature neglected; IPOPT's L-BFGS is the alternative (TrajectoryHessian).
+/// C_f is in units of W so that both blocks are O(1).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "contacto/contact/contact_set.hpp"
+#include "contacto/contact/friction.hpp"
+#include "contacto/model/fixed_root.hpp"
+#include "contacto/model/model.hpp"
+#include "contacto/nlp/problem.hpp"
+#include "contacto/nlp/progress.hpp"
+#include "contacto/nlp/solver_settings.hpp"
+#include "contacto/sip/exchange.hpp"
+#include "contacto/spline/bspline.hpp"
+#include "contacto/trajectory/interval_derivatives.hpp"
+#include "contacto/trajectory/interval_forces.hpp"
+#include "contacto/trajectory/trajectory_check.hpp"
+
+namespace contacto {
+
+/// Taylor order of the trajectory problem's interval models.
+inline constexpr int kTrajectoryOrder = 5;
+
+/// The Hessian given to IPOPT.
+enum class TrajectoryHessian {
+  LimitedMemory,  ///< IPOPT's L-BFGS for every block
+  GaussNewton,    ///< the cost's Gauss–Newton Hessian (exact for the jerk and the f~ block; the
+                  ///< q-block without second derivatives of f and tau), constraint curvature neglected
+};
+
+struct TrajectorySettings {
+  int intervals = 11;      ///< intervals = knot spans of both splines (uniform in normalized time)
+  int joint_degree = 5;    ///< degree of Q (>= 3: q''' is integrated)
+  int force_degree = 3;    ///< degree of f~
+  double duration = 2.2;   ///< T [s] (fixed)
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  ///< CoM(T) - CoM(0) [m]
+  double com_tolerance = 1e-3;                           ///< per axis [m]
+  double drift_tolerance = 1e-4;                         ///< eps [m] of the non-root surfaces
+  TrajectoryLimitSettings limits;                        ///< which limits, and their scales
+  FrictionModel friction = FrictionModel::ExactCone;
+  double weight_force = 1.0, weight_torque = 0.0, weight_jerk = 1e-4;
+  /// Margin tolerance of every family, in its scaled units (friction: fraction of W; torque: of the
+  /// limit; drift: of eps).
+  double exchange_tolerance = 1e-6;
+  TrajectoryHessian hessian = TrajectoryHessian::GaussNewton;
+  sip::ExchangeSettings exchange;
+  nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
+};
+
+/// Everything that does not change during the solve (built once; shared by the components).
+struct TrajectorySetup {
+  TrajectorySetup(const Model& model, FixedRoot root, ContactSet contacts, Eigen::VectorXd q0,
+                  const TrajectorySettings& settings);
+
+  const Model& model;
+  FixedRoot root;
+  ContactSet contactSet;
+  TrajectoryContacts contacts;
+  Eigen::VectorXd q0;
+  TrajectorySettings settings;
+  int nq = 0, jointControlPoints = 0, forceControlPoints = 0;
+  static constexpr int kFixedFront = 3;  ///< P_0..P_2 = q0
+  std::vector<double> knotsQ, knotsF;
+  std::vector<double> cuts;  ///< interval boundaries in normalized time
+  double forceScale = 1.0;   ///< W = weight / k [N]
+  /// Held points (indices into contacts.points) and their positions at q0 (world).
+  std::vector<int> heldPoints;
+  Eigen::Matrix3Xd heldStart;
+  Eigen::Vector3d comTarget;
+  std::vector<int> torqueJoints;  ///< joints with a finite, positive effort limit (when enforced)
+  /// Initial f~ (a static, Newton–Euler-consistent minimum-norm distribution at q0), D values.
+  Eigen::VectorXd initialForce;
+
+  int intervalCount() const { return static_cast<int>(cuts.size()) - 1; }
+  Eigen::Index jointVariables() const { return static_cast<Eigen::Index>(jointControlPoints - kFixedFront) * nq; }
+  Eigen::Index forceVariables() const {
+    return static_cast<Eigen::Index>(forceControlPoints) * contacts.reducedDimension;
+  }
+};
+
+/// The splines and interval models at one x (the shared cache of every component and family).
+class TrajectoryEvaluation {
+ public:
+  using Kin = IntervalDerivatives<kTrajectoryOrder>;
+  using Forces = IntervalForces<kTrajectoryOrder>;
+  explicit TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup> setup);
+
+  const TrajectorySetup& setup() const { return *setup_; }
+  /// Offsets of C_q and C_f in x (from the layout: the components call it in linkWithVariables).
+  void link(const nlp::VariableLayout& vars);
+  /// Recomputes every interval at x unless x is the last one. No allocation.
+  void update(Eigen::Ref<const Eigen::VectorXd> x);
+  /// Global column of local joint column `local` of interval i, or -1 for a fixed control point.
+  Eigen::Index qColumn(int interval, int local) const;
+  Eigen::Index fColumn(int interval, int local) const;
+  Eigen::Index qOffset() const { return qOffset_; }
+  Eigen::Index fOffset() const { return fOffset_; }
+
+  const Kin& kin(int i) const { return *kin_[static_cast<std::size_t>(i)]; }
+  const Forces& forces(int i) const { return *forces_[static_cast<std::size_t>(i)]; }
+  const BSpline& jointSpline() const { return Q_; }
+  const BSpline& forceSpline() const { return F_; }
+  /// x of the splines' current values (the solve's start point: q0 held, the static forces).
+  Eigen::VectorXd initialPoint() const;
+  int updates() const { return updates_; }
+
+ private:
+  std::shared_ptr<const TrajectorySetup> setup_;
+  Eigen::Index qOffset_ = 0, fOffset_ = 0;
+  BSpline Q_, F_;
+  Eigen::MatrixXd P_, PF_;
+  std::vector<std::unique_ptr<Kin>> kin_;
+  std::vector<std::unique_ptr<Forces>> forces_;
+  Eigen::VectorXd lastX_;
+  int updates_ = 0;
+};
+
+/// Which semi-infinite constraint a family's slots hold.
+enum class TrajectoryFamilyKind { Friction, Torque, Drift };
+
+/// One family (friction, torque or drift) for the exchange driver: slots in (interval, item,
+/// function) order; margins in the family's scaled units.
+class TrajectoryFamily final : public sip::SemiInfiniteFamily {
+ public:
+  struct Slot {
+    int interval = 0;
+    int item = 0;      ///< friction: point; torque: joint; drift: held point * 3 + axis
+    int function = 0;  ///< friction: FrictionFunction; torque / drift: +1 (upper) or -1 (lower)
+  };
+  TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluation& evaluation);
+
+  TrajectoryFamilyKind kind() const { return kind_; }
+  std::string_view name() const override;
+  std::size_t slotCount() const override { return slots_.size(); }
+  double halfWidth(std::size_t slot) const override;
+  double tolerance() const override { return evaluation_.setup().settings.exchange_tolerance; }
+  void initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cut>& cuts) const override;
+  void scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, const CandidateVisitor& visit) const override;
+  const std::vector<Slot>& slots() const { return slots_; }
+
+  /// The linear form of a row: value = offset + sum_a weights[a] * (jet a of the quantity)(tau),
+  /// scaled. Quantities: friction u of the point (3 jets); torque tau_j (1); drift p_a (1).
+  void rowValue(const Slot& slot, const sip::Cut& cut, double& value) const;
+  /// Value and gradient w.r.t. the interval's local columns (joint: qColumns, force: fColumns).
+  void rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
+                   Eigen::Ref<Eigen::VectorXd> gf) const;
+  /// Whether the rows depend on C_f.
+  bool dependsOnForces() const { return kind_ != TrajectoryFamilyKind::Drift; }
+
+ private:
+  struct Form {
+    double offset = 0.0, scale = 1.0;
+    Eigen::Vector3d weights = Eigen::Vector3d::Zero();
+    int components = 1;
+  };
+  Form form(const Slot& slot, const sip::Cut& cut) const;
+  /// Jet coefficient (component a, order m) and the rows of its Jacobians.
+  double coefficient(const Slot& slot, int a, int m) const;
+  /// Scaled margin polynomial of a linear form (coefficients in tau, K + 1).
+  void marginPolynomial(const Slot& slot, const sip::Cut& cut, double* c) const;
+  void scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const;
+
+  TrajectoryFamilyKind kind_;
+  TrajectoryEvaluation& evaluation_;
+  std::vector<Slot> slots_;
+};
+
+/// The finite NLP of one exchange round: the cut rows of every family in CutSet order, then the
+/// fixed rows (velocity limits, rest at the end, CoM goal); the cost terms.
+class TrajectorySubproblem final : public sip::ExchangeSubproblem {
+ public:
+  TrajectorySubproblem(TrajectoryEvaluation& evaluation, std::vector<const TrajectoryFamily*> families);
+  nlp::Problem& assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) override;
+
+ private:
+  TrajectoryEvaluation& evaluation_;
+  std::vector<const TrajectoryFamily*> families_;
+  std::unique_ptr<nlp::Problem> problem_;
+};
+
+struct TrajectoryResult {
+  sip::ExchangeResult exchange;  ///< status, iterations, rounds, cuts, x
+  std::optional<BSpline> q;       ///< Q(s), normalized time
+  std::optional<BSpline> ftilde;  ///< f~(s), normalized time
+  double duration = 0.0;
+  double setup_time_s = 0.0;
+  std::vector<std::string> familyNames;
+};
+
+/// The families of a setup, in row order (friction, torque if enforced, drift if any non-root surface).
+std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(TrajectoryEvaluation& evaluation);
+
+/// Solves the problem by exchange from q0 held still and the static forces.
+TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup,
+                                    const nlp::ProgressCallback& progress = {});
+
+}  // namespace contacto

@@ -1,0 +1,792 @@
+#include "contacto/trajectory/trajectory_problem.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <utility>
+
+#include "contacto/core/error.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/dynamics.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/motion/whole_body_ik.hpp"
+#include "contacto/nlp/constraint_set.hpp"
+#include "contacto/nlp/cost_term.hpp"
+#include "contacto/nlp/solve.hpp"
+#include "contacto/poly/interval_minimum.hpp"
+#include "contacto/poly/polynomial.hpp"
+#include "contacto/spline/gauss_legendre.hpp"
+#include "contacto/trajectory/spline_costs.hpp"
+
+namespace contacto {
+
+namespace {
+constexpr int K = kTrajectoryOrder;
+constexpr int R = K + 1;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double power(double x, int m) {
+  double r = 1.0;
+  for (int i = 0; i < m; ++i) r *= x;
+  return r;
+}
+}  // namespace
+
+// ---- setup --------------------------------------------------------------------------------------
+
+TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSet contacts_, Eigen::VectorXd q0_,
+                                 const TrajectorySettings& settings_)
+    : model(model_),
+      root(std::move(root_)),
+      contactSet(std::move(contacts_)),
+      contacts(model_, contactSet, root.rootLinkPose()),
+      q0(std::move(q0_)),
+      settings(settings_),
+      nq(model_.nq()) {
+  const TrajectorySettings& s = settings;
+  if (s.intervals < 1 || s.intervals > 200) throw InputError("trajectory: intervals must be in 1..200");
+  if (s.joint_degree < 3 || s.joint_degree > 7) throw InputError("trajectory: joint degree must be in 3..7");
+  if (s.force_degree < 1 || s.force_degree > 7) throw InputError("trajectory: force degree must be in 1..7");
+  if (!(s.duration > 0.0) || !std::isfinite(s.duration)) throw InputError("trajectory: duration must be > 0");
+  if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
+  if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
+  if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
+  jointControlPoints = s.intervals + s.joint_degree;
+  forceControlPoints = s.intervals + s.force_degree;
+  if (jointControlPoints < kFixedFront + 3) throw InputError("trajectory: too few joint control points");
+  knotsQ = BSpline::clampedUniformKnots(s.joint_degree, jointControlPoints, 0.0, 1.0);
+  knotsF = BSpline::clampedUniformKnots(s.force_degree, forceControlPoints, 0.0, 1.0);
+  for (int i = 0; i <= s.intervals; ++i) cuts.push_back(static_cast<double>(i) / s.intervals);
+  const int k = static_cast<int>(contacts.points.size());
+  forceScale = model.totalMass() * model.gravity().norm() / k;
+
+  Data<double> d(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nq);
+  const Vector6<double> df = newtonEulerWrench(model, root, d, q0, zero, zero);
+  comTarget = centerOfMass(model, d) + s.com_offset;
+  // Held points: three per non-root surface (the drift check's points).
+  for (Eigen::Index sfc = 0; sfc < contactSet.surfaceCount(); ++sfc) {
+    if (sfc == contactSet.rootIndex()) continue;
+    const std::vector<int> idx = driftCheckPoints(contactSet.surface(sfc));
+    for (int j : idx) {
+      // contacts.points is in parametrization order: find the point of surface sfc, index j.
+      int found = -1, count = 0;
+      for (std::size_t p = 0; p < contacts.points.size(); ++p)
+        if (contacts.surface[p] == static_cast<int>(sfc)) {
+          if (count == j) found = static_cast<int>(p);
+          ++count;
+        }
+      if (found < 0) throw LogicError("trajectory: held point not found");
+      heldPoints.push_back(found);
+    }
+  }
+  heldStart.resize(3, static_cast<Eigen::Index>(heldPoints.size()));
+  for (std::size_t h = 0; h < heldPoints.size(); ++h)
+    heldStart.col(static_cast<Eigen::Index>(h)) =
+        pointPosition(model, d, contacts.points[static_cast<std::size_t>(heldPoints[h])]);
+  if (s.limits.torques)
+    for (int c = 0; c < nq; ++c) {
+      const double e = model.effortLimits()[c];
+      if (std::isfinite(e) && e > 0.0) torqueJoints.push_back(c);
+    }
+  // Static minimum-norm forces consistent with Newton–Euler at q0: f~ = argmin |Y d_f + Z f~|.
+  const int kf = contacts.rootPoints;
+  Eigen::Matrix3Xd moving(3, k - kf);
+  for (int j = 0; j < k - kf; ++j) moving.col(j) = pointPosition(model, d, contacts.points[static_cast<std::size_t>(kf + j)]);
+  Eigen::MatrixXd Z(3 * k, contacts.reducedDimension);
+  contacts.fed.nullSpaceMatrix(moving, Z);
+  Eigen::VectorXd y(3 * k);
+  contacts.fed.particularForces(df, y);
+  initialForce = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
+}
+
+// ---- evaluation ---------------------------------------------------------------------------------
+
+TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup> setup)
+    : setup_(std::move(setup)),
+      Q_(setup_->settings.joint_degree, setup_->knotsQ, setup_->q0.replicate(1, setup_->jointControlPoints)),
+      F_(setup_->settings.force_degree, setup_->knotsF,
+         setup_->initialForce.replicate(1, setup_->forceControlPoints)) {
+  const TrajectorySetup& s = *setup_;
+  P_ = Q_.controlPoints();
+  PF_ = F_.controlPoints();
+  for (int i = 0; i < s.intervalCount(); ++i) {
+    kin_.push_back(std::make_unique<Kin>(s.model, s.root, s.contacts.points, Q_.degree()));
+    forces_.push_back(std::make_unique<Forces>(s.contacts, s.nq, Q_.degree(), F_.degree()));
+  }
+  qOffset_ = 0;
+  fOffset_ = s.jointVariables();
+  update(initialPoint());
+}
+
+void TrajectoryEvaluation::link(const nlp::VariableLayout& vars) {
+  qOffset_ = vars.block("C_q").offset;
+  fOffset_ = vars.block("C_f").offset;
+  lastX_.resize(0);  // the next update recomputes (offsets may have moved)
+}
+
+Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
+  const TrajectorySetup& s = *setup_;
+  Eigen::VectorXd x(s.jointVariables() + s.forceVariables());
+  const int nq = s.nq, D = s.contacts.reducedDimension;
+  for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
+    x.segment(static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq) = P_.col(cp);
+  for (int cp = 0; cp < s.forceControlPoints; ++cp)
+    x.segment(s.jointVariables() + static_cast<Eigen::Index>(cp) * D, D) = PF_.col(cp) / s.forceScale;
+  return x;
+}
+
+void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
+  if (lastX_.size() == x.size() && lastX_ == x) return;
+  const TrajectorySetup& s = *setup_;
+  if (!x.allFinite()) throw NumericError("trajectory: non-finite variables");
+  lastX_ = x;
+  const int nq = s.nq, D = s.contacts.reducedDimension;
+  for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
+    P_.col(cp) = x.segment(qOffset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq);
+  Q_.setControlPoints(P_);
+  for (int cp = 0; cp < s.forceControlPoints; ++cp)
+    PF_.col(cp) = s.forceScale * x.segment(fOffset_ + static_cast<Eigen::Index>(cp) * D, D);
+  F_.setControlPoints(PF_);
+  for (int i = 0; i < s.intervalCount(); ++i) {
+    const double sa = s.cuts[static_cast<std::size_t>(i)], sb = s.cuts[static_cast<std::size_t>(i) + 1];
+    Kin& kin = *kin_[static_cast<std::size_t>(i)];
+    Forces& f = *forces_[static_cast<std::size_t>(i)];
+    expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, s.settings.duration, kin);
+    forcesWithDerivatives<K>(s.model, s.root, s.contacts, F_, sa, sb, kin, f);
+    torquesWithDerivatives<K>(s.model, s.root, f.worldMatrix, kin);
+  }
+  ++updates_;
+}
+
+Eigen::Index TrajectoryEvaluation::qColumn(int interval, int local) const {
+  const int nq = setup_->nq;
+  const int cp = kin(interval).basis.first + local / nq;
+  if (cp < TrajectorySetup::kFixedFront) return -1;
+  return qOffset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq + local % nq;
+}
+
+Eigen::Index TrajectoryEvaluation::fColumn(int interval, int local) const {
+  return fOffset_ + static_cast<Eigen::Index>(forces(interval).forceBasis.first) * setup_->contacts.reducedDimension +
+         local;
+}
+
+// ---- families -----------------------------------------------------------------------------------
+
+TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluation& evaluation)
+    : kind_(kind), evaluation_(evaluation) {
+  const TrajectorySetup& s = evaluation.setup();
+  for (int i = 0; i < s.intervalCount(); ++i) {
+    switch (kind) {
+      case TrajectoryFamilyKind::Friction:
+        for (int p = 0; p < static_cast<int>(s.contacts.points.size()); ++p)
+          for (FrictionFunction fn : frictionFunctions(s.settings.friction)) slots_.push_back({i, p, static_cast<int>(fn)});
+        break;
+      case TrajectoryFamilyKind::Torque:
+        for (int c : s.torqueJoints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
+        break;
+      case TrajectoryFamilyKind::Drift:
+        for (int h = 0; h < static_cast<int>(s.heldPoints.size()) * 3; ++h)
+          slots_.push_back({i, h, +1}), slots_.push_back({i, h, -1});
+        break;
+    }
+  }
+}
+
+std::string_view TrajectoryFamily::name() const {
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction: return "friction";
+    case TrajectoryFamilyKind::Torque: return "torque";
+    case TrajectoryFamilyKind::Drift: return "drift";
+  }
+  return "?";
+}
+
+double TrajectoryFamily::halfWidth(std::size_t slot) const {
+  return evaluation_.kin(slots_[slot].interval).basis.halfWidth;
+}
+
+TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& cut) const {
+  const TrajectorySetup& s = evaluation_.setup();
+  Form f;
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction: {
+      const auto fn = static_cast<FrictionFunction>(slot.function);
+      const double mu = s.contacts.mu[static_cast<std::size_t>(slot.item)];
+      f.components = 3;
+      f.scale = 1.0 / s.forceScale;
+      f.weights = fn == FrictionFunction::Cone ? coneTangentPlaneWeights(mu, cut.hasDirection() ? cut.direction : 0.0)
+                                               : frictionWeights(fn, mu);
+      break;
+    }
+    case TrajectoryFamilyKind::Torque: {
+      const double limit = s.settings.limits.torque_scale * s.model.effortLimits()[slot.item];
+      f.offset = 1.0;
+      f.weights[0] = -slot.function / limit;
+      break;
+    }
+    case TrajectoryFamilyKind::Drift: {
+      const int h = slot.item / 3, a = slot.item % 3;
+      const double eps = s.settings.drift_tolerance;
+      f.offset = 1.0 + slot.function * s.heldStart(a, h) / eps;
+      f.weights[0] = -slot.function / eps;
+      break;
+    }
+  }
+  return f;
+}
+
+double TrajectoryFamily::coefficient(const Slot& slot, int a, int m) const {
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction: return evaluation_.forces(slot.interval).local[static_cast<std::size_t>(slot.item)][a][m];
+    case TrajectoryFamilyKind::Torque: return evaluation_.kin(slot.interval).torque[slot.item][m];
+    case TrajectoryFamilyKind::Drift: {
+      const int h = slot.item / 3, ax = slot.item % 3;
+      const int p = evaluation_.setup().heldPoints[static_cast<std::size_t>(h)];
+      return evaluation_.kin(slot.interval).points[static_cast<std::size_t>(p)][ax][m];
+    }
+  }
+  return 0.0;
+}
+
+void TrajectoryFamily::marginPolynomial(const Slot& slot, const sip::Cut& cut, double* c) const {
+  const Form f = form(slot, cut);
+  for (int m = 0; m <= K; ++m) {
+    double v = m == 0 ? f.offset : 0.0;
+    for (int a = 0; a < f.components; ++a) v += f.weights[a] * coefficient(slot, a, m);
+    c[m] = f.scale * v;
+  }
+}
+
+void TrajectoryFamily::rowValue(const Slot& slot, const sip::Cut& cut, double& value) const {
+  double c[R];
+  marginPolynomial(slot, cut, c);
+  value = poly::evaluate(std::span<const double>(c, R), cut.tau);
+}
+
+void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
+                                   Eigen::Ref<Eigen::VectorXd> gf) const {
+  const Form f = form(slot, cut);
+  gq.setZero();
+  gf.setZero();
+  double pw[R];
+  for (int m = 0; m <= K; ++m) pw[m] = power(cut.tau, m);
+  const TrajectoryEvaluation::Kin& kin = evaluation_.kin(slot.interval);
+  const TrajectoryEvaluation::Forces& F = evaluation_.forces(slot.interval);
+  const TrajectorySetup& st = evaluation_.setup();  // C_f is in units of W
+  for (int a = 0; a < f.components; ++a) {
+    const double w = f.scale * f.weights[a];
+    if (w == 0.0) continue;
+    for (int m = 0; m <= K; ++m) {
+      const double c = w * pw[m];
+      switch (kind_) {
+        case TrajectoryFamilyKind::Friction: {
+          const auto p = static_cast<std::size_t>(slot.item);
+          gq += c * F.local_q[p].row(a * R + m).transpose();
+          gf += (c * st.forceScale) * F.local_f[p].row(a * R + m).transpose();
+          break;
+        }
+        case TrajectoryFamilyKind::Torque:
+          gq += c * kin.torque_x.row(slot.item * R + m).transpose();
+          gf += (c * st.forceScale) * F.torque_f.row(slot.item * R + m).transpose();
+          break;
+        case TrajectoryFamilyKind::Drift: {
+          const int h = slot.item / 3, ax = slot.item % 3;
+          const auto p = static_cast<std::size_t>(evaluation_.setup().heldPoints[static_cast<std::size_t>(h)]);
+          gq += c * kin.points_x[p].row(ax * R + m).transpose();
+          break;
+        }
+      }
+    }
+  }
+}
+
+void TrajectoryFamily::initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cut>& cuts) const {
+  evaluation_.update(x);
+  cuts.clear();
+  for (const Slot& slot : slots_) {
+    sip::Cut cut;
+    cut.tau = 0.0;
+    if (kind_ == TrajectoryFamilyKind::Friction && static_cast<FrictionFunction>(slot.function) == FrictionFunction::Cone) {
+      const double u1 = coefficient(slot, 0, 0), u2 = coefficient(slot, 1, 0);
+      cut.direction = std::atan2(u2, u1);
+    }
+    cuts.push_back(cut);
+  }
+}
+
+void TrajectoryFamily::scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const {
+  const Slot& slot = slots_[s];
+  const double h = halfWidth(s);
+  out.clear();
+  const bool cone =
+      kind_ == TrajectoryFamilyKind::Friction && static_cast<FrictionFunction>(slot.function) == FrictionFunction::Cone;
+  if (!cone) {
+    double c[R];
+    marginPolynomial(slot, sip::Cut{}, c);
+    const std::span<const double> cs(c, R);
+    const poly::IntervalMinimum lo = poly::intervalMinimum(cs, -h, h);
+    out.push_back({sip::Cut{lo.argmin}, lo.value, true});
+    if (rule == sip::ExchangeRule::EveryCriticalPoint) {
+      double crit[R];
+      const int n = poly::criticalPoints(cs, -h, h, std::span<double>(crit, R));
+      for (double t : {-h, h}) out.push_back({sip::Cut{t}, poly::evaluate(cs, t), true});
+      for (int j = 0; j < n; ++j) out.push_back({sip::Cut{crit[j]}, poly::evaluate(cs, crit[j]), true});
+    }
+    return;
+  }
+  // Cone margin (mu u_n - |u_t|) / W: candidates at the critical points of the untruncated product
+  // mu^2 u_n^2 - |u_t|^2, both ends and uniform samples; a cut faces u_t there.
+  const TrajectorySetup& st = evaluation_.setup();
+  const double mu = st.contacts.mu[static_cast<std::size_t>(slot.item)];
+  Eigen::Matrix<double, 3, R> u;
+  for (int a = 0; a < 3; ++a)
+    for (int m = 0; m <= K; ++m) u(a, m) = coefficient(slot, a, m);
+  double prod[2 * K + 1];
+  frictionCoefficients(FrictionFunction::Cone, mu, u, std::span<double>(prod, 2 * K + 1));
+  double crit[2 * K + 1];
+  const int n = poly::criticalPoints(std::span<const double>(prod, 2 * K + 1), -h, h, std::span<double>(crit, 2 * K + 1));
+  auto candidate = [&](double t, bool critical) {
+    Eigen::Vector3d v;
+    for (int a = 0; a < 3; ++a) {
+      double acc = 0.0;
+      for (int m = K; m >= 0; --m) acc = acc * t + u(a, m);
+      v[a] = acc;
+    }
+    sip::Candidate c;
+    c.cut.tau = t;
+    c.cut.direction = std::atan2(v[1], v[0]);
+    c.margin = (mu * v[2] - std::hypot(v[0], v[1])) / st.forceScale;
+    c.critical = critical;
+    out.push_back(c);
+  };
+  candidate(-h, true);
+  candidate(h, true);
+  for (int j = 0; j < n; ++j) candidate(crit[j], true);
+  constexpr int kSamples = 8;
+  for (int j = 1; j < kSamples; ++j) candidate(-h + 2.0 * h * j / kSamples, false);
+  if (rule == sip::ExchangeRule::WorstPoint) {
+    auto lowest = std::min_element(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.margin < b.margin; });
+    const sip::Candidate best = *lowest;
+    out.assign(1, best);
+  }
+}
+
+void TrajectoryFamily::scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, const CandidateVisitor& visit) const {
+  evaluation_.update(x);
+  std::vector<sip::Candidate> candidates;
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    scanSlot(s, rule, candidates);
+    visit(s, candidates);
+  }
+}
+
+std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(TrajectoryEvaluation& evaluation) {
+  std::vector<std::unique_ptr<TrajectoryFamily>> f;
+  f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Friction, evaluation));
+  if (!evaluation.setup().torqueJoints.empty())
+    f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Torque, evaluation));
+  if (!evaluation.setup().heldPoints.empty())
+    f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Drift, evaluation));
+  return f;
+}
+
+// ---- components ---------------------------------------------------------------------------------
+
+namespace {
+
+bool gaussNewton(const TrajectoryEvaluation& e) { return e.setup().settings.hessian == TrajectoryHessian::GaussNewton; }
+
+/// One row per cut of every family, in CutSet order.
+class CutRows final : public nlp::ConstraintSet {
+ public:
+  struct Row {
+    const TrajectoryFamily* family;
+    TrajectoryFamily::Slot slot;
+    sip::Cut cut;
+  };
+  CutRows(TrajectoryEvaluation& e, std::vector<Row> rows)
+      : nlp::ConstraintSet("cuts", Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size())),
+                           Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), kInf)),
+        e_(e), rows_(std::move(rows)) {
+    const auto& s = e.setup();
+    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
+    gq_.resize(qc);
+    gf_.resize(fc);
+  }
+  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (std::size_t r = 0; r < rows_.size(); ++r) rows_[r].family->rowValue(rows_[r].slot, rows_[r].cut, g[static_cast<Eigen::Index>(r)]);
+  }
+  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const int i = rows_[r].slot.interval;
+      for (Eigen::Index c = 0; c < gq_.size(); ++c)
+        if (e_.qColumn(i, static_cast<int>(c)) >= 0) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
+      if (rows_[r].family->dependsOnForces())
+        for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
+    }
+  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
+    Eigen::Index n = 0;
+    for (const Row& row : rows_) {
+      row.family->rowGradient(row.slot, row.cut, gq_, gf_);
+      const int i = row.slot.interval;
+      for (Eigen::Index c = 0; c < gq_.size(); ++c)
+        if (e_.qColumn(i, static_cast<int>(c)) >= 0) values[n++] = gq_[c];
+      if (row.family->dependsOnForces())
+        for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
+    }
+  }
+  // Gauss–Newton strategy: the rows' curvature is neglected (empty Hessian block).
+  bool hasHessian() const override { return gaussNewton(e_); }
+
+ private:
+  TrajectoryEvaluation& e_;
+  std::vector<Row> rows_;
+  mutable Eigen::VectorXd gq_, gf_;  // scratch
+};
+
+/// |Q_s control points| <= scale v_max T per joint with a finite velocity limit (linear, scaled to +-1).
+class VelocityRows final : public nlp::ConstraintSet {
+ public:
+  struct Row {
+    int cp, joint;  // derivative control point i: p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})
+    double factor;  // p / (knot difference) / (v_max T)
+  };
+  VelocityRows(TrajectoryEvaluation& e, std::vector<Row> rows)
+      : nlp::ConstraintSet("velocity_limits", Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), -1.0),
+                           Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), 1.0)),
+        e_(e), rows_(std::move(rows)) {}
+  static std::vector<Row> build(const TrajectorySetup& s) {
+    std::vector<Row> rows;
+    if (!s.settings.limits.velocities) return rows;
+    const int p = s.settings.joint_degree;
+    for (int i = 0; i + 1 < s.jointControlPoints; ++i) {
+      if (i + 1 < TrajectorySetup::kFixedFront) continue;  // both fixed (= q0): zero
+      const double dk = s.knotsQ[static_cast<std::size_t>(i + p + 1)] - s.knotsQ[static_cast<std::size_t>(i + 1)];
+      for (int c = 0; c < s.nq; ++c) {
+        const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[c];
+        if (!std::isfinite(v) || !(v > 0.0)) continue;
+        rows.push_back({i, c, p / dk / (v * s.settings.duration)});
+      }
+    }
+    return rows;
+  }
+  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
+    const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const Row& w = rows_[r];
+      g[static_cast<Eigen::Index>(r)] = w.factor * (P(w.joint, w.cp + 1) - P(w.joint, w.cp));
+    }
+  }
+  Eigen::Index column(int cp, int joint) const {
+    return cp < TrajectorySetup::kFixedFront
+               ? -1
+               : e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * e_.setup().nq + joint;
+  }
+  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const Row& w = rows_[r];
+      if (column(w.cp, w.joint) >= 0) pattern.add(static_cast<Eigen::Index>(r), column(w.cp, w.joint));
+      pattern.add(static_cast<Eigen::Index>(r), column(w.cp + 1, w.joint));
+    }
+  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
+    Eigen::Index n = 0;
+    for (const Row& w : rows_) {
+      if (column(w.cp, w.joint) >= 0) values[n++] = -w.factor;
+      values[n++] = w.factor;
+    }
+  }
+
+ private:
+  TrajectoryEvaluation& e_;
+  std::vector<Row> rows_;
+};
+
+/// Rest at the end (P_{n-3} - P_{n-1} = 0, P_{n-2} - P_{n-1} = 0) and the CoM goal at Q(1) = P_{n-1}.
+class EndRows final : public nlp::ConstraintSet {
+ public:
+  explicit EndRows(TrajectoryEvaluation& e)
+      : nlp::ConstraintSet("end", bounds(e.setup(), -1.0), bounds(e.setup(), 1.0)),
+        e_(e), data_(e.setup().model), jc_(3, e.setup().nq) {}
+  static Eigen::VectorXd bounds(const TrajectorySetup& s, double sign) {
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(3 + 2 * s.nq);
+    b.head<3>().setConstant(sign * s.settings.com_tolerance);
+    return b;
+  }
+  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
+    e_.update(x);
+    const TrajectorySetup& s = e_.setup();
+    const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
+    forwardKinematics(s.model, s.root, data_, P.col(s.jointControlPoints - 1));
+    com_ = centerOfMass(s.model, data_);
+    centerOfMassJacobian(s.model, s.root, data_, jc_);
+  }
+  Eigen::Index column(int cp, int c) const {
+    return e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * e_.setup().nq + c;
+  }
+  void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
+    const TrajectorySetup& s = e_.setup();
+    const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
+    const int n = s.jointControlPoints;
+    g.head<3>() = com_ - s.comTarget;
+    g.segment(3, s.nq) = P.col(n - 3) - P.col(n - 1);
+    g.segment(3 + s.nq, s.nq) = P.col(n - 2) - P.col(n - 1);
+  }
+  void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    const TrajectorySetup& s = e_.setup();
+    const int n = s.jointControlPoints, nq = s.nq;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < nq; ++c) pattern.add(a, column(n - 1, c));
+    for (int c = 0; c < nq; ++c) pattern.add(3 + c, column(n - 3, c)), pattern.add(3 + c, column(n - 1, c));
+    for (int c = 0; c < nq; ++c) pattern.add(3 + nq + c, column(n - 2, c)), pattern.add(3 + nq + c, column(n - 1, c));
+  }
+  void jacobianValues(Eigen::Ref<Eigen::VectorXd> v) const override {
+    Eigen::Index n = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < e_.setup().nq; ++c) v[n++] = jc_(a, c);
+    for (int c = 0; c < 2 * e_.setup().nq; ++c) v[n++] = 1.0, v[n++] = -1.0;
+  }
+  bool hasHessian() const override { return gaussNewton(e_); }
+
+ private:
+  TrajectoryEvaluation& e_;
+  Data<double> data_;
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd jc_;
+};
+
+/// w_f int |f|^2 dt / (W^2 k) + w_tau int sum_j (tau_j / tau_max,j)^2 dt / n_tau: Gauss–Legendre
+/// (4 nodes per interval) on the Taylor models; dt = T ds.
+class EffortCost final : public nlp::CostTerm {
+ public:
+  explicit EffortCost(TrajectoryEvaluation& e) : nlp::CostTerm("effort"), e_(e) {
+    const TrajectorySetup& s = e.setup();
+    gaussLegendre(4, nodes_, weights_);
+    forceFactor_ = s.settings.weight_force / (s.forceScale * s.forceScale * static_cast<double>(s.contacts.points.size()));
+    torqueWeight_ = Eigen::VectorXd::Zero(s.nq);
+    if (s.settings.weight_torque > 0.0 && !s.torqueJoints.empty())
+      for (int c : s.torqueJoints) {
+        const double lim = s.model.effortLimits()[c];
+        torqueWeight_[c] = s.settings.weight_torque / (lim * lim * static_cast<double>(s.torqueJoints.size()));
+      }
+    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
+    local_.resize(qc + fc);
+    H_.resize(qc + fc, qc + fc);
+  }
+  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
+  template <class Visit>
+  void forEachIntegrand(Visit&& visit) const {
+    const TrajectorySetup& s = e_.setup();
+    const double T = s.settings.duration;
+    for (int i = 0; i < s.intervalCount(); ++i) {
+      const auto& kin = e_.kin(i);
+      const auto& F = e_.forces(i);
+      const double h = kin.basis.halfWidth;
+      for (Eigen::Index g = 0; g < nodes_.size(); ++g) {
+        const double sig = h * nodes_[g], wg = weights_[g] * h * T;
+        if (forceFactor_ > 0.0)
+          for (std::size_t p = 0; p < F.world.size(); ++p)
+            for (int a = 0; a < 3; ++a)
+              visit(i, sig, wg * forceFactor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], a * R, true);
+        for (int c = 0; c < s.nq; ++c)
+          if (torqueWeight_[c] > 0.0)
+            visit(i, sig, wg * torqueWeight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, c * R, true);
+      }
+    }
+  }
+  double value() const override {
+    double v = 0.0;
+    forEachIntegrand([&](int, double, double w, double y, const Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::Index,
+                         bool) { v += w * y * y; });
+    return v;
+  }
+  void gradientValues(Eigen::Ref<Eigen::VectorXd> grad) const override {
+    grad.setZero();
+    forEachIntegrand([&](int i, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                         Eigen::Index row0, bool) {
+      double pw = 1.0;
+      for (int m = 0; m <= K; ++m, pw *= sig) {
+        const double c = 2.0 * w * y * pw;
+        for (Eigen::Index col = 0; col < Jq.cols(); ++col) {
+          const Eigen::Index gc = e_.qColumn(i, static_cast<int>(col));
+          if (gc >= 0) grad[gc] += c * Jq(row0 + m, col);
+        }
+        const double cf = c * e_.setup().forceScale;  // C_f is in units of W
+        for (Eigen::Index col = 0; col < Jf.cols(); ++col) grad[e_.fColumn(i, static_cast<int>(col))] += cf * Jf(row0 + m, col);
+      }
+    });
+  }
+  /// Gauss–Newton: sum over the quadrature nodes of w * 2 g g^T, g the integrand's gradient w.r.t.
+  /// the interval's local columns (exact in the force block, where the integrands are linear).
+  bool hasHessian() const override { return gaussNewton(e_); }
+  /// Global column of local column l of interval i (joint columns first, then force columns).
+  Eigen::Index localColumn(int i, Eigen::Index l) const {
+    const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    return l < qc ? e_.qColumn(i, static_cast<int>(l)) : e_.fColumn(i, static_cast<int>(l - qc));
+  }
+  void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    for (int i = 0; i < e_.setup().intervalCount(); ++i)
+      for (Eigen::Index a = 0; a < local_.size(); ++a)
+        for (Eigen::Index b = 0; b <= a; ++b) {
+          const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
+          if (ga < 0 || gb < 0) continue;
+          pattern.add(std::max(ga, gb), std::min(ga, gb));
+        }
+  }
+  void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
+    const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    Eigen::Index n = 0;
+    for (int i = 0; i < e_.setup().intervalCount(); ++i) {
+      H_.setZero();
+      forEachIntegrand([&](int ii, double sig, double w, double, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                           Eigen::Index row0, bool) {
+        if (ii != i) return;
+        local_.setZero();
+        double pw = 1.0;
+        for (int m = 0; m <= K; ++m, pw *= sig) {
+          local_.head(qc) += pw * Jq.row(row0 + m).transpose();
+          local_.tail(Jf.cols()) += (pw * e_.setup().forceScale) * Jf.row(row0 + m).transpose();
+        }
+        H_.selfadjointView<Eigen::Lower>().rankUpdate(local_, 2.0 * w * objective_factor);
+      });
+      for (Eigen::Index a = 0; a < local_.size(); ++a)
+        for (Eigen::Index b = 0; b <= a; ++b) {
+          const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
+          if (ga < 0 || gb < 0) continue;
+          values[n++] = H_(a, b);
+        }
+    }
+  }
+
+ private:
+  TrajectoryEvaluation& e_;
+  Eigen::VectorXd nodes_, weights_, torqueWeight_;
+  double forceFactor_ = 0.0;
+  mutable Eigen::VectorXd local_;  // scratch
+  mutable Eigen::MatrixXd H_;      // scratch
+};
+
+/// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
+class JerkCost final : public nlp::CostTerm {
+ public:
+  explicit JerkCost(TrajectoryEvaluation& e)
+      : nlp::CostTerm("jerk"), e_(e),
+        cost_(SplineQuadraticCost::jerk(e.jointSpline(), Eigen::VectorXd::Ones(e.setup().nq))),
+        dP_(e.setup().nq, e.setup().jointControlPoints) {}
+  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
+  double value() const override {
+    return e_.setup().settings.weight_jerk * cost_.value(e_.jointSpline().controlPoints(), e_.setup().settings.duration);
+  }
+  void gradientValues(Eigen::Ref<Eigen::VectorXd> grad) const override {
+    const TrajectorySetup& s = e_.setup();
+    grad.setZero();
+    double dT = 0.0;
+    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, dP_, dT);
+    for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
+      grad.segment(e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * s.nq, s.nq) =
+          s.settings.weight_jerk * dP_.col(cp);
+  }
+  /// Exact and constant: 2 w T^-5 G(i, j) per joint (the Gram matrix of the third derivatives).
+  bool hasHessian() const override { return gaussNewton(e_); }
+  void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    forEachEntry([&](Eigen::Index r, Eigen::Index c, double) { pattern.add(r, c); });
+  }
+  void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
+    Eigen::Index n = 0;
+    forEachEntry([&](Eigen::Index, Eigen::Index, double v) { values[n++] = objective_factor * v; });
+  }
+  template <class Visit>
+  void forEachEntry(Visit&& visit) const {
+    const TrajectorySetup& s = e_.setup();
+    const int F = TrajectorySetup::kFixedFront;
+    const double factor = 2.0 * s.settings.weight_jerk * std::pow(s.settings.duration, cost_.exponent());
+    for (int i = F; i < s.jointControlPoints; ++i)
+      for (int j = F; j <= i; ++j) {
+        const double g = cost_.gram()(i, j);
+        if (g == 0.0) continue;
+        for (int c = 0; c < s.nq; ++c)
+          visit(e_.qOffset() + static_cast<Eigen::Index>(i - F) * s.nq + c,
+                e_.qOffset() + static_cast<Eigen::Index>(j - F) * s.nq + c, factor * g);
+      }
+  }
+
+ private:
+  TrajectoryEvaluation& e_;
+  SplineQuadraticCost cost_;
+  mutable Eigen::MatrixXd dP_;
+};
+
+}  // namespace
+
+// ---- subproblem and solve -----------------------------------------------------------------------
+
+TrajectorySubproblem::TrajectorySubproblem(TrajectoryEvaluation& evaluation, std::vector<const TrajectoryFamily*> families)
+    : evaluation_(evaluation), families_(std::move(families)) {}
+
+nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) {
+  const TrajectorySetup& s = evaluation_.setup();
+  problem_ = std::make_unique<nlp::Problem>();
+  const Eigen::Index nQ = s.jointVariables(), nF = s.forceVariables();
+  Eigen::VectorXd lq = Eigen::VectorXd::Constant(nQ, -kInf), uq = Eigen::VectorXd::Constant(nQ, kInf);
+  if (s.settings.limits.positions)
+    for (int cp = 0; cp < s.jointControlPoints - TrajectorySetup::kFixedFront; ++cp) {
+      lq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.lowerLimits();
+      uq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.upperLimits();
+    }
+  problem_->addVariableSet(nlp::VariableSet("C_q", lq, uq, x.head(nQ)));
+  problem_->addVariableSet(nlp::VariableSet("C_f", Eigen::VectorXd::Constant(nF, -kInf),
+                                            Eigen::VectorXd::Constant(nF, kInf), x.segment(nQ, nF)));
+  std::vector<CutRows::Row> rows;
+  for (std::size_t f = 0; f < families_.size(); ++f)
+    for (std::size_t slot = 0; slot < families_[f]->slotCount(); ++slot)
+      for (const sip::Cut& cut : cuts.cuts(f, slot)) rows.push_back({families_[f], families_[f]->slots()[slot], cut});
+  problem_->addConstraintSet(std::make_unique<CutRows>(evaluation_, std::move(rows)));
+  problem_->addConstraintSet(std::make_unique<VelocityRows>(evaluation_, VelocityRows::build(s)));
+  problem_->addConstraintSet(std::make_unique<EndRows>(evaluation_));
+  problem_->addCostTerm(std::make_unique<EffortCost>(evaluation_));
+  if (s.settings.weight_jerk > 0.0) problem_->addCostTerm(std::make_unique<JerkCost>(evaluation_));
+  problem_->finalize();
+  return *problem_;
+}
+
+TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup, const nlp::ProgressCallback& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrajectoryEvaluation evaluation(setup);
+  std::vector<std::unique_ptr<TrajectoryFamily>> families = makeTrajectoryFamilies(evaluation);
+  std::vector<const TrajectoryFamily*> fam;
+  std::vector<const sip::SemiInfiniteFamily*> sipFamilies;
+  TrajectoryResult result;
+  for (const auto& f : families) {
+    fam.push_back(f.get());
+    sipFamilies.push_back(f.get());
+    result.familyNames.emplace_back(f->name());
+  }
+  TrajectorySubproblem subproblem(evaluation, fam);
+  nlp::SolverSettings solver = setup->settings.solver;
+  solver.hessian = setup->settings.hessian == TrajectoryHessian::GaussNewton ? nlp::HessianMode::Exact
+                                                                              : nlp::HessianMode::LimitedMemory;
+  // MUMPS's default 1000 % workspace is a large zeroed allocation per factorization (measured:
+  // a quarter of the time of an iteration in memset and page faults).
+  if (!solver.mumps_mem_percent) solver.mumps_mem_percent = 10;
+  const Eigen::VectorXd x0 = evaluation.initialPoint();
+  result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+  evaluation.update(result.exchange.x);
+  result.q = evaluation.jointSpline();
+  result.ftilde = evaluation.forceSpline();
+  result.duration = setup->settings.duration;
+  return result;
+}
+
+}  // namespace contacto

@@ -1,0 +1,203 @@
+// The trajectory NLP (trajectory_problem.hpp): exact first derivatives of every row kind and of the
+// cost against central differences, and the HRP-2 squat solved end to end, checked densely with the
+// exact functions (no Taylor series): friction cones, Newton–Euler, joint / velocity / torque
+// limits, the held foot's drift, the CoM goal, rest at both ends.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "contacto/contact/contacts_yaml.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/dynamics.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/model/model.hpp"
+#include "contacto/model/posture.hpp"
+#include "contacto/forces/force_evaluation.hpp"
+#include "contacto/nlp/derivative_check.hpp"
+#include "contacto/trajectory/trajectory_problem.hpp"
+#include "testing/data.hpp"
+
+using namespace contacto;
+using contacto::testing::robotFile;
+
+namespace {
+
+struct Robot {
+  explicit Robot(const std::string& name)
+      : model(Model::fromUrdfFile(robotFile(name, name + ".urdf"))),
+        q0(loadPosture(model, robotFile(name, "halfsitting.yaml"))),
+        rootLink(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
+    ContactSetOptions o;
+    o.mu = 0.7;
+    o.root = "RightFoot";
+    contacts = std::make_unique<ContactSet>(loadContactSet(robotFile(name, "contacts.yaml"), o));
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation().z() = name == "hrp2" ? 0.648702 : 0.8275;
+    rootPose = linkPoseFromBase(model, model.linkIndex(rootLink), base, q0);
+  }
+  std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
+    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, rootLink, rootPose), *contacts, q0, s);
+  }
+  Model model;
+  Eigen::VectorXd q0;
+  std::string rootLink;
+  std::unique_ptr<ContactSet> contacts;
+  Eigen::Isometry3d rootPose;
+};
+
+TrajectorySettings squatSettings() {
+  TrajectorySettings s;
+  s.duration = 2.2;
+  s.com_offset = Eigen::Vector3d(0, 0, -0.10);
+  s.weight_torque = 0.1;
+  return s;
+}
+
+/// A point near the start with every variable moved (so no row is at a special value).
+Eigen::VectorXd perturbed(const TrajectoryEvaluation& e) {
+  Eigen::VectorXd x = e.initialPoint();
+  const Eigen::Index nQ = e.setup().jointVariables();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += (i < nQ ? 0.02 : 0.05) * std::sin(1.7 * static_cast<double>(i) + 0.3);
+  return x;
+}
+
+}  // namespace
+
+TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDifferences) {
+  const Robot hrp2("hrp2");
+  TrajectorySettings s = squatSettings();
+  s.intervals = 3;  // keeps the n finite differences cheap; the structure is the same
+  s.weight_jerk = 1e-3;
+  const auto setup = hrp2.setup(s);
+  TrajectoryEvaluation e(setup);
+  const auto families = makeTrajectoryFamilies(e);
+  ASSERT_EQ(families.size(), 3u);  // friction, torque, drift
+  const Eigen::VectorXd x = perturbed(e);
+  for (const auto& family : families) {
+    // Two cuts per slot, away from the midpoint; cone cuts in an arbitrary direction.
+    sip::CutSet cuts({family->slotCount()});
+    for (std::size_t slot = 0; slot < family->slotCount(); ++slot) {
+      const double h = family->halfWidth(slot);
+      cuts.add(0, slot, sip::Cut{-0.7 * h, 0.4}, h);
+      cuts.add(0, slot, sip::Cut{0.45 * h, -2.0}, h);
+    }
+    TrajectorySubproblem sub(e, {family.get()});
+    nlp::Problem& problem = sub.assemble(cuts, x);
+    const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
+    const nlp::DerivativeCheckResult r = nlp::checkDerivatives(problem, x, lambda, 1.0, 1e-6);
+    std::printf("%s: rows %ld, jacobian max abs %.3g rel %.3g (row %ld col %ld), gradient abs %.3g rel %.3g\n",
+                std::string(family->name()).c_str(), static_cast<long>(problem.numConstraints()), r.jacobian.max_abs,
+                r.jacobian.max_rel, static_cast<long>(r.jacobian.worst_row), static_cast<long>(r.jacobian.worst_col),
+                r.gradient.max_abs, r.gradient.max_rel);
+    EXPECT_LT(r.jacobian.max_rel, 1e-5) << family->name();
+    EXPECT_LT(r.gradient.max_rel, 1e-5) << family->name();
+  }
+}
+
+TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
+  const Robot hrp2("hrp2");
+  TrajectorySettings s = squatSettings();
+  s.solver.print_level = 0;
+  s.solver.tolerance = 1e-6;
+  s.solver.acceptable_tolerance = 1e-4;
+  s.solver.mu_strategy = nlp::MuStrategy::Adaptive;
+  // CONTACTO_TRAJ_HESSIAN=limited-memory: the L-BFGS alternative (measured in docs/trajectory.md).
+  if (const char* h = std::getenv("CONTACTO_TRAJ_HESSIAN"); h && std::string(h) == "limited-memory")
+    s.hessian = TrajectoryHessian::LimitedMemory;
+  const auto setup = hrp2.setup(s);
+  const TrajectoryResult r = optimizeTrajectory(setup, [](const nlp::IterationInfo& it) {
+    if (it.iteration % 25 == 0)
+      std::fprintf(stderr, "  it %4d round %d rows %ld objective %.6g inf_pr %.2e inf_du %.2e\n", it.iteration, it.round,
+                   static_cast<long>(it.constraints), it.objective, it.inf_pr, it.inf_du);
+    return true;
+  });
+  std::printf("status %s (%s) iterations %d rounds %d rows %ld objective %.6g time %.2f s\n",
+              std::string(toString(r.exchange.solver.status)).c_str(), r.exchange.solver.message.c_str(), r.exchange.solver.iterations,
+              r.exchange.rounds, static_cast<long>(r.exchange.constraints), r.exchange.solver.objective,
+              r.exchange.solve_time_s);
+  ASSERT_EQ(r.exchange.solver.status, nlp::SolverStatus::Solved);
+  const BSpline& Q = *r.q;
+  const BSpline& F = *r.ftilde;
+  const double T = r.duration;
+  const TrajectorySetup& st = *setup;
+
+  // Rest at both ends and the start posture: exact properties of the spline.
+  for (double sEnd : {0.0, 1.0})
+    for (int order : {1, 2}) EXPECT_LT(Q.evaluate(sEnd, order).cwiseAbs().maxCoeff(), 1e-9) << sEnd << " " << order;
+  EXPECT_LT((Q.evaluate(0.0) - hrp2.q0).cwiseAbs().maxCoeff(), 1e-12);
+
+  // The CoM goal, by forward kinematics of the end posture.
+  Data<double> d(hrp2.model);
+  forwardKinematics(hrp2.model, st.root, d, hrp2.q0);
+  const Eigen::Vector3d com0 = centerOfMass(hrp2.model, d);
+  forwardKinematics(hrp2.model, st.root, d, Q.evaluate(1.0));
+  const Eigen::Vector3d com1 = centerOfMass(hrp2.model, d);
+  std::printf("CoM change %.5f %.5f %.5f m\n", com1.x() - com0.x(), com1.y() - com0.y(), com1.z() - com0.z());
+  // IPOPT relaxes bounds by 1e-8 relative (bound_relax_factor): the goal box holds to that.
+  EXPECT_LE((com1 - com0 - s.com_offset).cwiseAbs().maxCoeff(), s.com_tolerance + 1e-7);
+  EXPECT_LT(com1.z() - com0.z(), -0.099);
+
+  // Limits and drift with the exact functions: 1 kHz plus the interval boundaries.
+  std::vector<double> times;
+  for (int i = 0; i <= 2200; ++i) times.push_back(std::min(T, i * 1e-3));
+  for (double c : st.cuts) times.push_back(c * T);
+  const TrajectoryCheck c = checkTrajectory(hrp2.model, st.root, st.contactSet, st.contacts, Q, F, T, times, s.limits);
+  std::printf("dense: joint limit violation %.3g, velocity ratio %.6f (%s), torque ratio %.6f (%s at %.3f s), drift %.3g m\n",
+              c.max_joint_limit_violation, c.max_velocity_limit_ratio, c.velocity_joint.c_str(), c.max_torque_limit_ratio,
+              c.torque_joint.c_str(), c.torque_time, c.max_contact_drift_m);
+  EXPECT_LE(c.max_joint_limit_violation, 1e-9);
+  EXPECT_LE(c.max_velocity_limit_ratio, 1.0 + 1e-6);
+  EXPECT_LE(c.max_torque_limit_ratio, 1.0 + 1e-4);
+  EXPECT_LE(c.max_contact_drift_m, s.drift_tolerance * (1.0 + 1e-3));
+
+  // Friction cones and momentum balance, from the force layer's exact evaluator on the real-time
+  // splines (a second route to f = Y d_f + Z f~) and the CoM acceleration by central differences
+  // of forward kinematics (independent of d_f): sum_k f_k = M (c'' - g).
+  ForceOptimizationInput input{std::make_shared<Model>(hrp2.model), hrp2.rootLink, hrp2.rootPose, *hrp2.contacts,
+                               realTimeSpline(Q, T), ForceProblemSettings{}, nlp::SolverSettings{}};
+  ForceEvaluator evaluator(input, realTimeSpline(F, T));
+  ForceSample fs;
+  double minMargin = 1e300, maxRouteGap = 0.0, maxMomentumGap = 0.0;
+  const double M = hrp2.model.totalMass(), W = hrp2.model.weight();
+  auto comAt = [&](double t) {
+    forwardKinematics(hrp2.model, st.root, d, Q.evaluate(std::clamp(t / T, 0.0, 1.0)));
+    return Eigen::Vector3d(centerOfMass(hrp2.model, d));
+  };
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    evaluator.evaluate(t, fs);
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();
+    for (const PointSample& p : fs.points) {
+      const double fn = p.force.dot(p.normal_inward);
+      const double ft = (p.force - fn * p.normal_inward).norm();
+      minMargin = std::min(minMargin, p.mu * fn - ft);
+      total += p.force;
+    }
+    if (i % 50 == 0) {
+      const TrajectorySample x = evaluateTrajectory(hrp2.model, st.root, st.contacts, Q, F, T, t);
+      for (Eigen::Index k = 0; k < x.forces.cols(); ++k) {
+        double gap = 1e300;  // the same point in the other route's order: found by position
+        for (const PointSample& p : fs.points)
+          if ((p.position - x.points.col(k)).norm() < 1e-9) gap = (p.force - x.forces.col(k)).norm();
+        maxRouteGap = std::max(maxRouteGap, gap);
+      }
+      if (t > 0.01 && t < T - 0.01) {
+        const double h = 1e-3;
+        const Eigen::Vector3d acc = (comAt(t + h) - 2 * comAt(t) + comAt(t - h)) / (h * h);
+        maxMomentumGap = std::max(maxMomentumGap, (total - M * (acc - hrp2.model.gravity())).norm());
+      }
+    }
+  }
+  std::printf("dense: min cone margin %.6g N, route gap %.3g N, momentum gap %.3g N (weight %.1f N)\n", minMargin,
+              maxRouteGap, maxMomentumGap, W);
+  EXPECT_GE(minMargin, -1e-6 * W);
+  EXPECT_LT(maxRouteGap, 1e-9 * W);
+  EXPECT_LT(maxMomentumGap, 1e-4 * W);  // central differences: error ~ h^2 M |fourth derivative of c| / 12
+}
+
