@@ -20,6 +20,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/io/trajectory_run.hpp"
 #include "contacto/viewer/html_page.hpp"
 #include "contacto/viewer/view_data.hpp"
 
@@ -65,18 +66,15 @@ int runSolve(const SolveOptions& o) {
   if (!o.quiet)
     std::fprintf(stderr, "contacto solve: %s: building the problem (robot, contacts, motion)\n", scenario.name.c_str());
 
+  const bool optimized = scenario.motion.source == io::MotionSource::Optimized;
   std::optional<io::ScenarioProblem> problem;
-  try {
-    problem.emplace(io::buildScenarioProblem(scenario));
-  } catch (const NumericError& e) {  // e.g. a motion whose keyframe IK cannot converge: the scenario asks the impossible
-    throw InputError(scenario.path.string() + ": motion: " + e.what());
-  }
-  const ForceOptimizationInput& input = problem->input;
-  if (!o.quiet)
-    std::fprintf(stderr, "contacto solve: motion %.3f s (%.2f s to build), %ld contact points, f~ of dimension %ld, %s\n",
-                 input.motion.t1() - input.motion.t0(), problem->motion_time_s,
-                 static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
-                 toString(input.settings.formulation).c_str());
+  if (!optimized) try {
+      problem.emplace(io::buildScenarioProblem(scenario));
+    } catch (const NumericError& e) {  // e.g. a motion whose keyframe IK cannot converge: the scenario asks the impossible
+      throw InputError(scenario.path.string() + ": motion: " + e.what());
+    }
+  if (optimized && !o.quiet)
+    std::fprintf(stderr, "contacto solve: motion.optimized: joint motion, forces and limits in one NLP (exchange rounds)\n");
 
   ProgressCallback progress;
   if (!o.quiet && !o.verbose) {
@@ -94,7 +92,20 @@ int runSolve(const SolveOptions& o) {
       return true;
     };
   }
-  const ForceOptimizationResult result = optimizeForces(input, progress);
+  // motion.optimized: the trajectory optimization gives the motion and the forces together; the
+  // force outputs and dense check below then run on its splines (io/trajectory_run.hpp).
+  std::optional<io::TrajectoryRun> trajectory;
+  if (optimized) {
+    trajectory.emplace(io::solveOptimizedMotion(scenario, progress));
+    problem = std::move(trajectory->problem);
+  }
+  const ForceOptimizationInput& input = problem->input;
+  if (!o.quiet && !optimized)
+    std::fprintf(stderr, "contacto solve: motion %.3f s (%.2f s to build), %ld contact points, f~ of dimension %ld, %s\n",
+                 input.motion.t1() - input.motion.t0(), problem->motion_time_s,
+                 static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
+                 toString(input.settings.formulation).c_str());
+  const ForceOptimizationResult result = optimized ? *trajectory->result : optimizeForces(input, progress);
 
   io::SolveRun run;
   run.scenario = &scenario;
@@ -121,7 +132,15 @@ int runSolve(const SolveOptions& o) {
         report["view"] = {{"made", false}, {"file", ""}, {"note", view_note}};
       }
     };
-  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript(), view_output);
+  io::ExtraOutputs extra = view_output;
+  if (optimized) {
+    const io::ExtraOutputs trajectory_output = io::trajectoryOutputs(*trajectory, run.times);
+    extra = [trajectory_output, view_output](const std::filesystem::path& tmp, nlohmann::json& report) {
+      trajectory_output(tmp, report);  // first: the page then sees torques.csv and the full report
+      if (view_output) view_output(tmp, report);
+    };
+  }
+  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript(), extra);
 
   const int code = exitCodeFor(result.solver.status);
   const double weight = input.model->weight();

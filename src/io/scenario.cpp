@@ -94,10 +94,41 @@ void readContacts(const YamlField& f, const fs::path& base, ScenarioContacts& c)
 }
 
 void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
-  f.requireMap({"generated", "csv"});
-  const YamlField g = f.child("generated"), csv = f.child("csv");
-  if (g.present() == csv.present()) f.fail("give exactly one of motion.generated or motion.csv");
-  if (g.present()) {
+  f.requireMap({"generated", "csv", "optimized"});
+  const YamlField g = f.child("generated"), csv = f.child("csv"), opt = f.child("optimized");
+  if (int(g.present()) + int(csv.present()) + int(opt.present()) != 1)
+    f.fail("give exactly one of motion.generated, motion.csv or motion.optimized");
+  if (opt.present()) {
+    m.source = MotionSource::Optimized;
+    OptimizedMotionParams& p = m.optimized;
+    opt.requireMap({"duration", "intervals", "degree", "initial_guess", "goals", "limits", "contact_drift", "weights",
+                    "max_rounds"});
+    p.duration = opt.required("duration").positive();
+    p.intervals = opt.child("intervals").integer(1, 200, p.intervals);
+    p.degree = opt.child("degree").integer(3, 7, p.degree);
+    if (opt.child("initial_guess").present()) opt.child("initial_guess").oneOf({"posture"});
+    if (const YamlField goals = opt.child("goals"); goals.present()) {
+      goals.requireMap({"com_offset", "com_tolerance"});
+      if (goals.child("com_offset").present()) p.com_offset = Eigen::Vector3d(goals.child("com_offset").vector(3));
+      p.com_tolerance = goals.child("com_tolerance").positive(p.com_tolerance);
+    }
+    if (const YamlField l = opt.child("limits"); l.present()) {
+      l.requireMap({"positions", "velocities", "torques", "velocity_scale", "torque_scale"});
+      p.position_limits = l.child("positions").boolean(p.position_limits);
+      p.velocity_limits = l.child("velocities").boolean(p.velocity_limits);
+      p.torque_limits = l.child("torques").boolean(p.torque_limits);
+      p.velocity_scale = l.child("velocity_scale").positive(p.velocity_scale);
+      p.torque_scale = l.child("torque_scale").positive(p.torque_scale);
+    }
+    p.contact_drift = opt.child("contact_drift").positive(p.contact_drift);
+    if (const YamlField w = opt.child("weights"); w.present()) {
+      w.requireMap({"force", "torque", "jerk"});
+      p.weight_force = w.child("force").nonNegative(p.weight_force);
+      p.weight_torque = w.child("torque").nonNegative(p.weight_torque);
+      p.weight_jerk = w.child("jerk").nonNegative(p.weight_jerk);
+    }
+    p.max_rounds = opt.child("max_rounds").integer(1, 1000, p.max_rounds);
+  } else if (g.present()) {
     m.source = MotionSource::Generated;
     GeneratedMotionParams& p = m.generated;
     g.requireMap({"kind", "duration", "com_offset", "sway_frequency", "sway_ramp", "wrist_link", "lifted_link",

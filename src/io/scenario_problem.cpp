@@ -163,6 +163,8 @@ ForceOptimizationInput assembleInput(const Scenario& s, ScenarioSetup setup, BSp
 }
 
 ScenarioProblem buildScenarioProblem(const Scenario& s) {
+  if (s.motion.source == MotionSource::Optimized)  // the motion is a result: io/trajectory_run.hpp
+    throw LogicError("buildScenarioProblem: " + s.path.string() + " has motion.optimized (use solveOptimizedMotion)");
   ScenarioSetup setup = buildScenarioSetup(s);
   const Model& model = *setup.model;
   const ContactSurface& root = setup.contacts.root();

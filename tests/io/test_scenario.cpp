@@ -64,6 +64,28 @@ TEST(Scenario, EveryShippedExampleLoads) {
   EXPECT_GE(count, 7);
 }
 
+TEST(Scenario, OptimizedMotionValuesAndErrors) {
+  const Scenario s = loadScenario(examplesDir() / "hrp2_squat_trajopt.yaml");
+  ASSERT_EQ(s.motion.source, MotionSource::Optimized);
+  const OptimizedMotionParams& p = s.motion.optimized;
+  EXPECT_EQ(p.duration, 2.2);
+  EXPECT_EQ(p.intervals, 11);
+  EXPECT_EQ(p.com_offset, Eigen::Vector3d(0.0, 0.0, -0.10));
+  EXPECT_EQ(p.contact_drift, 1e-4);
+  EXPECT_TRUE(p.position_limits && p.velocity_limits && p.torque_limits);
+  const std::string text = readText(examplesDir() / "hrp2_squat_trajopt.yaml");
+  auto in = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  expectError(in("intervals: 11", "intervals: 0"), {"motion.optimized.intervals"});
+  expectError(in("contact_drift: 1.0e-4", "contact_drift: -1"), {"motion.optimized.contact_drift", "> 0"});
+  expectError(in("initial_guess: posture", "initial_guess: csv"), {"motion.optimized.initial_guess"});
+  expectError(in("com_offset: [0.0, 0.0, -0.10]", "com_offset: [0.0, -0.10]"), {"motion.optimized.goals.com_offset"});
+  expectError(in("  optimized:", "  csv: {file: x.csv}\n  optimized:"), {"exactly one of"});
+}
+
 TEST(Scenario, FlagshipValuesAndDefaults) {
   const Scenario s = loadScenario(examplesDir() / "hrp2_double_support.yaml");
   EXPECT_EQ(s.contacts.surfaces, (std::vector<std::string>{"RightFoot", "LeftFoot"}));

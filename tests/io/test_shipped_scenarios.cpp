@@ -14,6 +14,7 @@
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
+#include "contacto/io/trajectory_run.hpp"
 #include "io_test_paths.hpp"
 
 namespace contacto::testing {
@@ -48,6 +49,7 @@ TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
     if (name.find("infeasible") != std::string::npos) continue;
     SCOPED_TRACE(name);
     const io::Scenario sc = io::loadScenario(file);
+    if (sc.motion.source == io::MotionSource::Optimized) continue;  // the next test
     const io::ScenarioProblem pb = io::buildScenarioProblem(sc);
     const ForceOptimizationInput& in = pb.input;
     const ForceOptimizationResult r = optimizeForces(in);
@@ -69,6 +71,45 @@ TEST(ShippedScenarios, AreSolvedAndHoldDensely) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+// motion.optimized examples (trajectory optimization): solved; the force layer's dense check of
+// the optimized splines (friction, Newton-Euler) and the trajectory's (limits exact per piece,
+// torques and drift densely, the CoM goal by forward kinematics).
+TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
+  int checked = 0;
+  for (const auto& file : shippedScenarios()) {
+    const io::Scenario sc = io::loadScenario(file);
+    if (sc.motion.source != io::MotionSource::Optimized) continue;
+    const std::string name = file.stem().string();
+    SCOPED_TRACE(name);
+    const io::TrajectoryRun run = io::solveOptimizedMotion(sc);
+    const ForceOptimizationInput& in = run.problem->input;
+    const ForceOptimizationResult& r = *run.result;
+    ASSERT_EQ(r.solver.status, nlp::SolverStatus::Solved) << r.solver.message;
+    ForceEvaluator ev(in, r.force_spline);
+    std::vector<double> times = denseTimes(in);
+    const DenseCheck dc = denseCheck(ev, in, r, times);
+    const double weight = in.model->weight();
+    const TrajectorySetup& st = *run.setup;
+    for (double c : st.cuts) times.push_back(c * run.trajectory.duration);
+    const TrajectoryCheck tc = checkTrajectory(st.model, st.root, st.contactSet, st.contacts, *run.trajectory.q,
+                                               *run.trajectory.ftilde, run.trajectory.duration, times, st.settings.limits);
+    std::cout << "[ " << name << " ] " << r.exchange_rounds << " rounds, " << r.solver.iterations << " iterations, "
+              << r.solve_time_s << " s; max FED residual " << dc.max_fed_residual << " N, min cone margin "
+              << dc.min_cone_margin << " N; joint limit violation " << tc.max_joint_limit_violation
+              << ", velocity ratio " << tc.max_velocity_limit_ratio << ", torque ratio " << tc.max_torque_limit_ratio
+              << ", drift " << tc.max_contact_drift_m << " m\n";
+    EXPECT_LE(dc.max_fed_residual, 1e-9 * weight);
+    EXPECT_GE(dc.min_cone_margin, -1e-6);
+    EXPECT_GE(dc.min_normal_force, -1e-6);
+    EXPECT_LE(tc.max_joint_limit_violation, 1e-9);
+    EXPECT_LE(tc.max_velocity_limit_ratio, 1.0 + 1e-6);
+    EXPECT_LE(tc.max_torque_limit_ratio, 1.0 + 1e-4);
+    EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance * (1.0 + 1e-3));
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
 
 TEST(ShippedScenarios, TheInfeasibleExampleIsReportedInfeasible) {

@@ -34,7 +34,7 @@ struct ScenarioContacts {
   std::optional<double> muOf(const std::string& surface) const;
 };
 
-enum class MotionSource { Generated, Csv };
+enum class MotionSource { Generated, Csv, Optimized };
 
 /// motion.generated: parameters of the motion layer's generator (MotionSpec). The root link and
 /// the links held 6D are the contact surfaces' links (root first).
@@ -63,10 +63,26 @@ struct CsvMotionParams {
   double span_duration = 0.2;
 };
 
+/// motion.optimized: the motion is a variable of the trajectory optimization (docs/scenarios.md,
+/// trajectory_problem.hpp); the initial guess is the reference posture held still.
+struct OptimizedMotionParams {
+  double duration = 2.2;          ///< T [s] (fixed)
+  int intervals = 11;             ///< knot spans of the joint and force splines (= intervals)
+  int degree = 5;                 ///< joint spline degree
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  ///< goal: CoM(T) - CoM(0) [m]
+  double com_tolerance = 1e-3;    ///< [m] per axis
+  double contact_drift = 1e-4;    ///< [m] non-root surfaces held within this, per axis
+  bool position_limits = true, velocity_limits = true, torque_limits = true;
+  double velocity_scale = 1.0, torque_scale = 1.0;  ///< limit = scale * URDF limit
+  double weight_force = 1.0, weight_torque = 0.1, weight_jerk = 1e-4;
+  int max_rounds = 30;            ///< exchange rounds
+};
+
 struct ScenarioMotion {
   MotionSource source = MotionSource::Generated;
   GeneratedMotionParams generated;
   CsvMotionParams csv;
+  OptimizedMotionParams optimized;
 };
 
 /// forces: the f~ B-splines.

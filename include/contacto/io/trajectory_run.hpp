@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// `motion.optimized` scenarios (docs/scenarios.md): the trajectory optimization of the motion and
+/// the forces together (trajectory_problem.hpp), and what it adds to the solve outputs:
+/// torques.csv, report.json's "trajectory" (the exact dense check of the limits and the drift, the
+/// duration, rounds). The force outputs (trajectory.csv, forces.csv, the friction / Newton–Euler
+/// dense check) are the force pipeline's, run on the optimized splines in real time.
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "contacto/io/scenario.hpp"
+#include "contacto/io/scenario_problem.hpp"
+#include "contacto/io/solve_outputs.hpp"
+#include "contacto/trajectory/trajectory_problem.hpp"
+
+namespace contacto::io {
+
+struct TrajectoryRun {
+  std::shared_ptr<TrajectorySetup> setup;
+  TrajectoryResult trajectory;
+  /// The optimized motion as a force problem (motion = Q in real time) and the optimized forces as
+  /// its result (force_spline = f~ in real time): the force layer's outputs and dense check apply.
+  std::optional<ScenarioProblem> problem;
+  std::optional<ForceOptimizationResult> result;
+  TrajectoryCheck check;
+};
+
+/// The trajectory settings of a scenario with motion.optimized (InputError naming fields).
+TrajectorySettings trajectorySettings(const Scenario& scenario);
+
+/// Builds and solves (progress per IPOPT iteration), then evaluates the dense trajectory check at `rate`.
+TrajectoryRun solveOptimizedMotion(const Scenario& scenario, const nlp::ProgressCallback& progress = {});
+
+/// torques.csv (t, one column per joint, URDF convention) and report.json's "trajectory" entry.
+ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<double>& times);
+
+}  // namespace contacto::io

@@ -1,0 +1,164 @@
+#include "contacto/io/trajectory_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "contacto/core/atomic_file.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/forces/force_evaluation.hpp"
+#include "contacto/io/csv.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/motion/joint_motion.hpp"
+
+namespace contacto::io {
+
+namespace {
+
+double finiteOrNan(double v) { return std::isfinite(v) ? v : std::nan(""); }
+
+nlohmann::json number(double v) {
+  if (std::isfinite(v)) return v;
+  return nullptr;
+}
+
+}  // namespace
+
+TrajectorySettings trajectorySettings(const Scenario& s) {
+  if (s.motion.source != MotionSource::Optimized) throw LogicError("trajectorySettings: not a motion.optimized scenario");
+  const OptimizedMotionParams& p = s.motion.optimized;
+  TrajectorySettings t;
+  t.intervals = p.intervals;
+  t.joint_degree = p.degree;
+  t.force_degree = s.forces.degree;
+  t.duration = p.duration;
+  t.com_offset = p.com_offset;
+  t.com_tolerance = p.com_tolerance;
+  t.drift_tolerance = p.contact_drift;
+  t.limits.positions = p.position_limits;
+  t.limits.velocities = p.velocity_limits;
+  t.limits.torques = p.torque_limits;
+  t.limits.velocity_scale = p.velocity_scale;
+  t.limits.torque_scale = p.torque_scale;
+  t.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
+  t.weight_force = p.weight_force;
+  t.weight_torque = p.weight_torque;
+  t.weight_jerk = p.weight_jerk;
+  t.exchange.max_rounds = p.max_rounds;
+  t.solver.tolerance = s.solver.tolerance;
+  t.solver.acceptable_tolerance = s.solver.acceptable_tolerance;
+  t.solver.max_iterations = s.solver.max_iterations;
+  t.solver.max_cpu_time = s.solver.time_limit;
+  t.solver.print_level = s.solver.print_level;
+  t.solver.mu_strategy = nlp::MuStrategy::Adaptive;
+  t.hessian = s.solver.hessian == "limited-memory" ? TrajectoryHessian::LimitedMemory : TrajectoryHessian::GaussNewton;
+  return t;
+}
+
+TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallback& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenarioSetup base = buildScenarioSetup(s);
+  const Model& model = *base.model;
+  const ContactSurface& rootSurface = base.contacts.root();
+  const Eigen::Isometry3d rootPose =
+      linkPoseFromUrdfRoot(model, rootSurface.link, base.reference_posture, s.robot.base_pose);
+  TrajectoryRun run;
+  const TrajectorySettings settings = trajectorySettings(s);
+  try {
+    run.setup = std::make_shared<TrajectorySetup>(model, FixedRoot(model, rootSurface.link, rootPose), base.contacts,
+                                                  base.reference_posture, settings);
+  } catch (const InputError& e) {
+    throw InputError(s.path.string() + ": motion.optimized: " + e.what());
+  }
+  const double motionTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.trajectory = optimizeTrajectory(run.setup, progress);
+  const double T = run.trajectory.duration;
+  // The optimized motion and forces in real time, as a force problem and its result.
+  BSpline motion = realTimeSpline(*run.trajectory.q, T);
+  base.settings.force_degree = settings.force_degree;
+  base.settings.force_control_points = run.trajectory.ftilde->numControlPoints();
+  base.settings.interval_boundaries.clear();
+  for (double c : run.setup->cuts) base.settings.interval_boundaries.push_back(c * T);
+  Eigen::VectorXd qref = base.reference_posture;
+  ForceOptimizationInput input{base.model, rootSurface.link, rootPose, base.contacts, std::move(motion), base.settings,
+                               base.solver};
+  run.problem.emplace(ScenarioProblem{std::move(input), std::move(qref), std::nullopt, motionTime});
+  ForceOptimizationResult& r =
+      run.result.emplace(ForceOptimizationResult{run.trajectory.exchange.solver, realTimeSpline(*run.trajectory.ftilde, T)});
+  for (std::size_t i = 0; i + 1 < run.setup->cuts.size(); ++i)
+    r.intervals.emplace_back(run.setup->cuts[i] * T, run.setup->cuts[i + 1] * T);
+  r.variables = static_cast<int>(run.trajectory.exchange.x.size());
+  r.constraints = static_cast<int>(run.trajectory.exchange.constraints);
+  r.setup_time_s = run.trajectory.setup_time_s + motionTime;
+  r.solve_time_s = run.trajectory.exchange.solve_time_s;
+  r.strategy = ContinuousStrategy::Exchange;
+  r.exchange_rounds = run.trajectory.exchange.rounds;
+  return run;
+}
+
+ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<double>& times) {
+  return [&run, times](const std::filesystem::path& tmp, nlohmann::json& report) {
+    const TrajectorySetup& s = *run.setup;
+    const double T = run.trajectory.duration;
+    std::vector<double> dense = times;
+    for (double c : s.cuts) dense.push_back(std::min(T, c * T));
+    const TrajectoryCheck c = checkTrajectory(s.model, s.root, s.contactSet, s.contacts, *run.trajectory.q,
+                                              *run.trajectory.ftilde, T, dense, s.settings.limits);
+    CsvTable torques;
+    torques.columns.push_back("t");
+    for (const std::string& j : s.model.jointNames()) torques.columns.push_back(j);
+    torques.values.resize(static_cast<Eigen::Index>(times.size()), s.nq + 1);
+    Data<double> d(s.model);
+    Eigen::Vector3d comEnd = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const TrajectorySample x =
+          evaluateTrajectory(s.model, s.root, s.contacts, *run.trajectory.q, *run.trajectory.ftilde, T, times[i]);
+      torques.values(static_cast<Eigen::Index>(i), 0) = times[i];
+      torques.values.row(static_cast<Eigen::Index>(i)).tail(s.nq) = x.tau.transpose();
+    }
+    writeFileAtomically(tmp / "torques.csv", [&](std::ostream& out) { writeCsv(out, torques); });
+    forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(1.0));
+    comEnd = centerOfMass(s.model, d);
+    const double comError = (comEnd - s.comTarget).cwiseAbs().maxCoeff();
+    const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
+    const bool passed = c.max_joint_limit_violation <= 1e-9 && c.max_velocity_limit_ratio <= ratioLimit &&
+                        c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
+                        comError <= s.settings.com_tolerance + relax;
+    nlohmann::json& dc = report["dense_check"];
+    dc["max_joint_limit_violation"] = number(c.max_joint_limit_violation);
+    dc["joint_limit_joint"] = c.joint_limit_joint;
+    dc["max_velocity_limit_ratio"] = number(c.max_velocity_limit_ratio);
+    dc["velocity_joint"] = c.velocity_joint;
+    dc["max_torque_limit_ratio"] = number(c.max_torque_limit_ratio);
+    dc["torque_joint"] = c.torque_joint;
+    dc["torque_time_s"] = c.torque_time;
+    dc["max_contact_drift_m"] = number(c.max_contact_drift_m);
+    dc["drift_surface"] = c.drift_surface;
+    dc["contact_drift_limit_m"] = s.settings.drift_tolerance;
+    dc["com_goal_error_m"] = number(comError);
+    dc["trajectory_passed"] = passed;
+    dc["passed"] = dc["passed"].get<bool>() && passed;
+    nlohmann::json& m = report["motion"];
+    m["source"] = "optimized";
+    m.erase("file");
+    m["optimized_duration_s"] = T;
+    m["duration_free"] = false;
+    m["intervals"] = s.intervalCount();
+    nlohmann::json t;
+    t["families"] = run.trajectory.familyNames;
+    t["exchange_rounds"] = run.trajectory.exchange.rounds;
+    t["iterations"] = run.trajectory.exchange.solver.iterations;
+    t["hessian"] = s.settings.hessian == TrajectoryHessian::GaussNewton
+                       ? "gauss-newton (cost; exact for f~ and the jerk; constraint curvature neglected)"
+                       : "limited-memory (L-BFGS)";
+    t["com_target"] = {s.comTarget.x(), s.comTarget.y(), s.comTarget.z()};
+    t["com_end"] = {comEnd.x(), comEnd.y(), comEnd.z()};
+    nlohmann::json margins = nlohmann::json::array();
+    for (double w : run.trajectory.exchange.worst_margins) margins.push_back(number(finiteOrNan(w)));
+    t["worst_taylor_margins"] = margins;
+    report["trajectory"] = t;
+  };
+}
+
+}  // namespace contacto::io
