@@ -164,8 +164,12 @@ int runSolve(const SolveOptions& o) {
   std::printf("              min cone margin %.6g N (t = %.4f s), max cone ratio %.6g: %s\n", run.dense.min_cone_margin,
               run.dense.t_min_cone_margin, run.dense.max_cone_ratio,
               io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
-  std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json}\n",
-              o.out.c_str());
+  if (optimized) {
+    const auto t = trajectory->trajectoryLine();
+    std::printf("trajectory    %s\n", t.c_str());
+  }
+  std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json%s}\n",
+              o.out.c_str(), optimized ? ", torques.csv" : "");
   if (figures.made) {
     for (const auto& f : figures.files) std::printf("figure        %s/%s\n", o.out.c_str(), f.c_str());
   } else {

@@ -1,6 +1,7 @@
 #include "contacto/io/trajectory_run.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <string>
 
@@ -97,7 +98,7 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   return run;
 }
 
-ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<double>& times) {
+ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& times) {
   return [&run, times](const std::filesystem::path& tmp, nlohmann::json& report) {
     const TrajectorySetup& s = *run.setup;
     const double T = run.trajectory.duration;
@@ -125,6 +126,9 @@ ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<doubl
     const bool passed = c.max_joint_limit_violation <= 1e-9 && c.max_velocity_limit_ratio <= ratioLimit &&
                         c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
                         comError <= s.settings.com_tolerance + relax;
+    run.check = c;
+    run.checkPassed = passed;
+    run.comGoalError = comError;
     nlohmann::json& dc = report["dense_check"];
     dc["max_joint_limit_violation"] = number(c.max_joint_limit_violation);
     dc["joint_limit_joint"] = c.joint_limit_joint;
@@ -159,6 +163,18 @@ ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<doubl
     t["worst_taylor_margins"] = margins;
     report["trajectory"] = t;
   };
+}
+
+std::string TrajectoryRun::trajectoryLine() const {
+  if (!check) return "not checked";
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "T = %.4g s, %d exchange rounds; joint limit violation %.3g, max velocity ratio %.4f (%s), max torque "
+                "ratio %.4f (%s), contact drift %.3g m, CoM goal error %.3g m: %s",
+                trajectory.duration, trajectory.exchange.rounds, check->max_joint_limit_violation,
+                check->max_velocity_limit_ratio, check->velocity_joint.c_str(), check->max_torque_limit_ratio,
+                check->torque_joint.c_str(), check->max_contact_drift_m, comGoalError, checkPassed ? "passed" : "FAILED");
+  return buf;
 }
 
 }  // namespace contacto::io

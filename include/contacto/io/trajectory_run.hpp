@@ -7,6 +7,7 @@
 /// dense check) are the force pipeline's, run on the optimized splines in real time.
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,12 @@ struct TrajectoryRun {
   /// its result (force_spline = f~ in real time): the force layer's outputs and dense check apply.
   std::optional<ScenarioProblem> problem;
   std::optional<ForceOptimizationResult> result;
-  TrajectoryCheck check;
+  /// Filled by trajectoryOutputs: the dense trajectory check and whether it passed.
+  std::optional<TrajectoryCheck> check;
+  bool checkPassed = false;
+  double comGoalError = 0.0;
+  /// One line for the CLI: duration, rounds, the dense trajectory check (after trajectoryOutputs).
+  std::string trajectoryLine() const;
 };
 
 /// The trajectory settings of a scenario with motion.optimized (InputError naming fields).
@@ -33,7 +39,8 @@ TrajectorySettings trajectorySettings(const Scenario& scenario);
 /// Builds and solves (progress per IPOPT iteration), then evaluates the dense trajectory check at `rate`.
 TrajectoryRun solveOptimizedMotion(const Scenario& scenario, const nlp::ProgressCallback& progress = {});
 
-/// torques.csv (t, one column per joint, URDF convention) and report.json's "trajectory" entry.
-ExtraOutputs trajectoryOutputs(const TrajectoryRun& run, const std::vector<double>& times);
+/// torques.csv (t, one column per joint, URDF convention) and report.json's "trajectory" entry;
+/// keeps the dense trajectory check in `run` (which must outlive the returned function).
+ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& times);
 
 }  // namespace contacto::io
