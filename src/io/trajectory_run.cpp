@@ -84,7 +84,7 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   Eigen::VectorXd qref = base.reference_posture;
   ForceOptimizationInput input{base.model, rootSurface.link, rootPose, base.contacts, std::move(motion), base.settings,
                                base.solver};
-  run.problem.emplace(ScenarioProblem{std::move(input), std::move(qref), std::nullopt, motionTime});
+  run.problem.emplace(ScenarioProblem{.input = std::move(input), .reference_posture = std::move(qref), .motion_time_s = motionTime});
   ForceOptimizationResult& r =
       run.result.emplace(ForceOptimizationResult{run.trajectory.exchange.solver, realTimeSpline(*run.trajectory.ftilde, T)});
   for (std::size_t i = 0; i + 1 < run.setup->cuts.size(); ++i)

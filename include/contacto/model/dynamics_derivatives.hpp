@@ -41,6 +41,7 @@
 // lambda * inertial + static - contact so that one matrix per derivative order is formed; lambda
 // scales the inertial terms, 1 / T^2 in normalized time).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,6 @@
 #include "contacto/model/detail/small_ops.hpp"
 #include "contacto/model/dynamics.hpp"
 #include "contacto/model/fixed_root.hpp"
-#include "contacto/model/joint_torques.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 
@@ -270,10 +270,12 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
 
 /// Fills `out` (values and partial derivatives, see DynamicsDerivatives; everything but the
 /// contact torques) for the state in `data` (forwardKinematics with velocities and accelerations,
-/// or expandOnInterval); gravity: the model's unless overridden. No allocation.
+/// or expandOnInterval), gravity `gravity_override` if given, else model.gravity(). No allocation.
 template <class Scalar>
 void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<Scalar>& data,
-                         DynamicsDerivatives<Scalar>& out, const Eigen::Vector3d* gravity_override = nullptr) {
+                         DynamicsDerivatives<Scalar>& out,
+                         const std::optional<Eigen::Vector3d>& gravity_override = std::nullopt) {
+  const Eigen::Vector3d gravity = gravity_override.value_or(model.gravity());
   using namespace spatial;
   using detail::cross;
   using S = Scalar;
@@ -284,7 +286,6 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   if (out.inertia.size() != nb || out.X.size() != ns || out.torqueInertial.size() != nq)
     throw NumericError("dynamicsDerivatives: workspace built for another model or root");
   const S zero(0.0);
-  const Eigen::Vector3d& gravity = gravity_override ? *gravity_override : detail::modelGravity(model);
   out.gravity = gravity;
   const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-gravity))};
 
