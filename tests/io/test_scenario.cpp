@@ -68,8 +68,8 @@ TEST(Scenario, EveryShippedExampleLoads) {
 
 TEST(Scenario, OptimizedMotionValuesAndErrors) {
   const Scenario s = loadScenario(examplesDir() / "hrp2_squat_trajopt.yaml");
-  ASSERT_EQ(s.motion.source, MotionSource::Optimized);
-  const OptimizedMotionParams& p = s.motion.optimized;
+  ASSERT_EQ(s.motion.source, contacto::io::MotionSource::Optimized);
+  const contacto::io::OptimizedMotionParams& p = s.motion.optimized;
   EXPECT_EQ(p.duration, 2.2);
   EXPECT_EQ(p.intervals, 11);
   EXPECT_EQ(p.com_offset, Eigen::Vector3d(0.0, 0.0, -0.10));
