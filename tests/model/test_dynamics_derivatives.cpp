@@ -76,8 +76,7 @@ Values values(const Model& m, const FixedRoot& root, const std::vector<LinkPoint
   jointTorques(m, root, d, pts, none, v.tau_inertial, nullptr, TorqueTerms::Inertial);
   jointTorques(m, root, d, pts, none, v.tau_static, nullptr, TorqueTerms::Static);
   // Contact torques alone: static terms without gravity give -tau_contact.
-  const Eigen::Vector3d no_gravity = Eigen::Vector3d::Zero();
-  jointTorques(m, root, d, pts, f, v.tau_contact, nullptr, TorqueTerms::Static, &no_gravity);
+  jointTorques(m, root, d, pts, f, v.tau_contact, nullptr, TorqueTerms::Static, Eigen::Vector3d::Zero());
   v.tau_contact = -v.tau_contact;
   v.com = centerOfMass(m, d);
   for (const LinkPoint& p : pts) v.points.push_back(pointPosition(m, d, p));
