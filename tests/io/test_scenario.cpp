@@ -198,7 +198,7 @@ TEST(Scenario, MissingFieldsAndFiles) {
   expectError(replaced(flagshipText(), "root: RightFoot", "root: LeftHand"),
               {"contacts.root: root surface 'LeftHand' is not in contacts.surfaces"});
   expectError(replaced(flagshipText(), "motion:\n", "motion:\n  csv: {file: nothing.csv}\n"),
-              {"motion: give exactly one of motion.generated or motion.csv"});
+              {"motion: give exactly one of motion.generated, motion.csv or motion.optimized"});
   EXPECT_THROW(loadScenario(examplesDir() / "does_not_exist.yaml"), InputError);
 }
 
