@@ -23,6 +23,7 @@
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
 #include "diagnosis_report.hpp"
+#include "contacto/io/trajectory_run.hpp"
 #include "contacto/viewer/html_page.hpp"
 #include "contacto/viewer/view_data.hpp"
 
@@ -69,20 +70,17 @@ int runSolve(const SolveOptions& o) {
   if (!o.quiet)
     std::fprintf(stderr, "contacto solve: %s: building the problem (robot, contacts, motion)\n", scenario.name.c_str());
 
+  const bool optimized = scenario.motion.source == io::MotionSource::Optimized;
   std::optional<io::ScenarioProblem> problem;
-  try {
-    problem.emplace(io::buildScenarioProblem(scenario));
-  } catch (const NumericError& e) {  // e.g. a motion whose keyframe IK cannot converge: the scenario asks the impossible
-    throw InputError(scenario.path.string() + ": motion: " + e.what());
-  }
-  const ForceOptimizationInput& input = problem->input;
-  if (!o.quiet)
-    std::fprintf(stderr, "contacto solve: motion %.3f s (%.2f s to build), %ld contact points, f~ of dimension %ld, %s\n",
-                 input.motion.t1() - input.motion.t0(), problem->motion_time_s,
-                 static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
-                 toString(input.settings.formulation).c_str());
+  if (!optimized) try {
+      problem.emplace(io::buildScenarioProblem(scenario));
+    } catch (const NumericError& e) {  // e.g. a motion whose keyframe IK cannot converge: the scenario asks the impossible
+      throw InputError(scenario.path.string() + ": motion: " + e.what());
+    }
+  if (optimized && !o.quiet)
+    std::fprintf(stderr, "contacto solve: motion.optimized: joint motion, forces and limits in one NLP (exchange rounds)\n");
 
-  if (problem->csv_fit && !o.quiet) {
+  if (problem && problem->csv_fit && !o.quiet) {
     const MotionFit& f = *problem->csv_fit;
     std::fprintf(stderr,
                  "contacto solve: CSV fit: max joint error %.3g rad (%s), base %.3g m / %.3g rad, %d control points "
@@ -108,7 +106,21 @@ int runSolve(const SolveOptions& o) {
       return true;
     };
   }
+  // motion.optimized: the trajectory optimization gives the motion and the forces together; the
+  // force outputs and dense check below then run on its splines (io/trajectory_run.hpp).
+  std::optional<io::TrajectoryRun> trajectory;
+  if (optimized) {
+    trajectory.emplace(io::solveOptimizedMotion(scenario, progress));
+    problem = std::move(trajectory->problem);
+  }
+  const ForceOptimizationInput& input = problem->input;
+  if (!o.quiet && !optimized)
+    std::fprintf(stderr, "contacto solve: motion %.3f s (%.2f s to build), %ld contact points, f~ of dimension %ld, %s\n",
+                 input.motion.t1() - input.motion.t0(), problem->motion_time_s,
+                 static_cast<long>(input.contacts.pointCount()), static_cast<long>(input.contacts.reducedDimension()),
+                 toString(input.settings.formulation).c_str());
   const ForceOptimizationResult result = [&] {
+    if (optimized) return *trajectory->result;
     try {
       return optimizeForces(input, progress);
     } catch (const InputError& e) {
@@ -156,7 +168,15 @@ int runSolve(const SolveOptions& o) {
         report["view"] = {{"made", false}, {"file", ""}, {"note", view_note}};
       }
     };
-  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript(), view_output);
+  io::ExtraOutputs extra = view_output;
+  if (optimized) {
+    const io::ExtraOutputs trajectory_output = io::trajectoryOutputs(*trajectory, run.times);
+    extra = [trajectory_output, view_output](const std::filesystem::path& tmp, nlohmann::json& report) {
+      trajectory_output(tmp, report);  // first: the page then sees torques.csv and the full report
+      if (view_output) view_output(tmp, report);
+    };
+  }
+  const io::FigureResult figures = io::writeSolveOutputs(o.out, run, plotScript(), extra);
 
   int code = exitCodeFor(result.solver.status);
   if (certificate && certificate->verdict != certify::Verdict::Certified) code = kExitCheckFailed;
@@ -189,8 +209,12 @@ int runSolve(const SolveOptions& o) {
               io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
   if (!nlp::isSolved(result.solver.status)) printDiagnosis(diagnosis);
   if (certificate) std::printf("%s", io::formatCertificate(*certificate).c_str());
-  std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json}\n",
-              o.out.c_str());
+  if (optimized) {
+    const auto t = trajectory->trajectoryLine();
+    std::printf("trajectory    %s\n", t.c_str());
+  }
+  std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json%s}\n",
+              o.out.c_str(), optimized ? ", torques.csv" : "");
   if (figures.made) {
     for (const auto& f : figures.files) std::printf("figure        %s/%s\n", o.out.c_str(), f.c_str());
   } else {
