@@ -52,11 +52,14 @@ ScenarioHandle loadScenario(const std::string& path, const py::kwargs& overrides
   ScenarioHandle h;
   for (const auto& [key, value] : overrides) {
     const std::string k = py::str(key);
+    const std::string type = py::str(py::type::of(value).attr("__name__"));
     if (k == "formulation") {
+      if (!py::isinstance<py::str>(value)) throw InputError("formulation: expected a formulation name (a str), got a " + type);
       h.overrides.formulation = value.cast<std::string>();
     } else if (k == "mu") {
-      if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
-        throw InputError("mu: expected a friction coefficient > 0");
+      // bool is an int in Python: mu=True is a mistake, not 1.
+      if (py::isinstance<py::bool_>(value) || (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value)))
+        throw InputError("mu: expected a number (a friction coefficient > 0), got a " + type);
       h.overrides.mu = value.cast<double>();
     } else {
       throw InputError("load_scenario: unknown override '" + k + "' (expected formulation, mu: the CLI's --formulation, --mu)");

@@ -103,6 +103,11 @@ def test_overrides_and_their_errors(cli, tmp_path):
     assert s.formulation == "sampled"
     with pytest.raises(contacto.InputError, match="unknown override 'max_iteration'"):
         contacto.load_scenario(example("hrp2_double_support"), max_iteration=3)
+    # Values of the wrong Python type: InputError naming the override, not a cast error.
+    for bad, message in (({"mu": True}, "mu: expected a number.*got a bool"), ({"mu": "0.5"}, "mu: expected a number.*got a str"),
+                         ({"formulation": 3}, "formulation: expected a formulation name.*got a int")):
+        with pytest.raises(contacto.InputError, match=message):
+            contacto.load_scenario(example("hrp2_double_support"), **bad)
     # The CLI's message for the same bad value, word for word.
     with pytest.raises(contacto.InputError) as e:
         contacto.load_scenario(example("hrp2_double_support"), mu=-0.3)
@@ -138,6 +143,10 @@ def test_progress_callback_and_stop():
     assert r.solved and seen[0] == 0 and len(seen) >= 2
     stopped = contacto.solve(s, progress=lambda it: False)
     assert not stopped.solved and stopped.status != "solved"
+    # A callback that raises: its exception reaches the caller, and the module stays usable.
+    with pytest.raises(ZeroDivisionError):
+        contacto.solve(s, progress=lambda it: 1 / 0)
+    assert contacto.solve(s).solved
 
 
 @pytest.mark.parametrize("name", ["hrp2_double_support", "hrp2_single_support", "jvrc1_single_support"])
