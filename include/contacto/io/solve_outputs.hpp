@@ -10,6 +10,7 @@
 // The whole directory is written atomically (writeDirectoryAtomically).
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,8 @@ struct SolveRun {
   const ForceOptimizationResult* result = nullptr;
   DenseCheck dense;
   std::vector<double> times;
+  /// report.json `certificate` (io/certify_outputs.hpp), when the scenario asked for one.
+  std::optional<nlohmann::json> certificate;
 };
 
 /// report.json content (without the "figures" entry).
