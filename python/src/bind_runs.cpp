@@ -18,6 +18,7 @@
 
 #include "common.hpp"
 #include "contacto/contact/fed_parametrization.hpp"
+#include "contacto/forces/friction_diagnosis.hpp"
 #include "contacto/io/check_outputs.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
@@ -75,6 +76,7 @@ struct SolveResult {
   io::ScenarioOverrides overrides;
   std::optional<io::ScenarioProblem> problem;
   std::optional<ForceOptimizationResult> result;
+  std::optional<FrictionDiagnosis> diagnosis;  // the per-instant check, as `contacto solve` reports it
   io::SolveRun run;
   io::OutputTables tables;
   nlohmann::json report;
@@ -116,6 +118,9 @@ std::shared_ptr<SolveResult> solve(const ScenarioHandle& h, const std::function<
       ForceEvaluator evaluator(input, r->result->force_spline);
       r->run.dense = denseCheck(evaluator, input, *r->result, r->run.times);
     }
+    r->diagnosis.emplace(diagnoseFriction(input, r->run.times));
+    r->diagnosis->advice = diagnosisAdvice(*r->diagnosis, input, nlp::isSolved(r->result->solver.status));
+    r->run.diagnosis = &*r->diagnosis;
     ForceEvaluator evaluator(input, r->result->force_spline);  // a fresh one, as writeSolveOutputs
     r->tables = io::sampleOutputs(input, evaluator, r->run.times);
     r->report = io::makeReport(r->run, r->tables);

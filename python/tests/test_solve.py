@@ -140,7 +140,8 @@ def test_progress_callback_and_stop():
     seen = []
     s = contacto.load_scenario(example("hrp2_double_support"))
     r = contacto.solve(s, progress=lambda it: seen.append(it["iteration"]))  # returns None: goes on
-    assert r.solved and seen[0] == 0 and len(seen) >= 2
+    # One call per iteration: the flagship's one exchange round is one active-set QP solve, so one or more.
+    assert r.solved and seen[0] == 0 and len(seen) >= 1
     stopped = contacto.solve(s, progress=lambda it: False)
     assert not stopped.solved and stopped.status != "solved"
     # A callback that raises: its exception reaches the caller, and the module stays usable.

@@ -9,6 +9,7 @@
 #include "contacto/contact/fed_parametrization.hpp"
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/model/detail/small_ops.hpp"
 #include "contacto/model/expansion.hpp"
 #include "contacto/model/fixed_root.hpp"
@@ -17,7 +18,6 @@ namespace contacto::certify {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGravityNorm = 9.81;  // the weight M g, as `contacto check` states it
 
 template <int N>
 using IJet = Jet<N, Interval>;
@@ -100,7 +100,7 @@ struct ContactFunctionSet::Impl {
         names.push_back(surf.name + "." + std::to_string(i));
       }
     }
-    weight = model->totalMass() * kGravityNorm;
+    weight = model->weight();
   }
 
   template <int N>
@@ -334,7 +334,7 @@ ContactCertificate certifyContactForces(const ForceOptimizationInput& input, con
                                         const std::vector<std::pair<double, double>>& intervals,
                                         const ContactCertificateSettings& settings) {
   if (!input.model) throw InputError("certify: input.model: expected a robot model, got none");
-  const double weight = input.model->totalMass() * kGravityNorm;
+  const double weight = input.model->weight();
   ContactFunctionSet fs(input, force_spline, settings.fed_relative * weight);
   for (const auto& [a, b] : intervals)
     if (!(a < b) || a < input.motion.t0() || b > input.motion.t1())

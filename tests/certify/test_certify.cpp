@@ -12,6 +12,7 @@
 #include "contacto/certify/interval_spline.hpp"
 #include "contacto/certify/polynomial_bounds.hpp"
 #include "contacto/contact/friction.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "forces/scenarios.hpp"
 
 namespace contacto::testing {

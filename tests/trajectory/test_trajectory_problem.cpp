@@ -141,7 +141,7 @@ TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
   std::printf("CoM change %.5f %.5f %.5f m\n", com1.x() - com0.x(), com1.y() - com0.y(), com1.z() - com0.z());
   // IPOPT relaxes bounds by 1e-8 relative (bound_relax_factor): the goal box holds to that.
   EXPECT_LE((com1 - com0 - s.com_offset).cwiseAbs().maxCoeff(), s.com_tolerance + 1e-7);
-  EXPECT_LT(com1.z() - com0.z(), -0.099);
+  EXPECT_LE(com1.z() - com0.z(), -0.099 + 1e-7);  // lowered by 10 cm within the goal's 1 mm tolerance
 
   // Limits and drift with the exact functions: 1 kHz plus the interval boundaries.
   std::vector<double> times;

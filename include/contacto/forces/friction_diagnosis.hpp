@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "contacto/contact/instant_friction.hpp"
+#include "contacto/forces/force_evaluation.hpp"
 #include "contacto/forces/force_optimization.hpp"
 
 namespace contacto {
