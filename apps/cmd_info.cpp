@@ -37,7 +37,7 @@ int runInfo(const std::string& urdf, const std::optional<std::string>& posture,
   std::size_t fixed_joints = 0, mimic_joints = 0, massive_links = 0;
   for (const JointInfo& j : m.joints()) {
     fixed_joints += j.type == JointType::Fixed;
-    mimic_joints += j.isMimic;
+    mimic_joints += j.is_mimic;
   }
   for (const LinkInfo& l : m.links()) massive_links += l.mass > 0;
 
@@ -53,21 +53,21 @@ int runInfo(const std::string& urdf, const std::optional<std::string>& posture,
   int wj = 5, wl = 15, wk = 4;
   for (const JointInfo& j : m.joints()) {
     wj = std::max(wj, static_cast<int>(j.name.size()));
-    wl = std::max(wl, static_cast<int>(j.parentLink.size() + j.childLink.size() + 4));
+    wl = std::max(wl, static_cast<int>(j.parent_link.size() + j.child_link.size() + 4));
   }
   for (const LinkInfo& l : m.links()) wk = std::max(wk, static_cast<int>(l.name.size()));
   std::printf("%-4s %-*s %-10s %-*s %10s %10s %9s %9s\n", "q", wj, "joint", "type", wl, "parent -> child", "lower",
               "upper", "vel", "effort");
   for (const JointInfo& j : m.joints()) {
     std::string idx = j.type == JointType::Fixed ? "-" : std::to_string(j.coordinate);
-    if (j.isMimic) idx = "m" + idx;
+    if (j.is_mimic) idx = "m" + idx;
     std::string type = jointTypeName(j.type);
     std::printf("%-4s %-*s %-10s %-*s %10s %10s %9s %9s", idx.c_str(), wj, j.name.c_str(), type.c_str(), wl,
-                (j.parentLink + " -> " + j.childLink).c_str(), j.type == JointType::Fixed ? "" : limit(j.lower).c_str(),
+                (j.parent_link + " -> " + j.child_link).c_str(), j.type == JointType::Fixed ? "" : limit(j.lower).c_str(),
                 j.type == JointType::Fixed ? "" : limit(j.upper).c_str(),
                 j.type == JointType::Fixed ? "" : limit(j.velocity).c_str(),
                 j.type == JointType::Fixed ? "" : limit(j.effort).c_str());
-    if (j.isMimic) std::printf("  = %g * %s %+g", j.multiplier, j.mimicJoint.c_str(), j.offset);
+    if (j.is_mimic) std::printf("  = %g * %s %+g", j.multiplier, j.mimic_joint.c_str(), j.offset);
     std::printf("\n");
   }
   std::printf("\n%-*s %10s  %s\n", wk, "link", "mass [kg]", "rigid body (top link)");

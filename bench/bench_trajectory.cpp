@@ -100,7 +100,7 @@ void analyticPartials(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
     expandOnInterval<K>(c.model, c.root, d, c.q, c.sa, c.sb, {}, e);
     dynamicsDerivatives(c.model, c.root, d, dd);
-    benchmark::DoNotOptimize(dd.wrenchInertial_q.data());
+    benchmark::DoNotOptimize(dd.wrench_inertial_q.data());
   }
 }
 void BM_Traj_Hrp2AnalyticPartials(benchmark::State& state) { analyticPartials(state, hrp2()); }
@@ -118,7 +118,7 @@ void analyticControlPoints(benchmark::State& state, const Case& c, bool torques)
     benchmark::DoNotOptimize(d.wrench_x.data());
     benchmark::DoNotOptimize(d.torque_x.data());
   }
-  state.counters["columns"] = d.localColumns;
+  state.counters["columns"] = d.local_columns;
 }
 void BM_Traj_Hrp2AnalyticControlPoints(benchmark::State& state) { analyticControlPoints(state, hrp2(), false); }
 void BM_Traj_Hrp2AnalyticControlPointsWithTorques(benchmark::State& state) {
@@ -213,7 +213,7 @@ void intervalEverything(benchmark::State& state, const std::string& robot, bool 
   for (int i = 0; i < m.nq(); ++i)
     for (int k = 0; k < 16; ++k) P(i, k) = q0[i] + 0.05 * std::sin(0.9 * i + 1.3 * k);
   const BSpline q(5, BSpline::clampedUniformKnots(5, 16, 0.0, 1.0), P);  // 11 spans
-  Eigen::MatrixXd F = Eigen::MatrixXd::Constant(tc.reducedDimension, 14, 60.0);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Constant(tc.reduced_dimension, 14, 60.0);
   const BSpline ft(3, BSpline::clampedUniformKnots(3, 14, 0.0, 1.0), F);  // 11 spans, same knots
   IntervalDerivatives<K> kin(m, root, tc.points, q.degree());
   IntervalForces<K> forces(tc, m.nq(), q.degree(), ft.degree());
@@ -221,12 +221,12 @@ void intervalEverything(benchmark::State& state, const std::string& robot, bool 
   for (auto _ : state) {
     expandWithDerivatives<K>(m, root, q, sa, sb, 2.2, kin);
     forcesWithDerivatives<K>(m, root, tc, ft, sa, sb, kin, forces);
-    if (torques) torquesWithDerivatives<K>(m, root, forces.worldMatrix, kin);
+    if (torques) torquesWithDerivatives<K>(m, root, forces.world_matrix, kin);
     benchmark::DoNotOptimize(forces.local_q[0].data());
     benchmark::DoNotOptimize(kin.torque_x.data());
   }
-  state.counters["q_columns"] = kin.localColumns;
-  state.counters["f_columns"] = forces.fColumns;
+  state.counters["q_columns"] = kin.local_columns;
+  state.counters["f_columns"] = forces.f_columns;
 }
 void BM_Traj_Hrp2IntervalForces(benchmark::State& state) { intervalEverything(state, "hrp2", false); }
 void BM_Traj_Hrp2IntervalForcesAndTorques(benchmark::State& state) { intervalEverything(state, "hrp2", true); }

@@ -43,8 +43,8 @@ ContactSet::ContactSet(std::vector<ContactSurface> surfaces, const std::string& 
     if (i != root_) order_.push_back(i);
   offsets_.assign(surfaces_.size(), 0);
   for (Eigen::Index i : order_) {
-    offsets_[static_cast<std::size_t>(i)] = pointCount_;
-    pointCount_ += surface(i).pointCount();
+    offsets_[static_cast<std::size_t>(i)] = point_count_;
+    point_count_ += surface(i).pointCount();
   }
 }
 

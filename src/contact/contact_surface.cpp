@@ -48,9 +48,9 @@ ContactSurface makeContactSurface(const std::string& name, const std::string& li
   s.link = link;
   s.mu = mu;
   s.points = points;
-  s.outwardNormal = outwardNormal / len;
+  s.outward_normal = outwardNormal / len;
   s.origin = origin;
-  s.axes = surfaceAxesFromOutwardNormal(s.outwardNormal);
+  s.axes = surfaceAxesFromOutwardNormal(s.outward_normal);
   return s;
 }
 

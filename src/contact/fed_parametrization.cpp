@@ -7,7 +7,7 @@
 namespace contacto {
 
 FedParametrization::FedParametrization(const Eigen::Matrix3Xd& rootPointsWorld, Eigen::Index movingPointCount)
-    : kf_(rootPointsWorld.cols()), kj_(movingPointCount), rootPoints_(rootPointsWorld) {
+    : kf_(rootPointsWorld.cols()), kj_(movingPointCount), root_points_(rootPointsWorld) {
   requireFinite(rootPointsWorld, "FED parametrization: root point positions");
   if (movingPointCount < 0) throw InputError("FED parametrization: negative number of moving points");
   if (kf_ < 3)
@@ -45,15 +45,15 @@ FedParametrization::FedParametrization(const Eigen::Matrix3Xd& rootPointsWorld, 
 
   // Pi_1 R_1^{-1} by a triangular solve: M^T = R_1^{-T} Pi_1^T.
   const Eigen::MatrixXd M = R1.transpose().triangularView<Eigen::Lower>().solve(Pi1.transpose()).transpose();
-  rootParticular_ = M * Q.transpose();  // Yf = Pi_1 R_1^{-1} Q^T      (eq. (11), Y)
-  rootNull_ = Pi2 - M * R2;             // N  = Pi_2 - Pi_1 R_1^{-1} R_2 (eq. (11), Z upper-left)
-  rootMap_.resize(3 * kf_, 3 * kf_);
-  rootMap_ << rootParticular_, rootNull_;
+  root_particular_ = M * Q.transpose();  // Yf = Pi_1 R_1^{-1} Q^T      (eq. (11), Y)
+  root_null_ = Pi2 - M * R2;             // N  = Pi_2 - Pi_1 R_1^{-1} R_2 (eq. (11), Z upper-left)
+  root_map_.resize(3 * kf_, 3 * kf_);
+  root_map_ << root_particular_, root_null_;
 }
 
 Eigen::MatrixXd FedParametrization::Y() const {
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(forceDimension(), 6);
-  y.topRows(3 * kf_) = rootParticular_;
+  y.topRows(3 * kf_) = root_particular_;
   return y;
 }
 

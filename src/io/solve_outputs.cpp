@@ -159,7 +159,7 @@ OutputTables sampleOutputs(const ForceOptimizationInput& input, ForceEvaluator& 
     tr(7) = q.z();
     Eigen::Index c = 8;
     for (const JointInfo& j : model.joints())
-      if (j.type != JointType::Fixed) tr(c++) = j.coordinateScale * s.q(j.coordinate) + j.coordinateBias;
+      if (j.type != JointType::Fixed) tr(c++) = j.coordinate_scale * s.q(j.coordinate) + j.coordinate_bias;
 
     forwardKinematics(model, root, data, s.q);
     auto fr = out.forces.values.row(r);

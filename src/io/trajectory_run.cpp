@@ -104,7 +104,7 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     const double T = run.trajectory.duration;
     std::vector<double> dense = times;
     for (double c : s.cuts) dense.push_back(std::min(T, c * T));
-    const TrajectoryCheck c = checkTrajectory(s.model, s.root, s.contactSet, s.contacts, *run.trajectory.q,
+    const TrajectoryCheck c = checkTrajectory(s.model, s.root, s.contact_set, s.contacts, *run.trajectory.q,
                                               *run.trajectory.ftilde, T, dense, s.settings.limits);
     CsvTable torques;
     torques.columns.push_back("t");
@@ -121,14 +121,14 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     writeFileAtomically(tmp / "torques.csv", [&](std::ostream& out) { writeCsv(out, torques); });
     forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(1.0));
     comEnd = centerOfMass(s.model, d);
-    const double comError = (comEnd - s.comTarget).cwiseAbs().maxCoeff();
+    const double comError = (comEnd - s.com_target).cwiseAbs().maxCoeff();
     const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
     const bool passed = c.max_joint_limit_violation <= 1e-9 && c.max_velocity_limit_ratio <= ratioLimit &&
                         c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
                         comError <= s.settings.com_tolerance + relax;
     run.check = c;
-    run.checkPassed = passed;
-    run.comGoalError = comError;
+    run.check_passed = passed;
+    run.com_goal_error = comError;
     nlohmann::json& dc = report["dense_check"];
     dc["max_joint_limit_violation"] = number(c.max_joint_limit_violation);
     dc["joint_limit_joint"] = c.joint_limit_joint;
@@ -150,13 +150,13 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     m["duration_free"] = false;
     m["intervals"] = s.intervalCount();
     nlohmann::json t;
-    t["families"] = run.trajectory.familyNames;
+    t["families"] = run.trajectory.family_names;
     t["exchange_rounds"] = run.trajectory.exchange.rounds;
     t["iterations"] = run.trajectory.exchange.solver.iterations;
     t["hessian"] = s.settings.hessian == TrajectoryHessian::GaussNewton
                        ? "gauss-newton (cost; exact for f~ and the jerk; constraint curvature neglected)"
                        : "limited-memory (L-BFGS)";
-    t["com_target"] = {s.comTarget.x(), s.comTarget.y(), s.comTarget.z()};
+    t["com_target"] = {s.com_target.x(), s.com_target.y(), s.com_target.z()};
     t["com_end"] = {comEnd.x(), comEnd.y(), comEnd.z()};
     nlohmann::json margins = nlohmann::json::array();
     for (double w : run.trajectory.exchange.worst_margins) margins.push_back(number(finiteOrNan(w)));
@@ -173,7 +173,7 @@ std::string TrajectoryRun::trajectoryLine() const {
                 "ratio %.4f (%s), contact drift %.3g m, CoM goal error %.3g m: %s",
                 trajectory.duration, trajectory.exchange.rounds, check->max_joint_limit_violation,
                 check->max_velocity_limit_ratio, check->velocity_joint.c_str(), check->max_torque_limit_ratio,
-                check->torque_joint.c_str(), check->max_contact_drift_m, comGoalError, checkPassed ? "passed" : "FAILED");
+                check->torque_joint.c_str(), check->max_contact_drift_m, com_goal_error, check_passed ? "passed" : "FAILED");
   return buf;
 }
 

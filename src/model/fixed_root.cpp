@@ -27,27 +27,27 @@ FixedRoot::FixedRoot(const Model& model, std::size_t root_link, const Eigen::Iso
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 4; ++j)
       if (!std::isfinite(world_pose.matrix()(i, j))) throw NumericError("FixedRoot: non-finite root world pose");
-  rootLink_ = root_link;
-  rootBody_ = model.links()[root_link].body;
-  rootLinkPose_ = world_pose;
-  rootBodyPose_ = world_pose * model.links()[root_link].placement.inverse();
+  root_link_ = root_link;
+  root_body_ = model.links()[root_link].body;
+  root_link_pose_ = world_pose;
+  root_body_pose_ = world_pose * model.links()[root_link].placement.inverse();
 
   const std::size_t nb = model.nbodies();
   std::vector<std::vector<std::size_t>> incident(nb);
   for (std::size_t e = 0; e < model.edges().size(); ++e) {
-    incident[model.edges()[e].parentBody].push_back(e);
-    incident[model.edges()[e].childBody].push_back(e);
+    incident[model.edges()[e].parent_body].push_back(e);
+    incident[model.edges()[e].child_body].push_back(e);
   }
-  stepOfBody_.assign(nb, -1);
+  step_of_body_.assign(nb, -1);
   std::vector<bool> seen(nb, false);
-  std::vector<std::size_t> queue{rootBody_};
-  seen[rootBody_] = true;
+  std::vector<std::size_t> queue{root_body_};
+  seen[root_body_] = true;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::size_t b = queue[head];
     for (std::size_t ei : incident[b]) {
       const Edge& e = model.edges()[ei];
-      const bool reversed = e.childBody == b;
-      const std::size_t next = reversed ? e.parentBody : e.childBody;
+      const bool reversed = e.child_body == b;
+      const std::size_t next = reversed ? e.parent_body : e.child_body;
       if (seen[next]) continue;
       seen[next] = true;
       TraversalStep st;
@@ -61,24 +61,24 @@ FixedRoot::FixedRoot(const Model& model, std::size_t root_link, const Eigen::Iso
       if (!reversed) {
         st.scale = e.scale;
         st.bias = e.bias;
-        st.rotA = e.placement.linear();
-        st.transA = e.placement.translation();
+        st.rot_a = e.placement.linear();
+        st.trans_a = e.placement.translation();
       } else {
         // Parent (URDF child) -> child (URDF parent): M(theta)^-1 = M(-theta), then placement^-1.
         st.scale = -e.scale;
         st.bias = -e.bias;
         const Eigen::Isometry3d inv = e.placement.inverse();
-        st.rotB = inv.linear();
-        st.transB = inv.translation();
+        st.rot_b = inv.linear();
+        st.trans_b = inv.translation();
       }
-      st.hasRotA = !isIdentity(st.rotA);
-      st.hasRotB = !isIdentity(st.rotB);
-      st.hasTransA = !isZero(st.transA);
-      st.hasTransB = !isZero(st.transB);
-      if (!st.hasRotA) st.rotA.setIdentity();
-      if (!st.hasRotB) st.rotB.setIdentity();
-      st.axisKind = axisKind(st.axis);
-      stepOfBody_[next] = static_cast<int>(steps_.size());
+      st.has_rot_a = !isIdentity(st.rot_a);
+      st.has_rot_b = !isIdentity(st.rot_b);
+      st.has_trans_a = !isZero(st.trans_a);
+      st.has_trans_b = !isZero(st.trans_b);
+      if (!st.has_rot_a) st.rot_a.setIdentity();
+      if (!st.has_rot_b) st.rot_b.setIdentity();
+      st.axis_kind = axisKind(st.axis);
+      step_of_body_[next] = static_cast<int>(steps_.size());
       steps_.push_back(st);
       queue.push_back(next);
     }

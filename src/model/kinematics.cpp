@@ -26,7 +26,7 @@ void frameJacobian(const Model& model, const FixedRoot& root, const Data<double>
     if (st.prismatic) {
       J.block<3, 1>(0, st.coordinate) += st.scale * s;
     } else {
-      J.block<3, 1>(0, st.coordinate) += st.scale * s.cross(p - data.jointPoint[b]);
+      J.block<3, 1>(0, st.coordinate) += st.scale * s.cross(p - data.joint_point[b]);
       J.block<3, 1>(3, st.coordinate) += st.scale * s;
     }
     b = st.parent;

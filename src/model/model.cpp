@@ -273,14 +273,14 @@ urdf::ModelInterfaceSharedPtr ModelBuilder::parse(const std::string& xml, const 
 void ModelBuilder::addLinks(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
                             const std::string& source) {
   for (const std::string& name : order) {
-    if (m.linkIndex_.count(name)) continue;
-    m.linkIndex_[name] = m.links_.size();
+    if (m.link_index_.count(name)) continue;
+    m.link_index_[name] = m.links_.size();
     LinkInfo info;
     info.name = name;
     m.links_.push_back(info);
   }
   for (const auto& [name, link] : urdf.links_)
-    if (!m.linkIndex_.count(name)) throw InputError(source + ": link '" + name + "' not found in the document");
+    if (!m.link_index_.count(name)) throw InputError(source + ": link '" + name + "' not found in the document");
 }
 
 JointInfo ModelBuilder::jointFromUrdf(const urdf::Joint& uj, const std::string& where) {
@@ -293,8 +293,8 @@ JointInfo ModelBuilder::jointFromUrdf(const urdf::Joint& uj, const std::string& 
     case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
     default: throw InputError(where + ": unsupported joint type (expected revolute, continuous, prismatic or fixed)");
   }
-  j.parentLink = uj.parent_link_name;
-  j.childLink = uj.child_link_name;
+  j.parent_link = uj.parent_link_name;
+  j.child_link = uj.child_link_name;
   const auto& pp = uj.parent_to_joint_origin_transform;
   if (!finiteAll({pp.position.x, pp.position.y, pp.position.z, pp.rotation.x, pp.rotation.y, pp.rotation.z,
                   pp.rotation.w}))
@@ -322,8 +322,8 @@ JointInfo ModelBuilder::jointFromUrdf(const urdf::Joint& uj, const std::string& 
     j.effort = lim.effort;
   }
   if (uj.mimic) {
-    j.isMimic = true;
-    j.mimicJoint = uj.mimic->joint_name;
+    j.is_mimic = true;
+    j.mimic_joint = uj.mimic->joint_name;
     j.multiplier = uj.mimic->multiplier;
     j.offset = uj.mimic->offset;
     if (!finiteAll({j.multiplier, j.offset})) throw InputError(where + ": non-finite <mimic> multiplier/offset");
@@ -334,14 +334,14 @@ JointInfo ModelBuilder::jointFromUrdf(const urdf::Joint& uj, const std::string& 
 void ModelBuilder::addJoints(Model& m, const std::vector<std::string>& order, const urdf::ModelInterface& urdf,
                              const std::string& source) {
   for (const std::string& name : order) {
-    if (m.jointIndex_.count(name)) continue;
+    if (m.joint_index_.count(name)) continue;
     const auto it = urdf.joints_.find(name);
     if (it == urdf.joints_.end()) continue;
     const std::string where = source + ": joint '" + name + "'";
     JointInfo j = jointFromUrdf(*it->second, where);
-    if (!m.linkIndex_.count(j.parentLink)) throw InputError(where + ": unknown parent link '" + j.parentLink + "'");
-    if (!m.linkIndex_.count(j.childLink)) throw InputError(where + ": unknown child link '" + j.childLink + "'");
-    m.jointIndex_[name] = m.joints_.size();
+    if (!m.link_index_.count(j.parent_link)) throw InputError(where + ": unknown parent link '" + j.parent_link + "'");
+    if (!m.link_index_.count(j.child_link)) throw InputError(where + ": unknown child link '" + j.child_link + "'");
+    m.joint_index_[name] = m.joints_.size();
     m.joints_.push_back(std::move(j));
   }
   if (m.joints_.size() != urdf.joints_.size())
@@ -352,10 +352,10 @@ void ModelBuilder::assignCoordinates(Model& m, const std::string& source) {
   // Independent coordinates in URDF order, then every mimic joint takes its master's, following the
   // mimic chain iteratively (a chain longer than the joint count is a cycle).
   for (JointInfo& j : m.joints_) {
-    if (j.type == JointType::Fixed || j.isMimic) continue;
-    j.coordinate = static_cast<int>(m.coordinateNames_.size());
-    m.coordinateIndex_[j.name] = j.coordinate;
-    m.coordinateNames_.push_back(j.name);
+    if (j.type == JointType::Fixed || j.is_mimic) continue;
+    j.coordinate = static_cast<int>(m.coordinate_names_.size());
+    m.coordinate_index_[j.name] = j.coordinate;
+    m.coordinate_names_.push_back(j.name);
   }
   for (std::size_t start = 0; start < m.joints_.size(); ++start) {
     std::vector<std::size_t> chain;  // unresolved mimic joints, each mimicking the next
@@ -363,19 +363,19 @@ void ModelBuilder::assignCoordinates(Model& m, const std::string& source) {
       const JointInfo& j = m.joints_[ji];
       const std::string where = source + ": joint '" + j.name + "'";
       if (chain.size() > m.joints_.size()) throw InputError(where + ": cyclic <mimic> chain");
-      const auto it = m.jointIndex_.find(j.mimicJoint);
-      if (it == m.jointIndex_.end()) throw InputError(where + ": <mimic> of unknown joint '" + j.mimicJoint + "'");
+      const auto it = m.joint_index_.find(j.mimic_joint);
+      if (it == m.joint_index_.end()) throw InputError(where + ": <mimic> of unknown joint '" + j.mimic_joint + "'");
       if (m.joints_[it->second].type == JointType::Fixed)
-        throw InputError(where + ": <mimic> of fixed joint '" + j.mimicJoint + "' (expected a moving joint)");
+        throw InputError(where + ": <mimic> of fixed joint '" + j.mimic_joint + "' (expected a moving joint)");
       chain.push_back(ji);
       ji = it->second;
     }
     for (auto c = chain.rbegin(); c != chain.rend(); ++c) {
       JointInfo& j = m.joints_[*c];
-      const JointInfo& master = m.joints_[m.jointIndex_.at(j.mimicJoint)];
+      const JointInfo& master = m.joints_[m.joint_index_.at(j.mimic_joint)];
       j.coordinate = master.coordinate;
-      j.coordinateScale = j.multiplier * master.coordinateScale;
-      j.coordinateBias = j.multiplier * master.coordinateBias + j.offset;
+      j.coordinate_scale = j.multiplier * master.coordinate_scale;
+      j.coordinate_bias = j.multiplier * master.coordinate_bias + j.offset;
     }
   }
 }
@@ -387,7 +387,7 @@ void ModelBuilder::collectLimits(Model& m) {
   m.velocity_.resize(nq);
   m.effort_.resize(nq);
   for (const JointInfo& j : m.joints_) {
-    if (j.type == JointType::Fixed || j.isMimic) continue;
+    if (j.type == JointType::Fixed || j.is_mimic) continue;
     m.lower_[j.coordinate] = j.lower;
     m.upper_[j.coordinate] = j.upper;
     m.velocity_[j.coordinate] = j.velocity;
@@ -429,20 +429,20 @@ void ModelBuilder::buildBodies(Model& m, const urdf::ModelInterface& urdf, const
   // one rigid body and making an edge of every moving joint.
   const urdf::LinkConstSharedPtr root = urdf.getRoot();
   if (!root) throw InputError(source + ": no root link");
-  m.urdfRoot_ = m.linkIndex_.at(root->name);
+  m.urdf_root_ = m.link_index_.at(root->name);
   std::vector<std::vector<std::size_t>> child_joints(m.links_.size());
   for (std::size_t ji = 0; ji < m.joints_.size(); ++ji)
-    child_joints[m.linkIndex_.at(m.joints_[ji].parentLink)].push_back(ji);
+    child_joints[m.link_index_.at(m.joints_[ji].parent_link)].push_back(ji);
   m.bodies_.clear();
   Body root_body;
-  root_body.name = m.links_[m.urdfRoot_].name;
+  root_body.name = m.links_[m.urdf_root_].name;
   m.bodies_.push_back(root_body);
-  m.links_[m.urdfRoot_].body = 0;
-  m.links_[m.urdfRoot_].placement = Eigen::Isometry3d::Identity();
+  m.links_[m.urdf_root_].body = 0;
+  m.links_[m.urdf_root_].placement = Eigen::Isometry3d::Identity();
   std::vector<bool> visited(m.links_.size(), false);
-  visited[m.urdfRoot_] = true;
+  visited[m.urdf_root_] = true;
   // Depth-first, children in document order (the order a recursive walk had): (link, next child).
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{m.urdfRoot_, 0}};
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{m.urdf_root_, 0}};
   while (!stack.empty()) {
     const std::size_t li = stack.back().first;
     if (stack.back().second == child_joints[li].size()) {
@@ -451,8 +451,8 @@ void ModelBuilder::buildBodies(Model& m, const urdf::ModelInterface& urdf, const
     }
     const std::size_t ji = child_joints[li][stack.back().second++];
     const JointInfo& j = m.joints_[ji];
-    const std::size_t ci = m.linkIndex_.at(j.childLink);
-    if (visited[ci]) throw InputError(source + ": link '" + j.childLink + "' is reached twice (a kinematic loop)");
+    const std::size_t ci = m.link_index_.at(j.child_link);
+    if (visited[ci]) throw InputError(source + ": link '" + j.child_link + "' is reached twice (a kinematic loop)");
     visited[ci] = true;
     const LinkInfo& parent = m.links_[li];
     LinkInfo& child = m.links_[ci];
@@ -466,15 +466,15 @@ void ModelBuilder::buildBodies(Model& m, const urdf::ModelInterface& urdf, const
       child.placement = Eigen::Isometry3d::Identity();
       m.bodies_.push_back(b);
       Edge e;
-      e.parentBody = parent.body;
-      e.childBody = child.body;
+      e.parent_body = parent.body;
+      e.child_body = child.body;
       e.joint = ji;
       e.prismatic = j.type == JointType::Prismatic;
       e.placement = parent.placement * j.origin;
       e.axis = j.axis;
       e.coordinate = j.coordinate;
-      e.scale = j.coordinateScale;
-      e.bias = j.coordinateBias;
+      e.scale = j.coordinate_scale;
+      e.bias = j.coordinate_bias;
       m.edges_.push_back(e);
     }
     stack.emplace_back(ci, 0);
@@ -507,8 +507,8 @@ void ModelBuilder::lumpInertias(Model& m, const std::vector<LinkInertia>& inerti
                     in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   for (Body& b : m.bodies_) b.inertia = 0.5 * (b.inertia + b.inertia.transpose());
-  m.totalMass_ = 0;
-  for (const Body& b : m.bodies_) m.totalMass_ += b.mass;
+  m.total_mass_ = 0;
+  for (const Body& b : m.bodies_) m.total_mass_ += b.mass;
 }
 
 Model Model::fromUrdfString(const std::string& xml, const std::string& source_name) {
@@ -520,26 +520,26 @@ Model Model::fromUrdfFile(const std::string& path) {
 }
 
 int Model::jointIndex(const std::string& name) const {
-  auto it = coordinateIndex_.find(name);
-  if (it != coordinateIndex_.end()) return it->second;
-  auto jt = jointIndex_.find(name);
-  if (jt != jointIndex_.end()) {
+  auto it = coordinate_index_.find(name);
+  if (it != coordinate_index_.end()) return it->second;
+  auto jt = joint_index_.find(name);
+  if (jt != joint_index_.end()) {
     const JointInfo& j = joints_[jt->second];
     throw InputError(source_ + ": joint '" + name + "' has no coordinate (" +
-                     (j.isMimic ? "mimic of '" + j.mimicJoint + "'" : std::string("fixed joint")) + ")");
+                     (j.is_mimic ? "mimic of '" + j.mimic_joint + "'" : std::string("fixed joint")) + ")");
   }
   throw InputError(source_ + ": unknown joint '" + name + "'");
 }
 
 std::size_t Model::urdfJointIndex(const std::string& name) const {
-  auto it = jointIndex_.find(name);
-  if (it == jointIndex_.end()) throw InputError(source_ + ": unknown joint '" + name + "'");
+  auto it = joint_index_.find(name);
+  if (it == joint_index_.end()) throw InputError(source_ + ": unknown joint '" + name + "'");
   return it->second;
 }
 
 std::size_t Model::linkIndex(const std::string& name) const {
-  auto it = linkIndex_.find(name);
-  if (it == linkIndex_.end()) throw InputError(source_ + ": unknown link '" + name + "'");
+  auto it = link_index_.find(name);
+  if (it == link_index_.end()) throw InputError(source_ + ": unknown link '" + name + "'");
   return it->second;
 }
 

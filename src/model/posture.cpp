@@ -66,10 +66,10 @@ Eigen::VectorXd parsePosture(const Model& model, const std::string& yaml, const 
   }
   for (const MimicValue& mv : mimics) {
     const JointInfo& j = model.joints()[mv.joint];
-    const double expected = j.coordinateScale * q[j.coordinate] + j.coordinateBias;
+    const double expected = j.coordinate_scale * q[j.coordinate] + j.coordinate_bias;
     if (std::abs(expected - mv.value) > 1e-6)
       throw InputError(mv.line + ": mimic joint value " + std::to_string(mv.value) + " disagrees with its master '" +
-                       j.mimicJoint + "' (expected " + std::to_string(expected) + ")");
+                       j.mimic_joint + "' (expected " + std::to_string(expected) + ")");
   }
   return q;
 }

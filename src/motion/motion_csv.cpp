@@ -107,7 +107,7 @@ MotionCsvData parseMotionCsv(const Model& model, const std::string& text, const 
     if (!model.hasJoint(name)) {
       std::string why = "unknown joint '" + name + "'";
       for (const auto& j : model.joints())
-        if (j.name == name) why += " (it is a " + std::string(j.isMimic ? "mimic" : "fixed") + " joint: not a coordinate)";
+        if (j.name == name) why += " (it is a " + std::string(j.is_mimic ? "mimic" : "fixed") + " joint: not a coordinate)";
       fail(source, header_line, col, why + " for model '" + model.name() + "'");
     }
     const int j = model.jointIndex(name);

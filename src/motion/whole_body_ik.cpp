@@ -41,7 +41,7 @@ void centerOfMassJacobian(const Model& model, const FixedRoot& root, const Data<
       J.col(st.coordinate) += (st.scale * mass[st.body] * inv_total) * s;
     else
       J.col(st.coordinate) +=
-          (st.scale * inv_total) * s.cross(moment[st.body] - mass[st.body] * data.jointPoint[st.body]);
+          (st.scale * inv_total) * s.cross(moment[st.body] - mass[st.body] * data.joint_point[st.body]);
   }
 }
 

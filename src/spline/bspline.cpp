@@ -71,7 +71,7 @@ BSpline::BSpline(int degree, std::vector<double> knots, Eigen::MatrixXd control_
     throw InputError(where + "control_points: " + std::to_string(P_.cols()) + " columns, expected #knots - degree - 1 = " +
                      std::to_string(n));
   setControlPoints(P_);
-  lastSpan_ = static_cast<int>(n) - 1;
+  last_span_ = static_cast<int>(n) - 1;
   for (double k : knots_)
     if (breakpoints_.empty() || k != breakpoints_.back()) breakpoints_.push_back(k);
 }
@@ -113,10 +113,10 @@ int BSpline::findSpan(double t) const {
   const double tol = 1e-12 * (b - a);  // rounding of interval ends computed by callers
   if (!(t >= a - tol && t <= b + tol))
     throw NumericError("BSpline: t = " + num(t) + " outside the domain [" + num(a) + ", " + num(b) + "]");
-  if (t >= knots_[lastSpan_ + 1]) return lastSpan_;
+  if (t >= knots_[last_span_ + 1]) return last_span_;
   if (t < knots_[p_ + 1]) return p_;
   // First knot > t among knots[p+1..n]; it exists because knots[n] = t1 > t.
-  const auto it = std::upper_bound(knots_.begin() + p_ + 1, knots_.begin() + lastSpan_ + 2, t);
+  const auto it = std::upper_bound(knots_.begin() + p_ + 1, knots_.begin() + last_span_ + 2, t);
   return static_cast<int>(it - knots_.begin()) - 1;
 }
 
@@ -134,10 +134,10 @@ int BSpline::spanOfInterval(double t_a, double t_b) const {
 }
 
 void BSpline::checkSpan(int span, const char* where) const {
-  if (span < p_ || span > lastSpan_ || !(knots_[span] < knots_[span + 1]))
+  if (span < p_ || span > last_span_ || !(knots_[span] < knots_[span + 1]))
     throw InputError(std::string("BSpline::") + where + ": span = " + std::to_string(span) +
                      ": expected a non-empty span index in [degree, n - 1] = [" + std::to_string(p_) + ", " +
-                     std::to_string(lastSpan_) + "]");
+                     std::to_string(last_span_) + "]");
 }
 
 void BSpline::basisOnSpan(int span, double t, int derivative, double* N) const {

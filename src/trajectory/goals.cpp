@@ -55,11 +55,11 @@ GoalValue centerOfMassOffsetGoal(const Model& model, const FixedRoot& root, cons
     int first = 0;
     q.basisFunctions(s, 0, first, N);
     for (int k = 0; k <= p; ++k)
-      if (N[k] != 0.0) g.controlPoints.push_back(first + k);
+      if (N[k] != 0.0) g.control_points.push_back(first + k);
   }
-  std::sort(g.controlPoints.begin(), g.controlPoints.end());
-  g.controlPoints.erase(std::unique(g.controlPoints.begin(), g.controlPoints.end()), g.controlPoints.end());
-  g.jacobian = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(g.controlPoints.size()) * nq);
+  std::sort(g.control_points.begin(), g.control_points.end());
+  g.control_points.erase(std::unique(g.control_points.begin(), g.control_points.end()), g.control_points.end());
+  g.jacobian = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(g.control_points.size()) * nq);
   for (int end = 0; end < 2; ++end) {
     const double s = end ? s_end : s_start;
     const double sign = end ? 1.0 : -1.0;
@@ -71,7 +71,7 @@ GoalValue centerOfMassOffsetGoal(const Model& model, const FixedRoot& root, cons
     for (int k = 0; k <= p; ++k) {
       if (N[k] == 0.0) continue;
       std::size_t block = 0;
-      while (g.controlPoints[block] != first + k) ++block;
+      while (g.control_points[block] != first + k) ++block;
       g.jacobian.middleCols(static_cast<Eigen::Index>(block) * nq, nq) += sign * N[k] * Jc;
     }
   }
@@ -101,7 +101,7 @@ GoalValue framePoseGoal(const Model& model, const FixedRoot& root, const BSpline
   q.basisFunctions(s, 0, first, N);
   g.jacobian.resize(6, static_cast<Eigen::Index>(p + 1) * nq);
   for (int k = 0; k <= p; ++k) {
-    g.controlPoints.push_back(first + k);
+    g.control_points.push_back(first + k);
     g.jacobian.middleCols(static_cast<Eigen::Index>(k) * nq, nq) = N[k] * Jq;
   }
   return g;

@@ -23,10 +23,10 @@ TrajectoryContacts::TrajectoryContacts(const Model& model, const ContactSet& con
       surface.push_back(static_cast<int>(s));
     }
   }
-  rootPoints = static_cast<int>(contacts.rootPointCount());
-  movingPoints = static_cast<int>(contacts.movingPointCount());
-  reducedDimension = static_cast<int>(contacts.reducedDimension());
-  for (int r = 0; r < rootPoints; ++r) rootFrames.push_back(root_pose.linear() * axes[static_cast<std::size_t>(r)]);
+  root_points = static_cast<int>(contacts.rootPointCount());
+  moving_points = static_cast<int>(contacts.movingPointCount());
+  reduced_dimension = static_cast<int>(contacts.reducedDimension());
+  for (int r = 0; r < root_points; ++r) root_frames.push_back(root_pose.linear() * axes[static_cast<std::size_t>(r)]);
 }
 
 }  // namespace contacto

@@ -35,11 +35,11 @@ void positionLimitPolynomials(const SpanBasis& basis, const BSpline& q, int join
   above_lower.coefficients = a;
   above_lower.coefficients[0] -= lower;
   above_lower.jacobian = J;
-  above_lower.durationJacobian = Eigen::VectorXd::Zero(a.size());
+  above_lower.duration_jacobian = Eigen::VectorXd::Zero(a.size());
   below_upper.coefficients = -a;
   below_upper.coefficients[0] += upper;
   below_upper.jacobian = -J;
-  below_upper.durationJacobian = Eigen::VectorXd::Zero(a.size());
+  below_upper.duration_jacobian = Eigen::VectorXd::Zero(a.size());
 }
 
 void velocityLimitPolynomials(const SpanBasis& basis, const BSpline& q, int joint, double velocity_limit,
@@ -66,11 +66,11 @@ void velocityLimitPolynomials(const SpanBasis& basis, const BSpline& q, int join
   below_max.coefficients = -d;
   below_max.coefficients[0] += velocity_limit * duration;
   below_max.jacobian = -Jd;
-  below_max.durationJacobian = dT;
+  below_max.duration_jacobian = dT;
   above_min.coefficients = d;
   above_min.coefficients[0] += velocity_limit * duration;
   above_min.jacobian = Jd;
-  above_min.durationJacobian = dT;
+  above_min.duration_jacobian = dT;
 }
 
 }  // namespace contacto

@@ -42,7 +42,7 @@ SplineQuadraticCost SplineQuadraticCost::reference(const BSpline& q, const BSpli
   c.C_ = crossGramMatrix(q, reference, 0);
   c.R_ = reference.controlPoints();
   const Eigen::MatrixXd Gr = derivativeGramMatrix(reference, 0);
-  c.referenceTerm_ = (weights.asDiagonal() * c.R_ * Gr * c.R_.transpose()).trace();
+  c.reference_term_ = (weights.asDiagonal() * c.R_ * Gr * c.R_.transpose()).trace();
   return c;
 }
 
@@ -56,7 +56,7 @@ void SplineQuadraticCost::checkP(const Eigen::MatrixXd& P, double T) const {
 
 double SplineQuadraticCost::bracket(const Eigen::MatrixXd& P) const {
   double b = (weights_.asDiagonal() * P * G_ * P.transpose()).trace();
-  if (R_.size() > 0) b += -2.0 * (weights_.asDiagonal() * P * C_ * R_.transpose()).trace() + referenceTerm_;
+  if (R_.size() > 0) b += -2.0 * (weights_.asDiagonal() * P * C_ * R_.transpose()).trace() + reference_term_;
   return b;
 }
 

@@ -36,7 +36,7 @@ TrajectorySample evaluateTrajectory(const Model& model, const FixedRoot& root, c
   out.qdd = q.evaluate(s, 2) / (duration * duration);
   Data<double> data(model);
   const Vector6<double> df = newtonEulerWrench(model, root, data, out.q, out.qd, out.qdd);
-  const int k = static_cast<int>(contacts.points.size()), kf = contacts.rootPoints;
+  const int k = static_cast<int>(contacts.points.size()), kf = contacts.root_points;
   out.points.resize(3, k);
   for (int i = 0; i < k; ++i) out.points.col(i) = pointPosition(model, data, contacts.points[static_cast<std::size_t>(i)]);
   Eigen::VectorXd f(3 * k);

@@ -40,8 +40,8 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
                                  const TrajectorySettings& settings_)
     : model(model_),
       root(std::move(root_)),
-      contactSet(std::move(contacts_)),
-      contacts(model_, contactSet, root.rootLinkPose()),
+      contact_set(std::move(contacts_)),
+      contacts(model_, contact_set, root.rootLinkPose()),
       q0(std::move(q0_)),
       settings(settings_),
       nq(model_.nq()) {
@@ -53,23 +53,23 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
   if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
-  jointControlPoints = s.intervals + s.joint_degree;
-  forceControlPoints = s.intervals + s.force_degree;
-  if (jointControlPoints < kFixedFront + 3) throw InputError("trajectory: too few joint control points");
-  knotsQ = BSpline::clampedUniformKnots(s.joint_degree, jointControlPoints, 0.0, 1.0);
-  knotsF = BSpline::clampedUniformKnots(s.force_degree, forceControlPoints, 0.0, 1.0);
+  joint_control_points = s.intervals + s.joint_degree;
+  force_control_points = s.intervals + s.force_degree;
+  if (joint_control_points < kFixedFront + 3) throw InputError("trajectory: too few joint control points");
+  knots_q = BSpline::clampedUniformKnots(s.joint_degree, joint_control_points, 0.0, 1.0);
+  knots_f = BSpline::clampedUniformKnots(s.force_degree, force_control_points, 0.0, 1.0);
   for (int i = 0; i <= s.intervals; ++i) cuts.push_back(static_cast<double>(i) / s.intervals);
   const int k = static_cast<int>(contacts.points.size());
-  forceScale = model.totalMass() * model.gravity().norm() / k;
+  force_scale = model.totalMass() * model.gravity().norm() / k;
 
   Data<double> d(model);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nq);
   const Vector6<double> df = newtonEulerWrench(model, root, d, q0, zero, zero);
-  comTarget = centerOfMass(model, d) + s.com_offset;
+  com_target = centerOfMass(model, d) + s.com_offset;
   // Held points: three per non-root surface (the drift check's points).
-  for (Eigen::Index sfc = 0; sfc < contactSet.surfaceCount(); ++sfc) {
-    if (sfc == contactSet.rootIndex()) continue;
-    const std::vector<int> idx = driftCheckPoints(contactSet.surface(sfc));
+  for (Eigen::Index sfc = 0; sfc < contact_set.surfaceCount(); ++sfc) {
+    if (sfc == contact_set.rootIndex()) continue;
+    const std::vector<int> idx = driftCheckPoints(contact_set.surface(sfc));
     for (int j : idx) {
       // contacts.points is in parametrization order: find the point of surface sfc, index j.
       int found = -1, count = 0;
@@ -79,36 +79,36 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
           ++count;
         }
       if (found < 0) throw LogicError("trajectory: held point not found");
-      heldPoints.push_back(found);
+      held_points.push_back(found);
     }
   }
-  heldStart.resize(3, static_cast<Eigen::Index>(heldPoints.size()));
-  for (std::size_t h = 0; h < heldPoints.size(); ++h)
-    heldStart.col(static_cast<Eigen::Index>(h)) =
-        pointPosition(model, d, contacts.points[static_cast<std::size_t>(heldPoints[h])]);
+  held_start.resize(3, static_cast<Eigen::Index>(held_points.size()));
+  for (std::size_t h = 0; h < held_points.size(); ++h)
+    held_start.col(static_cast<Eigen::Index>(h)) =
+        pointPosition(model, d, contacts.points[static_cast<std::size_t>(held_points[h])]);
   if (s.limits.torques)
     for (int c = 0; c < nq; ++c) {
       const double e = model.effortLimits()[c];
-      if (std::isfinite(e) && e > 0.0) torqueJoints.push_back(c);
+      if (std::isfinite(e) && e > 0.0) torque_joints.push_back(c);
     }
   // Static minimum-norm forces consistent with Newton–Euler at q0: f~ = argmin |Y d_f + Z f~|.
-  const int kf = contacts.rootPoints;
+  const int kf = contacts.root_points;
   Eigen::Matrix3Xd moving(3, k - kf);
   for (int j = 0; j < k - kf; ++j) moving.col(j) = pointPosition(model, d, contacts.points[static_cast<std::size_t>(kf + j)]);
-  Eigen::MatrixXd Z(3 * k, contacts.reducedDimension);
+  Eigen::MatrixXd Z(3 * k, contacts.reduced_dimension);
   contacts.fed.nullSpaceMatrix(moving, Z);
   Eigen::VectorXd y(3 * k);
   contacts.fed.particularForces(df, y);
-  initialForce = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
+  initial_force = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
 }
 
 // ---- evaluation ---------------------------------------------------------------------------------
 
 TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup> setup)
     : setup_(std::move(setup)),
-      Q_(setup_->settings.joint_degree, setup_->knotsQ, setup_->q0.replicate(1, setup_->jointControlPoints)),
-      F_(setup_->settings.force_degree, setup_->knotsF,
-         setup_->initialForce.replicate(1, setup_->forceControlPoints)) {
+      Q_(setup_->settings.joint_degree, setup_->knots_q, setup_->q0.replicate(1, setup_->joint_control_points)),
+      F_(setup_->settings.force_degree, setup_->knots_f,
+         setup_->initial_force.replicate(1, setup_->force_control_points)) {
   const TrajectorySetup& s = *setup_;
   P_ = Q_.controlPoints();
   PF_ = F_.controlPoints();
@@ -116,39 +116,39 @@ TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup
     kin_.push_back(std::make_unique<Kin>(s.model, s.root, s.contacts.points, Q_.degree()));
     forces_.push_back(std::make_unique<Forces>(s.contacts, s.nq, Q_.degree(), F_.degree()));
   }
-  qOffset_ = 0;
-  fOffset_ = s.jointVariables();
+  q_offset_ = 0;
+  f_offset_ = s.jointVariables();
   update(initialPoint());
 }
 
 void TrajectoryEvaluation::link(const nlp::VariableLayout& vars) {
-  qOffset_ = vars.block("C_q").offset;
-  fOffset_ = vars.block("C_f").offset;
-  lastX_.resize(0);  // the next update recomputes (offsets may have moved)
+  q_offset_ = vars.block("C_q").offset;
+  f_offset_ = vars.block("C_f").offset;
+  last_x_.resize(0);  // the next update recomputes (offsets may have moved)
 }
 
 Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
   const TrajectorySetup& s = *setup_;
   Eigen::VectorXd x(s.jointVariables() + s.forceVariables());
-  const int nq = s.nq, D = s.contacts.reducedDimension;
-  for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
+  const int nq = s.nq, D = s.contacts.reduced_dimension;
+  for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
     x.segment(static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq) = P_.col(cp);
-  for (int cp = 0; cp < s.forceControlPoints; ++cp)
-    x.segment(s.jointVariables() + static_cast<Eigen::Index>(cp) * D, D) = PF_.col(cp) / s.forceScale;
+  for (int cp = 0; cp < s.force_control_points; ++cp)
+    x.segment(s.jointVariables() + static_cast<Eigen::Index>(cp) * D, D) = PF_.col(cp) / s.force_scale;
   return x;
 }
 
 void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
-  if (lastX_.size() == x.size() && lastX_ == x) return;
+  if (last_x_.size() == x.size() && last_x_ == x) return;
   const TrajectorySetup& s = *setup_;
   if (!x.allFinite()) throw NumericError("trajectory: non-finite variables");
-  lastX_ = x;
-  const int nq = s.nq, D = s.contacts.reducedDimension;
-  for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
-    P_.col(cp) = x.segment(qOffset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq);
+  last_x_ = x;
+  const int nq = s.nq, D = s.contacts.reduced_dimension;
+  for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
+    P_.col(cp) = x.segment(q_offset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq);
   Q_.setControlPoints(P_);
-  for (int cp = 0; cp < s.forceControlPoints; ++cp)
-    PF_.col(cp) = s.forceScale * x.segment(fOffset_ + static_cast<Eigen::Index>(cp) * D, D);
+  for (int cp = 0; cp < s.force_control_points; ++cp)
+    PF_.col(cp) = s.force_scale * x.segment(f_offset_ + static_cast<Eigen::Index>(cp) * D, D);
   F_.setControlPoints(PF_);
   for (int i = 0; i < s.intervalCount(); ++i) {
     const double sa = s.cuts[static_cast<std::size_t>(i)], sb = s.cuts[static_cast<std::size_t>(i) + 1];
@@ -156,7 +156,7 @@ void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
     Forces& f = *forces_[static_cast<std::size_t>(i)];
     expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, s.settings.duration, kin);
     forcesWithDerivatives<K>(s.model, s.root, s.contacts, F_, sa, sb, kin, f);
-    torquesWithDerivatives<K>(s.model, s.root, f.worldMatrix, kin);
+    torquesWithDerivatives<K>(s.model, s.root, f.world_matrix, kin);
   }
   ++updates_;
 }
@@ -165,11 +165,11 @@ Eigen::Index TrajectoryEvaluation::qColumn(int interval, int local) const {
   const int nq = setup_->nq;
   const int cp = kin(interval).basis.first + local / nq;
   if (cp < TrajectorySetup::kFixedFront) return -1;
-  return qOffset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq + local % nq;
+  return q_offset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq + local % nq;
 }
 
 Eigen::Index TrajectoryEvaluation::fColumn(int interval, int local) const {
-  return fOffset_ + static_cast<Eigen::Index>(forces(interval).forceBasis.first) * setup_->contacts.reducedDimension +
+  return f_offset_ + static_cast<Eigen::Index>(forces(interval).force_basis.first) * setup_->contacts.reduced_dimension +
          local;
 }
 
@@ -185,10 +185,10 @@ TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluati
           for (FrictionFunction fn : frictionFunctions(s.settings.friction)) slots_.push_back({i, p, static_cast<int>(fn)});
         break;
       case TrajectoryFamilyKind::Torque:
-        for (int c : s.torqueJoints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
+        for (int c : s.torque_joints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
         break;
       case TrajectoryFamilyKind::Drift:
-        for (int h = 0; h < static_cast<int>(s.heldPoints.size()) * 3; ++h)
+        for (int h = 0; h < static_cast<int>(s.held_points.size()) * 3; ++h)
           slots_.push_back({i, h, +1}), slots_.push_back({i, h, -1});
         break;
     }
@@ -205,7 +205,7 @@ std::string_view TrajectoryFamily::name() const {
 }
 
 double TrajectoryFamily::halfWidth(std::size_t slot) const {
-  return evaluation_.kin(slots_[slot].interval).basis.halfWidth;
+  return evaluation_.kin(slots_[slot].interval).basis.half_width;
 }
 
 TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& cut) const {
@@ -216,7 +216,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
       const auto fn = static_cast<FrictionFunction>(slot.function);
       const double mu = s.contacts.mu[static_cast<std::size_t>(slot.item)];
       f.components = 3;
-      f.scale = 1.0 / s.forceScale;
+      f.scale = 1.0 / s.force_scale;
       f.weights = fn == FrictionFunction::Cone ? coneTangentPlaneWeights(mu, cut.hasDirection() ? cut.direction : 0.0)
                                                : frictionWeights(fn, mu);
       break;
@@ -230,7 +230,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
     case TrajectoryFamilyKind::Drift: {
       const int h = slot.item / 3, a = slot.item % 3;
       const double eps = s.settings.drift_tolerance;
-      f.offset = 1.0 + slot.function * s.heldStart(a, h) / eps;
+      f.offset = 1.0 + slot.function * s.held_start(a, h) / eps;
       f.weights[0] = -slot.function / eps;
       break;
     }
@@ -244,7 +244,7 @@ double TrajectoryFamily::coefficient(const Slot& slot, int a, int m) const {
     case TrajectoryFamilyKind::Torque: return evaluation_.kin(slot.interval).torque[slot.item][m];
     case TrajectoryFamilyKind::Drift: {
       const int h = slot.item / 3, ax = slot.item % 3;
-      const int p = evaluation_.setup().heldPoints[static_cast<std::size_t>(h)];
+      const int p = evaluation_.setup().held_points[static_cast<std::size_t>(h)];
       return evaluation_.kin(slot.interval).points[static_cast<std::size_t>(p)][ax][m];
     }
   }
@@ -285,16 +285,16 @@ void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen:
         case TrajectoryFamilyKind::Friction: {
           const auto p = static_cast<std::size_t>(slot.item);
           gq += c * F.local_q[p].row(a * R + m).transpose();
-          gf += (c * st.forceScale) * F.local_f[p].row(a * R + m).transpose();
+          gf += (c * st.force_scale) * F.local_f[p].row(a * R + m).transpose();
           break;
         }
         case TrajectoryFamilyKind::Torque:
           gq += c * kin.torque_x.row(slot.item * R + m).transpose();
-          gf += (c * st.forceScale) * F.torque_f.row(slot.item * R + m).transpose();
+          gf += (c * st.force_scale) * F.torque_f.row(slot.item * R + m).transpose();
           break;
         case TrajectoryFamilyKind::Drift: {
           const int h = slot.item / 3, ax = slot.item % 3;
-          const auto p = static_cast<std::size_t>(evaluation_.setup().heldPoints[static_cast<std::size_t>(h)]);
+          const auto p = static_cast<std::size_t>(evaluation_.setup().held_points[static_cast<std::size_t>(h)]);
           gq += c * kin.points_x[p].row(ax * R + m).transpose();
           break;
         }
@@ -358,7 +358,7 @@ void TrajectoryFamily::scanSlot(std::size_t s, sip::ExchangeRule rule, std::vect
     sip::Candidate c;
     c.cut.tau = t;
     c.cut.direction = std::atan2(v[1], v[0]);
-    c.margin = (mu * v[2] - std::hypot(v[0], v[1])) / st.forceScale;
+    c.margin = (mu * v[2] - std::hypot(v[0], v[1])) / st.force_scale;
     c.critical = critical;
     out.push_back(c);
   };
@@ -386,9 +386,9 @@ void TrajectoryFamily::scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, co
 std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(TrajectoryEvaluation& evaluation) {
   std::vector<std::unique_ptr<TrajectoryFamily>> f;
   f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Friction, evaluation));
-  if (!evaluation.setup().torqueJoints.empty())
+  if (!evaluation.setup().torque_joints.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Torque, evaluation));
-  if (!evaluation.setup().heldPoints.empty())
+  if (!evaluation.setup().held_points.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Drift, evaluation));
   return f;
 }
@@ -412,7 +412,7 @@ class CutRows final : public nlp::ConstraintSet {
                            Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), kInf)),
         e_(e), rows_(std::move(rows)) {
     const auto& s = e.setup();
-    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
+    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reduced_dimension;
     gq_.resize(qc);
     gf_.resize(fc);
   }
@@ -465,9 +465,9 @@ class VelocityRows final : public nlp::ConstraintSet {
     std::vector<Row> rows;
     if (!s.settings.limits.velocities) return rows;
     const int p = s.settings.joint_degree;
-    for (int i = 0; i + 1 < s.jointControlPoints; ++i) {
+    for (int i = 0; i + 1 < s.joint_control_points; ++i) {
       if (i + 1 < TrajectorySetup::kFixedFront) continue;  // both fixed (= q0): zero
-      const double dk = s.knotsQ[static_cast<std::size_t>(i + p + 1)] - s.knotsQ[static_cast<std::size_t>(i + 1)];
+      const double dk = s.knots_q[static_cast<std::size_t>(i + p + 1)] - s.knots_q[static_cast<std::size_t>(i + 1)];
       for (int c = 0; c < s.nq; ++c) {
         const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[c];
         if (!std::isfinite(v) || !(v > 0.0)) continue;
@@ -526,7 +526,7 @@ class EndRows final : public nlp::ConstraintSet {
     e_.update(x);
     const TrajectorySetup& s = e_.setup();
     const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
-    forwardKinematics(s.model, s.root, data_, P.col(s.jointControlPoints - 1));
+    forwardKinematics(s.model, s.root, data_, P.col(s.joint_control_points - 1));
     com_ = centerOfMass(s.model, data_);
     centerOfMassJacobian(s.model, s.root, data_, jc_);
   }
@@ -536,14 +536,14 @@ class EndRows final : public nlp::ConstraintSet {
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
     const TrajectorySetup& s = e_.setup();
     const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
-    const int n = s.jointControlPoints;
-    g.head<3>() = com_ - s.comTarget;
+    const int n = s.joint_control_points;
+    g.head<3>() = com_ - s.com_target;
     g.segment(3, s.nq) = P.col(n - 3) - P.col(n - 1);
     g.segment(3 + s.nq, s.nq) = P.col(n - 2) - P.col(n - 1);
   }
   void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     const TrajectorySetup& s = e_.setup();
-    const int n = s.jointControlPoints, nq = s.nq;
+    const int n = s.joint_control_points, nq = s.nq;
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < nq; ++c) pattern.add(a, column(n - 1, c));
     for (int c = 0; c < nq; ++c) pattern.add(3 + c, column(n - 3, c)), pattern.add(3 + c, column(n - 1, c));
@@ -571,14 +571,14 @@ class EffortCost final : public nlp::CostTerm {
   explicit EffortCost(TrajectoryEvaluation& e) : nlp::CostTerm("effort"), e_(e) {
     const TrajectorySetup& s = e.setup();
     gaussLegendre(4, nodes_, weights_);
-    forceFactor_ = s.settings.weight_force / (s.forceScale * s.forceScale * static_cast<double>(s.contacts.points.size()));
-    torqueWeight_ = Eigen::VectorXd::Zero(s.nq);
-    if (s.settings.weight_torque > 0.0 && !s.torqueJoints.empty())
-      for (int c : s.torqueJoints) {
+    force_factor_ = s.settings.weight_force / (s.force_scale * s.force_scale * static_cast<double>(s.contacts.points.size()));
+    torque_weight_ = Eigen::VectorXd::Zero(s.nq);
+    if (s.settings.weight_torque > 0.0 && !s.torque_joints.empty())
+      for (int c : s.torque_joints) {
         const double lim = s.model.effortLimits()[c];
-        torqueWeight_[c] = s.settings.weight_torque / (lim * lim * static_cast<double>(s.torqueJoints.size()));
+        torque_weight_[c] = s.settings.weight_torque / (lim * lim * static_cast<double>(s.torque_joints.size()));
       }
-    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
+    const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reduced_dimension;
     local_.resize(qc + fc);
     H_.resize(qc + fc, qc + fc);
   }
@@ -591,16 +591,16 @@ class EffortCost final : public nlp::CostTerm {
     for (int i = 0; i < s.intervalCount(); ++i) {
       const auto& kin = e_.kin(i);
       const auto& F = e_.forces(i);
-      const double h = kin.basis.halfWidth;
+      const double h = kin.basis.half_width;
       for (Eigen::Index g = 0; g < nodes_.size(); ++g) {
         const double sig = h * nodes_[g], wg = weights_[g] * h * T;
-        if (forceFactor_ > 0.0)
+        if (force_factor_ > 0.0)
           for (std::size_t p = 0; p < F.world.size(); ++p)
             for (int a = 0; a < 3; ++a)
-              visit(i, sig, wg * forceFactor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], a * R, true);
+              visit(i, sig, wg * force_factor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], a * R, true);
         for (int c = 0; c < s.nq; ++c)
-          if (torqueWeight_[c] > 0.0)
-            visit(i, sig, wg * torqueWeight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, c * R, true);
+          if (torque_weight_[c] > 0.0)
+            visit(i, sig, wg * torque_weight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, c * R, true);
       }
     }
   }
@@ -621,7 +621,7 @@ class EffortCost final : public nlp::CostTerm {
           const Eigen::Index gc = e_.qColumn(i, static_cast<int>(col));
           if (gc >= 0) grad[gc] += c * Jq(row0 + m, col);
         }
-        const double cf = c * e_.setup().forceScale;  // C_f is in units of W
+        const double cf = c * e_.setup().force_scale;  // C_f is in units of W
         for (Eigen::Index col = 0; col < Jf.cols(); ++col) grad[e_.fColumn(i, static_cast<int>(col))] += cf * Jf(row0 + m, col);
       }
     });
@@ -655,7 +655,7 @@ class EffortCost final : public nlp::CostTerm {
         double pw = 1.0;
         for (int m = 0; m <= K; ++m, pw *= sig) {
           local_.head(qc) += pw * Jq.row(row0 + m).transpose();
-          local_.tail(Jf.cols()) += (pw * e_.setup().forceScale) * Jf.row(row0 + m).transpose();
+          local_.tail(Jf.cols()) += (pw * e_.setup().force_scale) * Jf.row(row0 + m).transpose();
         }
         H_.selfadjointView<Eigen::Lower>().rankUpdate(local_, 2.0 * w * objective_factor);
       });
@@ -670,8 +670,8 @@ class EffortCost final : public nlp::CostTerm {
 
  private:
   TrajectoryEvaluation& e_;
-  Eigen::VectorXd nodes_, weights_, torqueWeight_;
-  double forceFactor_ = 0.0;
+  Eigen::VectorXd nodes_, weights_, torque_weight_;
+  double force_factor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
   mutable Eigen::MatrixXd H_;      // scratch
 };
@@ -682,7 +682,7 @@ class JerkCost final : public nlp::CostTerm {
   explicit JerkCost(TrajectoryEvaluation& e)
       : nlp::CostTerm("jerk"), e_(e),
         cost_(SplineQuadraticCost::jerk(e.jointSpline(), Eigen::VectorXd::Ones(e.setup().nq))),
-        dP_(e.setup().nq, e.setup().jointControlPoints) {}
+        d_p_(e.setup().nq, e.setup().joint_control_points) {}
   void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   double value() const override {
@@ -692,10 +692,10 @@ class JerkCost final : public nlp::CostTerm {
     const TrajectorySetup& s = e_.setup();
     grad.setZero();
     double dT = 0.0;
-    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, dP_, dT);
-    for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
+    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, d_p_, dT);
+    for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
       grad.segment(e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * s.nq, s.nq) =
-          s.settings.weight_jerk * dP_.col(cp);
+          s.settings.weight_jerk * d_p_.col(cp);
   }
   /// Exact and constant: 2 w T^-5 G(i, j) per joint (the Gram matrix of the third derivatives).
   bool hasHessian() const override { return gaussNewton(e_); }
@@ -711,7 +711,7 @@ class JerkCost final : public nlp::CostTerm {
     const TrajectorySetup& s = e_.setup();
     const int F = TrajectorySetup::kFixedFront;
     const double factor = 2.0 * s.settings.weight_jerk * std::pow(s.settings.duration, cost_.exponent());
-    for (int i = F; i < s.jointControlPoints; ++i)
+    for (int i = F; i < s.joint_control_points; ++i)
       for (int j = F; j <= i; ++j) {
         const double g = cost_.gram()(i, j);
         if (g == 0.0) continue;
@@ -724,7 +724,7 @@ class JerkCost final : public nlp::CostTerm {
  private:
   TrajectoryEvaluation& e_;
   SplineQuadraticCost cost_;
-  mutable Eigen::MatrixXd dP_;
+  mutable Eigen::MatrixXd d_p_;
 };
 
 }  // namespace
@@ -740,7 +740,7 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   const Eigen::Index nQ = s.jointVariables(), nF = s.forceVariables();
   Eigen::VectorXd lq = Eigen::VectorXd::Constant(nQ, -kInf), uq = Eigen::VectorXd::Constant(nQ, kInf);
   if (s.settings.limits.positions)
-    for (int cp = 0; cp < s.jointControlPoints - TrajectorySetup::kFixedFront; ++cp) {
+    for (int cp = 0; cp < s.joint_control_points - TrajectorySetup::kFixedFront; ++cp) {
       lq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.lowerLimits();
       uq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.upperLimits();
     }
@@ -770,7 +770,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   for (const auto& f : families) {
     fam.push_back(f.get());
     sipFamilies.push_back(f.get());
-    result.familyNames.emplace_back(f->name());
+    result.family_names.emplace_back(f->name());
   }
   TrajectorySubproblem subproblem(evaluation, fam);
   nlp::SolverSettings solver = setup->settings.solver;

@@ -142,12 +142,12 @@ RobotGeometry buildRobotGeometry(const Model& model, const std::string& urdf_xml
 
   // Subtree masses: a child whose subtree has no mass is a sensor frame, not drawn.
   std::vector<std::vector<const JointInfo*>> children(model.nlinks());
-  for (const JointInfo& j : model.joints()) children[model.linkIndex(j.parentLink)].push_back(&j);
+  for (const JointInfo& j : model.joints()) children[model.linkIndex(j.parent_link)].push_back(&j);
   std::vector<double> subtree(model.nlinks(), -1.0);
   std::function<double(std::size_t)> subtreeMass = [&](std::size_t l) {
     if (subtree[l] >= 0.0) return subtree[l];
     double m = model.links()[l].mass;
-    for (const JointInfo* j : children[l]) m += subtreeMass(model.linkIndex(j->childLink));
+    for (const JointInfo* j : children[l]) m += subtreeMass(model.linkIndex(j->child_link));
     return subtree[l] = m;
   };
   // A solid over `points` (anchors), its radius from `mass` and the points' coordinates in the
@@ -168,7 +168,7 @@ RobotGeometry buildRobotGeometry(const Model& model, const std::string& urdf_xml
     std::vector<Eigen::Vector3d> ends_shape = {Eigen::Vector3d::Zero()};
     bool has_massive_child = false;
     for (const JointInfo* j : children[l]) {
-      const std::size_t child = model.linkIndex(j->childLink);
+      const std::size_t child = model.linkIndex(j->child_link);
       if (subtreeMass(child) <= 0.0) continue;
       has_massive_child = true;
       if (j->origin.translation().norm() >= kMinLength) {

@@ -180,14 +180,14 @@ TEST(ContactSurface, RejectsBadMuAndNormal) {
   expectInputError([&] { makeContactSurface("S", "L", 0.5, Eigen::Matrix3Xd(3, 0), n, o); }, {"corners"});
   expectInputError([&] { makeContactSurface("S", "", 0.5, p, n, o); }, {"link"});
   const ContactSurface s = makeContactSurface("S", "L", 0.5, p, Eigen::Vector3d(0, 0, -3), o);
-  EXPECT_NEAR(s.outwardNormal.norm(), 1.0, 1e-15);
+  EXPECT_NEAR(s.outward_normal.norm(), 1.0, 1e-15);
 }
 
 TEST(ContactsYaml, ErrorsNameTheFileAndField) {
   TempDir dir;
   // baseline: the template loads, and the non-unit normal is normalized
   const auto ok = loadContactSurfaces(dir.write("ok.yaml", kGood), 0.6);
-  EXPECT_TRUE(ok[1].outwardNormal.isApprox(Eigen::Vector3d(0, 0, -1)));
+  EXPECT_TRUE(ok[1].outward_normal.isApprox(Eigen::Vector3d(0, 0, -1)));
 
   const std::string nonNumeric = dir.write("nonnum.yaml", replaced(kGood, "[0.13, 0.075, -0.105]", "[0.13, abc, -0.105]"));
   expectInputError([&] { loadContactSurfaces(nonNumeric, 0.6); }, {nonNumeric, "LeftFoot.corners[2][1]", "line 8", "abc"});

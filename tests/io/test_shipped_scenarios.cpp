@@ -121,7 +121,7 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     const double weight = in.model->weight();
     const TrajectorySetup& st = *run.setup;
     for (double c : st.cuts) times.push_back(c * run.trajectory.duration);
-    const TrajectoryCheck tc = checkTrajectory(st.model, st.root, st.contactSet, st.contacts, *run.trajectory.q,
+    const TrajectoryCheck tc = checkTrajectory(st.model, st.root, st.contact_set, st.contacts, *run.trajectory.q,
                                                *run.trajectory.ftilde, run.trajectory.duration, times, st.settings.limits);
     std::cout << "[ " << name << " ] " << r.exchange_rounds << " rounds, " << r.solver.iterations << " iterations, "
               << r.solve_time_s << " s; max FED residual " << dc.max_fed_residual << " N, min cone margin "

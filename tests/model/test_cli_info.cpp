@@ -21,7 +21,7 @@
 namespace {
 
 struct CliRun {
-  int exitCode = -1;
+  int exit_code = -1;
   std::string output;  // stdout and stderr
 };
 
@@ -67,7 +67,7 @@ TEST_F(CliInfo, Hrp2FiguresMatchSourceMd) {
   // BODY at (0, 0, 0.648702) the CoM is (0.013, 0.002, 0.809) and the soles are at z = 0, 0.105 m
   // below the ankle frames RLEG_LINK5 / LLEG_LINK5 (flat: identity orientation).
   const CliRun r = run("info " + robotFile("hrp2", "hrp2.urdf") + " --posture " + robotFile("hrp2", "halfsitting.yaml"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto mass = numbersOnLine(r.output, "mass");
   ASSERT_EQ(mass.size(), 1u) << r.output;
   EXPECT_NEAR(mass[0], 56.037, 1e-3);
@@ -95,7 +95,7 @@ TEST_F(CliInfo, Hrp2FiguresMatchSourceMd) {
   // Rooted at the right ankle: the CoM is 0.809 - 0.105 above the ankle frame.
   const CliRun s = run("info " + robotFile("hrp2", "hrp2.urdf") + " --posture " + robotFile("hrp2", "halfsitting.yaml") +
                     " --root RLEG_LINK5");
-  ASSERT_EQ(s.exitCode, 0) << s.output;
+  ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto comFoot = numbersOnLine(s.output, "CoM");
   ASSERT_EQ(comFoot.size(), 3u) << s.output;
   EXPECT_NEAR(comFoot[2], 0.809 - 0.105, 5e-4 + 5e-5);
@@ -107,7 +107,7 @@ TEST_F(CliInfo, Hrp2FiguresMatchSourceMd) {
 TEST_F(CliInfo, Jvrc1CountsMimicAndFixedJoints) {
   // SOURCE.md: 60 links (45 with mass), 59 joints = 34 independent + 10 mimic + 15 fixed, 62.400 kg.
   const CliRun r = run("info " + robotFile("jvrc1", "jvrc1.urdf"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NEAR(numbersOnLine(r.output, "mass").at(0), 62.400, 1e-3);
   EXPECT_EQ(numbersOnLine(r.output, "dof").at(0), 34);
   const auto joints = numbersOnLine(r.output, "joints");
@@ -127,13 +127,13 @@ TEST_F(CliInfo, BadInputExitsWithCode2AndNamesTheFile) {
   const std::filesystem::path& dir = tmp.path;
   const std::string missing = (dir / "missing.urdf").string();
   CliRun r = run("info " + missing);
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(missing), std::string::npos) << r.output;
 
   const std::string broken = (dir / "broken.urdf").string();
   std::ofstream(broken) << "<robot name=\"r\"><link name=\"a\"></robot";
   r = run("info " + broken);
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(broken), std::string::npos) << r.output;
 
   const std::string negative = (dir / "negative.urdf").string();
@@ -142,14 +142,14 @@ TEST_F(CliInfo, BadInputExitsWithCode2AndNamesTheFile) {
                           << R"(<joint name="j" type="continuous"><parent link="base"/><child link="arm"/>)"
                           << R"(<axis xyz="0 0 1"/></joint></robot>)";
   r = run("info " + negative);
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(negative), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("'arm'"), std::string::npos) << r.output;
 
   r = run("info " + robotFile("hrp2", "hrp2.urdf") + " --root NO_SUCH_LINK");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("NO_SUCH_LINK"), std::string::npos) << r.output;
 
   r = run("info");  // missing argument: a usage error
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
 }

@@ -109,15 +109,15 @@ TEST_P(DerivativesOnRobots, DoubleDerivativesMatchFiniteDifferences) {
   // Values agree with the independent functions.
   const Values v = values(m, root, pts, f, q, qd, qdd);
   const double ws = 1 + v.wrench_static.norm(), ts = 1 + v.tau_static.norm();
-  EXPECT_LT((dd.wrenchInertial - v.wrench_inertial).norm(), 1e-11 * ws);
-  EXPECT_LT((dd.wrenchStatic - v.wrench_static).norm(), 1e-11 * ws);
-  EXPECT_LT((dd.torqueInertial - v.tau_inertial).norm(), 1e-11 * ts);
-  EXPECT_LT((dd.torqueStatic - v.tau_static).norm(), 1e-11 * ts);
+  EXPECT_LT((dd.wrench_inertial - v.wrench_inertial).norm(), 1e-11 * ws);
+  EXPECT_LT((dd.wrench_static - v.wrench_static).norm(), 1e-11 * ws);
+  EXPECT_LT((dd.torque_inertial - v.tau_inertial).norm(), 1e-11 * ts);
+  EXPECT_LT((dd.torque_static - v.tau_static).norm(), 1e-11 * ts);
 
   // Central differences in q, q', q''; torques combined with lambda (1, and a normalized-time 1/T^2).
   for (double lambda : {1.0, 0.37}) {
     torqueDerivatives(m, root, f, dd, lambda);
-    EXPECT_LT((dd.torqueContact - v.tau_contact).norm(), 1e-11 * ts);
+    EXPECT_LT((dd.torque_contact - v.tau_contact).norm(), 1e-11 * ts);
     const double h = 1e-6;
     auto check = [&](int which, const Eigen::MatrixXd& analytic, int offset, int rows, const char* what) {
       Eigen::MatrixXd fd(rows, nq);
@@ -139,10 +139,10 @@ TEST_P(DerivativesOnRobots, DoubleDerivativesMatchFiniteDifferences) {
     check(1, dd.torque_qd, to, nq, "d tau / dq'");
     check(2, dd.torque_qdd, to, nq, "d tau / dq''");
     if (lambda != 1.0) continue;
-    check(0, dd.wrenchInertial_q, 0, 6, "d wrench_inertial / dq");
-    check(1, dd.wrenchInertial_qd, 0, 6, "d wrench_inertial / dq'");
-    check(2, dd.wrenchInertial_qdd, 0, 6, "d wrench_inertial / dq''");
-    check(0, dd.wrenchStatic_q, 6, 6, "d wrench_static / dq");
+    check(0, dd.wrench_inertial_q, 0, 6, "d wrench_inertial / dq");
+    check(1, dd.wrench_inertial_qd, 0, 6, "d wrench_inertial / dq'");
+    check(2, dd.wrench_inertial_qdd, 0, 6, "d wrench_inertial / dq''");
+    check(0, dd.wrench_static_q, 6, 6, "d wrench_static / dq");
     check(0, dd.com_q, co, 3, "d com / dq");
     for (std::size_t k = 0; k < pts.size(); ++k) check(0, dd.point_q[k], po + 3 * static_cast<int>(k), 3, "d p_k / dq");
     // The mass matrix is symmetric.
@@ -205,7 +205,7 @@ TEST_P(DerivativesOnRobots, JetDerivativesMatchFiniteDifferencesOfJetCoefficient
     load(dj, a, b, c);
     dynamicsDerivatives(m, root, dj, v);
     std::vector<J> all;
-    for (int i = 0; i < 6; ++i) all.push_back(v.wrenchInertial[i]), all.push_back(v.wrenchStatic[i]);
+    for (int i = 0; i < 6; ++i) all.push_back(v.wrench_inertial[i]), all.push_back(v.wrench_static[i]);
     // Torque values by jointTorques (independent of the derivative code), lambda inertial + rest.
     Eigen::Matrix<J, Eigen::Dynamic, 1> ti(nq), tr(nq);
     jointTorques(m, root, dj, pts, fj, ti, nullptr, TorqueTerms::Inertial);
@@ -226,8 +226,8 @@ TEST_P(DerivativesOnRobots, JetDerivativesMatchFiniteDifferencesOfJetCoefficient
   auto analytic = [&](int which, int c) {
     std::vector<J> all;
     for (int i = 0; i < 6; ++i) {
-      all.push_back(which == 0 ? dd.wrenchInertial_q(i, c) : which == 1 ? dd.wrenchInertial_qd(i, c) : dd.wrenchInertial_qdd(i, c));
-      all.push_back(which == 0 ? dd.wrenchStatic_q(i, c) : J(0.0));
+      all.push_back(which == 0 ? dd.wrench_inertial_q(i, c) : which == 1 ? dd.wrench_inertial_qd(i, c) : dd.wrench_inertial_qdd(i, c));
+      all.push_back(which == 0 ? dd.wrench_static_q(i, c) : J(0.0));
     }
     for (int i = 0; i < nq; ++i)
       all.push_back(which == 0 ? dd.torque_q(i, c) : which == 1 ? dd.torque_qd(i, c) : dd.torque_qdd(i, c));

@@ -202,13 +202,13 @@ TEST(Expansion, FromJointBSpline) {
     DataJet<K> d(m);
     IntervalExpansion<K> a, b;
     expandOnInterval<K>(m, root, d, spline, ta, tb, soleCorners(m), a);
-    EXPECT_DOUBLE_EQ(a.tMid, 0.5 * (ta + tb));
-    EXPECT_DOUBLE_EQ(a.halfWidth, 0.1);
+    EXPECT_DOUBLE_EQ(a.t_mid, 0.5 * (ta + tb));
+    EXPECT_DOUBLE_EQ(a.half_width, 0.1);
     Eigen::MatrixXd c(m.nq(), K + 3);
     double fact = 1;
     for (int j = 0; j < K + 3; ++j) {
       if (j > 0) fact *= j;
-      c.col(j) = spline.evaluate(a.tMid, j) / fact;
+      c.col(j) = spline.evaluate(a.t_mid, j) / fact;
     }
     expandOnInterval<K>(m, root, d, c, soleCorners(m), b);
     for (int i = 0; i < 6; ++i)

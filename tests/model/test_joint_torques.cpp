@@ -199,8 +199,8 @@ double kineticEnergy(const Model& m, const Data<double>& d) {
   double K = 0.0;
   for (std::size_t b = 0; b < m.nbodies(); ++b) {
     const Body& body = m.bodies()[b];
-    const Eigen::Vector3d w = d.angularVelocity[b];
-    const Eigen::Vector3d vc = d.linearVelocity[b] + w.cross(d.com[b]);
+    const Eigen::Vector3d w = d.angular_velocity[b];
+    const Eigen::Vector3d vc = d.linear_velocity[b] + w.cross(d.com[b]);
     const Eigen::Matrix3d Iw = d.rotation[b] * body.inertia * d.rotation[b].transpose();
     K += 0.5 * body.mass * vc.squaredNorm() + 0.5 * w.dot(Iw * w);
   }
@@ -301,7 +301,7 @@ TEST_P(TorquesOnRobots, PowerBalance) {
     for (std::size_t k = 0; k < pts.size(); ++k) {
       const std::size_t b = m.links()[pts[k].link].body;
       const Eigen::Vector3d p = pointPosition(m, d, pts[k]);
-      const Eigen::Vector3d v = d.linearVelocity[b] + d.angularVelocity[b].cross(p);
+      const Eigen::Vector3d v = d.linear_velocity[b] + d.angular_velocity[b].cross(p);
       contact_power += f.col(k).dot(v);
     }
     const Vector6<double> h = momentum(m, d, Vector3<double>(Vector3<double>::Zero()));

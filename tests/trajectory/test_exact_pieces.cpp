@@ -45,7 +45,7 @@ TEST(JointLimitPolynomials, AreTheSplineOnTheIntervalExactly) {
     const double T = 1.7, v = 2.5;
     velocityLimitPolynomials(basis, q, c, v, T, vmax, vmin);
     for (double s : {sa, 0.25, 0.3, sb}) {
-      const double sigma = s - basis.sMid;
+      const double sigma = s - basis.s_mid;
       auto eval = [&](const Eigen::VectorXd& g) {
         double r = 0.0;
         for (Eigen::Index j = g.size(); j-- > 0;) r = r * sigma + g[j];
@@ -69,11 +69,11 @@ TEST(JointLimitPolynomials, AreTheSplineOnTheIntervalExactly) {
     velocityLimitPolynomials(basis, q2, c, 2.5, 1.9, vmax2, vmin2);
     EXPECT_LT((lo2.coefficients - lo.coefficients - lo.jacobian * dPc).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_LT((hi2.coefficients - hi.coefficients - hi.jacobian * dPc).cwiseAbs().maxCoeff(), 1e-13);
-    EXPECT_LT((vmax2.coefficients - vmax.coefficients - vmax.jacobian * dPc - 0.2 * vmax.durationJacobian)
+    EXPECT_LT((vmax2.coefficients - vmax.coefficients - vmax.jacobian * dPc - 0.2 * vmax.duration_jacobian)
                   .cwiseAbs()
                   .maxCoeff(),
               1e-12);
-    EXPECT_LT((vmin2.coefficients - vmin.coefficients - vmin.jacobian * dPc - 0.2 * vmin.durationJacobian)
+    EXPECT_LT((vmin2.coefficients - vmin.coefficients - vmin.jacobian * dPc - 0.2 * vmin.duration_jacobian)
                   .cwiseAbs()
                   .maxCoeff(),
               1e-12);
@@ -91,7 +91,7 @@ TEST(JointLimitPolynomials, IntervalMinimumIsExact) {
       positionLimitPolynomials(basis, q, c, -1.0, 1.0, lo, hi);
       const poly::IntervalMinimum m = poly::intervalMinimum(
           std::span<const double>(lo.coefficients.data(), static_cast<std::size_t>(lo.coefficients.size())),
-          sa - basis.sMid, sb - basis.sMid);
+          sa - basis.s_mid, sb - basis.s_mid);
       double sampled = 1e300;
       for (int i = 0; i <= 20000; ++i) sampled = std::min(sampled, q.evaluate(sa + (sb - sa) * i / 20000.0)[c] + 1.0);
       EXPECT_LE(m.value, sampled + 1e-12);
@@ -170,13 +170,13 @@ Eigen::MatrixXd goalFiniteDifferences(const std::function<GoalValue(const BSplin
                                       const GoalValue& g0, double h = 1e-6) {
   const int nq = q.dimension();
   Eigen::MatrixXd J(g0.value.size(), g0.jacobian.cols());
-  for (std::size_t b = 0; b < g0.controlPoints.size(); ++b)
+  for (std::size_t b = 0; b < g0.control_points.size(); ++b)
     for (int c = 0; c < nq; ++c) {
       Eigen::MatrixXd P = q.controlPoints();
       BSpline qp = q, qm = q;
-      P(c, g0.controlPoints[b]) += h;
+      P(c, g0.control_points[b]) += h;
       qp.setControlPoints(P);
-      P(c, g0.controlPoints[b]) -= 2 * h;
+      P(c, g0.control_points[b]) -= 2 * h;
       qm.setControlPoints(P);
       J.col(static_cast<Eigen::Index>(b) * nq + c) = (goal(qp).value - goal(qm).value) / (2 * h);
     }
@@ -189,7 +189,7 @@ TEST(Goals, CenterOfMassOffsetValueAndJacobian) {
   auto goal = [&](const BSpline& q) { return centerOfMassOffsetGoal(h.model, h.root, q, offset); };
   const GoalValue g = goal(h.q);
   // Clamped spline: Q(0) = P_0, Q(1) = P_{n-1}.
-  ASSERT_EQ(g.controlPoints, (std::vector<int>{0, 8}));
+  ASSERT_EQ(g.control_points, (std::vector<int>{0, 8}));
   Data<double> d(h.model);
   forwardKinematics(h.model, h.root, d, h.q.controlPoints().col(8));
   const Eigen::Vector3d c1 = centerOfMass(h.model, d);

@@ -115,7 +115,7 @@ Eigen::MatrixXd stackedJacobian(const IntervalDerivatives<K>& d) {
   blocks.push_back(&d.torque_x);
   Eigen::Index rows = 0;
   for (auto* b : blocks) rows += b->rows();
-  Eigen::MatrixXd Jx(rows, d.localColumns);
+  Eigen::MatrixXd Jx(rows, d.local_columns);
   rows = 0;
   for (auto* b : blocks) {
     Jx.middleRows(rows, b->rows()) = *b;

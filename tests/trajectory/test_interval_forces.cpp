@@ -30,7 +30,7 @@ constexpr double kSa = 0.31, kSb = 0.37, kT = 2.1;
 struct Problem {
   Model model;
   ContactSet contacts;
-  Eigen::Isometry3d rootPose;
+  Eigen::Isometry3d root_pose;
   FixedRoot root;
   TrajectoryContacts tc;
   BSpline q, ftilde;  // normalized time
@@ -55,7 +55,7 @@ Problem makeProblem(const std::string& robot) {
   for (int i = 0; i < m.nq(); ++i)
     for (int k = 0; k < n; ++k) P(i, k) = q0[i] + 0.2 * std::sin(0.9 * i + 1.3 * k);
   BSpline q(5, BSpline::clampedUniformKnots(5, n, 0.0, 1.0), P);
-  const int D = tc.reducedDimension, nf = 13;
+  const int D = tc.reduced_dimension, nf = 13;
   Eigen::MatrixXd F(D, nf);
   for (int d = 0; d < D; ++d)
     for (int k = 0; k < nf; ++k) F(d, k) = 40 * std::sin(0.7 * d + 0.5 * k) + (d % 3 == 2 ? 100.0 : 0.0);
@@ -76,7 +76,7 @@ void evaluate(const Problem& s, const BSpline& q, const BSpline& ft, double T, E
   }
   expandWithDerivatives<K>(s.model, s.root, q, kSa, kSb, T, *e.kin);
   forcesWithDerivatives<K>(s.model, s.root, s.tc, ft, kSa, kSb, *e.kin, *e.forces);
-  torquesWithDerivatives<K>(s.model, s.root, e.forces->worldMatrix, *e.kin);
+  torquesWithDerivatives<K>(s.model, s.root, e.forces->world_matrix, *e.kin);
 }
 
 Evaluated evaluate(const Problem& s, const BSpline& q, const BSpline& ft, double T) {
@@ -102,7 +102,7 @@ Eigen::VectorXd flat(const Evaluated& e) {
 /// The analytic Jacobian in the same layout: block 0 = C_q, 1 = C_f, 2 = T.
 Eigen::MatrixXd analytic(const Evaluated& e, int block) {
   const IntervalForces<K>& F = *e.forces;
-  const int cols = block == 0 ? F.qColumns : block == 1 ? F.fColumns : 1;
+  const int cols = block == 0 ? F.q_columns : block == 1 ? F.f_columns : 1;
   std::vector<Eigen::MatrixXd> parts;
   auto pick = [&](const Eigen::MatrixXd& q, const Eigen::MatrixXd& f, const Eigen::VectorXd& t) {
     parts.push_back(block == 0 ? q : block == 1 ? f : Eigen::MatrixXd(t));
@@ -149,7 +149,7 @@ TEST_P(IntervalForcesOnRobots, MidpointValuesAreTheExactForces) {
   Data<double> d(m);
   const Eigen::VectorXd q = s.q.evaluate(smid), qd = s.q.evaluate(smid, 1) / kT, qdd = s.q.evaluate(smid, 2) / (kT * kT);
   const Vector6<double> df = newtonEulerWrench(m, s.root, d, q, qd, qdd);
-  const int kf = s.tc.rootPoints, kj = s.tc.movingPoints;
+  const int kf = s.tc.root_points, kj = s.tc.moving_points;
   Eigen::Matrix3Xd moving(3, kj);
   for (int j = 0; j < kj; ++j) moving.col(j) = pointPosition(m, d, s.tc.points[static_cast<std::size_t>(kf + j)]);
   Eigen::VectorXd f(3 * (kf + kj));
@@ -168,7 +168,7 @@ TEST_P(IntervalForcesOnRobots, MidpointValuesAreTheExactForces) {
 TEST_P(IntervalForcesOnRobots, JacobiansMatchCentralDifferences) {
   const Problem s = makeProblem(GetParam());
   const Evaluated e = evaluate(s, s.q, s.ftilde, kT);
-  const int nq = s.model.nq(), D = s.tc.reducedDimension;
+  const int nq = s.model.nq(), D = s.tc.reduced_dimension;
   // Joint control points (h = 1e-4: see test_interval_derivatives.cpp), every third joint.
   const Eigen::MatrixXd Aq = analytic(e, 0);
   Evaluated ws;  // reused workspace of the perturbed evaluations
@@ -202,9 +202,9 @@ TEST_P(IntervalForcesOnRobots, JacobiansMatchCentralDifferences) {
     for (int d = 0; d < D; ++d) {
       Eigen::MatrixXd F = s.ftilde.controlPoints();
       BSpline fp = s.ftilde, fm = s.ftilde;
-      F(d, e.forces->forceBasis.first + kk) += 1.0;
+      F(d, e.forces->force_basis.first + kk) += 1.0;
       fp.setControlPoints(F);
-      F(d, e.forces->forceBasis.first + kk) -= 2.0;
+      F(d, e.forces->force_basis.first + kk) -= 2.0;
       fm.setControlPoints(F);
       const Eigen::VectorXd fd = (values(s.q, fp, kT) - values(s.q, fm, kT)) / 2.0;
       const Eigen::VectorXd an = Af.col(static_cast<Eigen::Index>(kk) * D + d);

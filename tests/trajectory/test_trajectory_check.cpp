@@ -32,13 +32,13 @@ struct Hrp2 {
     o.root = "RightFoot";
     return loadContactSet(robotFile("hrp2", "contacts.yaml"), o);
   }();
-  Eigen::Isometry3d rootPose = [this] {
+  Eigen::Isometry3d root_pose = [this] {
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation().z() = 0.648702;
     return linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
   }();
-  FixedRoot root{model, "RLEG_LINK5", rootPose};
-  TrajectoryContacts tc{model, contacts, rootPose};
+  FixedRoot root{model, "RLEG_LINK5", root_pose};
+  TrajectoryContacts tc{model, contacts, root_pose};
 };
 
 BSpline wiggle(const Hrp2& h, double amplitude, int n = 12) {
@@ -49,7 +49,7 @@ BSpline wiggle(const Hrp2& h, double amplitude, int n = 12) {
 }
 
 BSpline someForces(const Hrp2& h) {
-  Eigen::MatrixXd F(h.tc.reducedDimension, 13);
+  Eigen::MatrixXd F(h.tc.reduced_dimension, 13);
   for (int d = 0; d < F.rows(); ++d)
     for (int k = 0; k < F.cols(); ++k) F(d, k) = 30 * std::sin(0.7 * d + 0.5 * k) + (d % 3 == 2 ? 90.0 : 0.0);
   return BSpline(3, BSpline::clampedUniformKnots(3, 13, 0.0, 1.0), F);
@@ -69,7 +69,7 @@ TEST(TrajectoryCheck, ExactEvaluationAgreesWithTheJetsAndNewtonEuler) {
   IntervalForces<5> forces(h.tc, h.model.nq(), q.degree(), ft.degree());
   expandWithDerivatives<5>(h.model, h.root, q, sa, sb, T, kin);
   forcesWithDerivatives<5>(h.model, h.root, h.tc, ft, sa, sb, kin, forces);
-  torquesWithDerivatives<5>(h.model, h.root, forces.worldMatrix, kin);
+  torquesWithDerivatives<5>(h.model, h.root, forces.world_matrix, kin);
   const TrajectorySample x = evaluateTrajectory(h.model, h.root, h.tc, q, ft, T, T * 0.5 * (sa + sb));
   for (int i = 0; i < h.model.nq(); ++i) EXPECT_NEAR(x.tau[i], kin.torque[i][0], 1e-9 * (1 + std::abs(x.tau[i])));
   for (std::size_t k = 0; k < h.tc.points.size(); ++k)

@@ -32,23 +32,23 @@ struct Robot {
   explicit Robot(const std::string& name)
       : model(Model::fromUrdfFile(robotFile(name, name + ".urdf"))),
         q0(loadPosture(model, robotFile(name, "halfsitting.yaml"))),
-        rootLink(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
+        root_link(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
     ContactSetOptions o;
     o.mu = 0.7;
     o.root = "RightFoot";
     contacts = std::make_unique<ContactSet>(loadContactSet(robotFile(name, "contacts.yaml"), o));
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation().z() = name == "hrp2" ? 0.648702 : 0.8275;
-    rootPose = linkPoseFromBase(model, model.linkIndex(rootLink), base, q0);
+    root_pose = linkPoseFromBase(model, model.linkIndex(root_link), base, q0);
   }
   std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
-    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, rootLink, rootPose), *contacts, q0, s);
+    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, root_link, root_pose), *contacts, q0, s);
   }
   Model model;
   Eigen::VectorXd q0;
-  std::string rootLink;
+  std::string root_link;
   std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d rootPose;
+  Eigen::Isometry3d root_pose;
 };
 
 TrajectorySettings squatSettings() {
@@ -147,7 +147,7 @@ TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
   std::vector<double> times;
   for (int i = 0; i <= 2200; ++i) times.push_back(std::min(T, i * 1e-3));
   for (double c : st.cuts) times.push_back(c * T);
-  const TrajectoryCheck c = checkTrajectory(hrp2.model, st.root, st.contactSet, st.contacts, Q, F, T, times, s.limits);
+  const TrajectoryCheck c = checkTrajectory(hrp2.model, st.root, st.contact_set, st.contacts, Q, F, T, times, s.limits);
   std::printf("dense: joint limit violation %.3g, velocity ratio %.6f (%s), torque ratio %.6f (%s at %.3f s), drift %.3g m\n",
               c.max_joint_limit_violation, c.max_velocity_limit_ratio, c.velocity_joint.c_str(), c.max_torque_limit_ratio,
               c.torque_joint.c_str(), c.torque_time, c.max_contact_drift_m);
@@ -159,7 +159,7 @@ TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
   // Friction cones and momentum balance, from the force layer's exact evaluator on the real-time
   // splines (a second route to f = Y d_f + Z f~) and the CoM acceleration by central differences
   // of forward kinematics (independent of d_f): sum_k f_k = M (c'' - g).
-  ForceOptimizationInput input{std::make_shared<Model>(hrp2.model), hrp2.rootLink, hrp2.rootPose, *hrp2.contacts,
+  ForceOptimizationInput input{std::make_shared<Model>(hrp2.model), hrp2.root_link, hrp2.root_pose, *hrp2.contacts,
                                realTimeSpline(Q, T), ForceProblemSettings{}, nlp::SolverSettings{}};
   ForceEvaluator evaluator(input, realTimeSpline(F, T));
   ForceSample fs;

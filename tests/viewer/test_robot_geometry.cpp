@@ -149,7 +149,7 @@ TEST(RobotGeometry, ShippedModelsGetSolidsOnEveryLimb) {
     }
     for (const JointInfo& j : model.joints()) {
       if (j.type != JointType::Fixed && j.origin.translation().norm() > 1e-3) {
-        EXPECT_TRUE(reached[model.linkIndex(j.childLink)]) << robot << ": joint " << j.name;
+        EXPECT_TRUE(reached[model.linkIndex(j.child_link)]) << robot << ": joint " << j.name;
       }
     }
   }

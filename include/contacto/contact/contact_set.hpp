@@ -34,10 +34,10 @@ class ContactSet {
   /// Index (in parametrization order) of the first point of surface i; its force is f.segment(3*offset, 3*count).
   Eigen::Index pointOffset(Eigen::Index i) const { return offsets_[static_cast<std::size_t>(i)]; }
 
-  Eigen::Index pointCount() const { return pointCount_; }                         ///< k
+  Eigen::Index pointCount() const { return point_count_; }                         ///< k
   Eigen::Index rootPointCount() const { return root().pointCount(); }              ///< k_f
-  Eigen::Index movingPointCount() const { return pointCount_ - rootPointCount(); }  ///< k_j
-  Eigen::Index reducedDimension() const { return 3 * pointCount_ - 6; }           ///< dim f~ = 3k - 6
+  Eigen::Index movingPointCount() const { return point_count_ - rootPointCount(); }  ///< k_j
+  Eigen::Index reducedDimension() const { return 3 * point_count_ - 6; }           ///< dim f~ = 3k - 6
 
   /// World positions of the root points for a given world pose of the root link (3 x k_f).
   Eigen::Matrix3Xd rootPointsWorld(const Eigen::Isometry3d& worldFromRootLink) const;
@@ -50,7 +50,7 @@ class ContactSet {
   Eigen::Index root_ = 0;
   std::vector<Eigen::Index> order_;
   std::vector<Eigen::Index> offsets_;
-  Eigen::Index pointCount_ = 0;
+  Eigen::Index point_count_ = 0;
 };
 
 }  // namespace contacto

@@ -22,12 +22,12 @@ struct ContactSurface {
   std::string link;               ///< name of the robot link the surface is attached to
   double mu = 0.0;                ///< Coulomb friction coefficient (> 0)
   Eigen::Matrix3Xd points;        ///< contact points (polygon corners), link frame [m], one per column
-  Eigen::Vector3d outwardNormal;  ///< unit normal pointing out of the body (towards the environment), link frame
+  Eigen::Vector3d outward_normal;  ///< unit normal pointing out of the body (towards the environment), link frame
   Eigen::Vector3d origin;         ///< surface frame origin, link frame [m]
-  Eigen::Matrix3d axes;           ///< surface frame axes as columns (t1, t2, n), link frame; n = -outwardNormal
+  Eigen::Matrix3d axes;           ///< surface frame axes as columns (t1, t2, n), link frame; n = -outward_normal
 
   /// Unit normal pointing into the robot (direction of the normal contact force), link frame.
-  Eigen::Vector3d inwardNormal() const { return -outwardNormal; }
+  Eigen::Vector3d inwardNormal() const { return -outward_normal; }
   Eigen::Index pointCount() const { return points.cols(); }
 };
 
@@ -35,11 +35,11 @@ struct ContactSurface {
 /// normalized), at least one point, all entries finite. Throws InputError whose message starts with
 /// `context` (e.g. the file name) and names the surface and field.
 ContactSurface makeContactSurface(const std::string& name, const std::string& link, double mu,
-                                  const Eigen::Matrix3Xd& points, const Eigen::Vector3d& outwardNormal,
+                                  const Eigen::Matrix3Xd& points, const Eigen::Vector3d& outward_normal,
                                   const Eigen::Vector3d& origin, const std::string& context = "");
 
 /// Surface frame axes (t1, t2, n) as columns for a given outward normal (see the header comment).
-Eigen::Matrix3d surfaceAxesFromOutwardNormal(const Eigen::Vector3d& outwardNormal);
+Eigen::Matrix3d surfaceAxesFromOutwardNormal(const Eigen::Vector3d& outward_normal);
 
 /// The same surface with its points scaled by s about their vertex centroid (s = 1: unchanged;
 /// s < 1 shrinks the support polygon, used for feasibility studies). The frame is unchanged.

@@ -41,21 +41,21 @@ class FedParametrization {
   Eigen::Index forceDimension() const { return 3 * (kf_ + kj_); }  ///< dim f = 3k
   Eigen::Index reducedDimension() const { return 3 * (kf_ + kj_) - 6; }  ///< dim f~ = 3k - 6
 
-  const Eigen::Matrix3Xd& rootPoints() const { return rootPoints_; }
+  const Eigen::Matrix3Xd& rootPoints() const { return root_points_; }
   /// Yf = Pi_1 R_1^{-1} Q^T (3k_f x 6): f_f's dependence on d_f.
-  const Eigen::MatrixXd& rootParticular() const { return rootParticular_; }
+  const Eigen::MatrixXd& rootParticular() const { return root_particular_; }
   /// N = Pi_2 - Pi_1 R_1^{-1} R_2 (3k_f x (3k_f - 6)): constant upper-left block of Z.
-  const Eigen::MatrixXd& rootNullBlock() const { return rootNull_; }
+  const Eigen::MatrixXd& rootNullBlock() const { return root_null_; }
   /// Column permutation [Pi_1 Pi_2] of the QR.
   const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic>& permutation() const { return permutation_; }
   /// Full Y = [Yf; 0] (3k x 6).
   Eigen::MatrixXd Y() const;
 
-  /// f = Y d_f + Z(q) f~ (eq. (11)). d: 6 (wrench [F; M_O]), movingPoints: 3 x k_j world positions
+  /// f = Y d_f + Z(q) f~ (eq. (11)). d: 6 (wrench [F; M_O]), moving_points: 3 x k_j world positions
   /// of the moving points (in parametrization order), ftilde: 3k - 6, f: 3k output (resized by the
   /// caller). All of the same scalar (double or Jet<K>). No allocation.
   template <class DD, class DP, class DT, class DF>
-  void forces(const Eigen::MatrixBase<DD>& d, const Eigen::MatrixBase<DP>& movingPoints,
+  void forces(const Eigen::MatrixBase<DD>& d, const Eigen::MatrixBase<DP>& moving_points,
               const Eigen::MatrixBase<DT>& ftilde, const Eigen::MatrixBase<DF>& f) const;
 
   /// Y d_f (3k): the particular solution; f = Y d_f + Z f~ is affine in f~ with this offset.
@@ -65,11 +65,11 @@ class FedParametrization {
   /// Upper-right block X(q) = -Yf J_fj(q)^T of Z (3k_f x 3k_j). Linear in the positions: on jet
   /// positions the entries' Taylor coefficients are those of X(q(t)).
   template <class DP, class DX>
-  void movingBlock(const Eigen::MatrixBase<DP>& movingPoints, const Eigen::MatrixBase<DX>& X) const;
+  void movingBlock(const Eigen::MatrixBase<DP>& moving_points, const Eigen::MatrixBase<DX>& X) const;
 
   /// Full Z(q) = df/df~ (3k x (3k - 6)), dense: [N, X(q); 0, I].
   template <class DP, class DZ>
-  void nullSpaceMatrix(const Eigen::MatrixBase<DP>& movingPoints, const Eigen::MatrixBase<DZ>& Z) const;
+  void nullSpaceMatrix(const Eigen::MatrixBase<DP>& moving_points, const Eigen::MatrixBase<DZ>& Z) const;
 
   /// f~ = [Pi_2^T f_f; f_j] from a force vector f (3k). If f satisfies Newton-Euler for some d_f,
   /// forces(d_f, points, reduce(f)) == f: the parametrization is surjective.
@@ -77,11 +77,11 @@ class FedParametrization {
 
  private:
   Eigen::Index kf_ = 0, kj_ = 0;
-  Eigen::Matrix3Xd rootPoints_;
-  Eigen::MatrixXd rootParticular_;  // Yf
-  Eigen::MatrixXd rootNull_;        // N
+  Eigen::Matrix3Xd root_points_;
+  Eigen::MatrixXd root_particular_;  // Yf
+  Eigen::MatrixXd root_null_;        // N
   // [Yf N] row-major: f_f = W [d - J_fj^T f_j; f_2], one pass over contiguous rows.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rootMap_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> root_map_;
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic> permutation_;
 };
 
@@ -89,11 +89,11 @@ class FedParametrization {
 // Templated evaluation. Scalars only need +, -, * with double and with themselves.
 
 template <class DD, class DP, class DT, class DF>
-void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::MatrixBase<DP>& movingPoints,
+void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::MatrixBase<DP>& moving_points,
                                 const Eigen::MatrixBase<DT>& ftilde, const Eigen::MatrixBase<DF>& fOut) const {
   using S = typename DT::Scalar;
   auto& f = const_cast<Eigen::MatrixBase<DF>&>(fOut).derived();
-  eigen_assert(d.size() == 6 && movingPoints.cols() == kj_ && ftilde.size() == reducedDimension() &&
+  eigen_assert(d.size() == 6 && moving_points.cols() == kj_ && ftilde.size() == reducedDimension() &&
                f.size() == forceDimension());
   const Eigen::Index n2 = 3 * kf_ - 6;
   // r = d_f - J_fj^T f_j = d_f - sum_j [f_j; p_j x f_j]  (right-hand side of eq. (10))
@@ -102,9 +102,9 @@ void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::Mat
     const S& fx = ftilde(n2 + 3 * j);
     const S& fy = ftilde(n2 + 3 * j + 1);
     const S& fz = ftilde(n2 + 3 * j + 2);
-    const S& px = movingPoints(0, j);
-    const S& py = movingPoints(1, j);
-    const S& pz = movingPoints(2, j);
+    const S& px = moving_points(0, j);
+    const S& py = moving_points(1, j);
+    const S& pz = moving_points(2, j);
     r[0] -= fx;
     r[1] -= fy;
     r[2] -= fz;
@@ -114,7 +114,7 @@ void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::Mat
   }
   // f_f = Yf r + N f_2
   for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
-    const double* w = rootMap_.data() + i * rootMap_.cols();
+    const double* w = root_map_.data() + i * root_map_.cols();
     S acc = r[0] * w[0];
     for (int c = 1; c < 6; ++c) acc += r[c] * w[c];
     for (Eigen::Index m = 0; m < n2; ++m) acc += ftilde(m) * w[6 + m];
@@ -130,7 +130,7 @@ void FedParametrization::particularForces(const Eigen::MatrixBase<DD>& d, const 
   auto& f = const_cast<Eigen::MatrixBase<DF>&>(fOut).derived();
   eigen_assert(d.size() == 6 && f.size() == forceDimension());
   for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
-    const double* w = rootMap_.data() + i * rootMap_.cols();
+    const double* w = root_map_.data() + i * root_map_.cols();
     S acc = d(0) * w[0];
     for (int c = 1; c < 6; ++c) acc += d(c) * w[c];
     f(i) = acc;
@@ -139,15 +139,15 @@ void FedParametrization::particularForces(const Eigen::MatrixBase<DD>& d, const 
 }
 
 template <class DP, class DX>
-void FedParametrization::movingBlock(const Eigen::MatrixBase<DP>& movingPoints, const Eigen::MatrixBase<DX>& XOut) const {
+void FedParametrization::movingBlock(const Eigen::MatrixBase<DP>& moving_points, const Eigen::MatrixBase<DX>& XOut) const {
   using S = typename DP::Scalar;
   auto& X = const_cast<Eigen::MatrixBase<DX>&>(XOut).derived();
-  eigen_assert(movingPoints.cols() == kj_ && X.rows() == 3 * kf_ && X.cols() == 3 * kj_);
-  const Eigen::MatrixXd& Yf = rootParticular_;
+  eigen_assert(moving_points.cols() == kj_ && X.rows() == 3 * kf_ && X.cols() == 3 * kj_);
+  const Eigen::MatrixXd& Yf = root_particular_;
   for (Eigen::Index j = 0; j < kj_; ++j) {
-    const S& px = movingPoints(0, j);
-    const S& py = movingPoints(1, j);
-    const S& pz = movingPoints(2, j);
+    const S& px = moving_points(0, j);
+    const S& py = moving_points(1, j);
+    const S& pz = moving_points(2, j);
     // column a of A(p) = [e_a; p x e_a]; X(:, 3j + a) = -Yf A(p)(:, a)
     for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
       X(i, 3 * j + 0) = py * Yf(i, 5) - pz * Yf(i, 4) - S(Yf(i, 0));  // p x e_x = (0, pz, -py)
@@ -158,7 +158,7 @@ void FedParametrization::movingBlock(const Eigen::MatrixBase<DP>& movingPoints, 
 }
 
 template <class DP, class DZ>
-void FedParametrization::nullSpaceMatrix(const Eigen::MatrixBase<DP>& movingPoints,
+void FedParametrization::nullSpaceMatrix(const Eigen::MatrixBase<DP>& moving_points,
                                          const Eigen::MatrixBase<DZ>& ZOut) const {
   using S = typename DP::Scalar;
   auto& Z = const_cast<Eigen::MatrixBase<DZ>&>(ZOut).derived();
@@ -167,8 +167,8 @@ void FedParametrization::nullSpaceMatrix(const Eigen::MatrixBase<DP>& movingPoin
   for (Eigen::Index c = 0; c < Z.cols(); ++c)
     for (Eigen::Index i = 0; i < Z.rows(); ++i) Z(i, c) = S(0.0);
   for (Eigen::Index c = 0; c < n2; ++c)
-    for (Eigen::Index i = 0; i < 3 * kf_; ++i) Z(i, c) = S(rootNull_(i, c));
-  movingBlock(movingPoints, Z.block(0, n2, 3 * kf_, 3 * kj_));
+    for (Eigen::Index i = 0; i < 3 * kf_; ++i) Z(i, c) = S(root_null_(i, c));
+  movingBlock(moving_points, Z.block(0, n2, 3 * kf_, 3 * kj_));
   for (Eigen::Index m = 0; m < 3 * kj_; ++m) Z(3 * kf_ + m, n2 + m) = S(1.0);
 }
 

@@ -27,8 +27,8 @@ struct TrajectoryRun {
   std::optional<ForceOptimizationResult> result;
   /// Filled by trajectoryOutputs: the dense trajectory check and whether it passed.
   std::optional<TrajectoryCheck> check;
-  bool checkPassed = false;
-  double comGoalError = 0.0;
+  bool check_passed = false;
+  double com_goal_error = 0.0;
   /// One line for the CLI: duration, rounds, the dense trajectory check (after trajectoryOutputs).
   std::string trajectoryLine() const;
 };

@@ -22,10 +22,10 @@ struct Data {
   explicit Data(const Model& model)
       : nbodies(model.nbodies()),
         rotation(nbodies), translation(nbodies), com(nbodies),
-        axis(nbodies), jointPoint(nbodies), jointValue(nbodies),
-        angularVelocity(nbodies), linearVelocity(nbodies),
-        angularAcceleration(nbodies), linearAcceleration(nbodies),
-        subtreeForce(nbodies), subtreeMoment(nbodies),
+        axis(nbodies), joint_point(nbodies), joint_value(nbodies),
+        angular_velocity(nbodies), linear_velocity(nbodies),
+        angular_acceleration(nbodies), linear_acceleration(nbodies),
+        subtree_force(nbodies), subtree_moment(nbodies),
         q(static_cast<std::size_t>(model.nq())), qd(q.size()), qdd(q.size()) {}
 
   std::size_t nbodies;
@@ -34,20 +34,20 @@ struct Data {
   Vec<Vector3<Scalar>> translation;  ///< world position of the body frame origin
   Vec<Vector3<Scalar>> com;          ///< world position of the body's centre of mass
   Vec<Vector3<Scalar>> axis;         ///< world joint axis of the step reaching the body (traversal direction)
-  Vec<Vector3<Scalar>> jointPoint;   ///< a world point on that joint axis
-  std::vector<Scalar> jointValue;    ///< theta of that step (sign of the traversal direction)
+  Vec<Vector3<Scalar>> joint_point;   ///< a world point on that joint axis
+  std::vector<Scalar> joint_value;    ///< theta of that step (sign of the traversal direction)
   // --- forwardKinematics with velocities / accelerations: spatial quantities at the world origin ---
-  Vec<Vector3<Scalar>> angularVelocity;      ///< w_i
-  Vec<Vector3<Scalar>> linearVelocity;       ///< velocity of the body point currently at the world origin
-  Vec<Vector3<Scalar>> angularAcceleration;  ///< w_i'
-  Vec<Vector3<Scalar>> linearAcceleration;   ///< spatial (not classical) linear acceleration at the origin
+  Vec<Vector3<Scalar>> angular_velocity;      ///< w_i
+  Vec<Vector3<Scalar>> linear_velocity;       ///< velocity of the body point currently at the world origin
+  Vec<Vector3<Scalar>> angular_acceleration;  ///< w_i'
+  Vec<Vector3<Scalar>> linear_acceleration;   ///< spatial (not classical) linear acceleration at the origin
   // --- jointTorques: wrench [F; M_O] needed by the bodies beyond each body's joint (backward pass) ---
-  Vec<Vector3<Scalar>> subtreeForce;
-  Vec<Vector3<Scalar>> subtreeMoment;  ///< about the world origin
+  Vec<Vector3<Scalar>> subtree_force;
+  Vec<Vector3<Scalar>> subtree_moment;  ///< about the world origin
   // --- joint-space buffers (size nq) for callers that build q, qdot, qddot in place (expandOnInterval) ---
   std::vector<Scalar> q, qd, qdd;
   // --- expandOnInterval(BSpline): polynomial piece of q (sized on first use, then reused) ---
-  Eigen::MatrixXd polynomialBuffer, taylorBuffer;
+  Eigen::MatrixXd polynomial_buffer, taylor_buffer;
 };
 
 }  // namespace contacto

@@ -33,9 +33,9 @@ Vector6<Scalar> momentum(const Model& model, const Data<Scalar>& data, const Vec
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     if (!hasInertia(body)) continue;
-    const Vector3<Scalar>& w = data.angularVelocity[b];
+    const Vector3<Scalar>& w = data.angular_velocity[b];
     const Vector3<Scalar>& c = data.com[b];
-    const Vector3<Scalar> vc = data.linearVelocity[b] + cross(w, c);  // velocity of the CoM
+    const Vector3<Scalar> vc = data.linear_velocity[b] + cross(w, c);  // velocity of the CoM
     const Vector3<Scalar> mv(vc[0] * body.mass, vc[1] * body.mass, vc[2] * body.mass);
     P += mv;
     const Vector3<Scalar> r = c - point;
@@ -67,14 +67,14 @@ Vector6<Scalar> newtonEulerWrench(const Model& model, const Data<Scalar>& data) 
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     if (!hasInertia(body)) continue;
-    const Vector3<Scalar>& w = data.angularVelocity[b];
-    const Vector3<Scalar>& wd = data.angularAcceleration[b];
+    const Vector3<Scalar>& w = data.angular_velocity[b];
+    const Vector3<Scalar>& wd = data.angular_acceleration[b];
     const Vector3<Scalar>& c = data.com[b];
     const Matrix3<Scalar>& R = data.rotation[b];
     // Classical acceleration of the CoM from the spatial acceleration at the origin:
     // c'' = a_O + w' x c + w x (v_O + w x c).
-    const Vector3<Scalar> vc = data.linearVelocity[b] + cross(w, c);
-    const Vector3<Scalar> ac = data.linearAcceleration[b] + cross(wd, c) + cross(w, vc);
+    const Vector3<Scalar> vc = data.linear_velocity[b] + cross(w, c);
+    const Vector3<Scalar> ac = data.linear_acceleration[b] + cross(wd, c) + cross(w, vc);
     const Eigen::Vector3d& g = model.gravity();
     const Vector3<Scalar> Fi((ac[0] - g[0]) * body.mass, (ac[1] - g[1]) * body.mass, (ac[2] - g[2]) * body.mass);
     F += Fi;

@@ -20,9 +20,9 @@
 // and, summing over the subtree S_j (composites ^C: I^C, H^C = sum h_b, W^C, and the inertia rate
 // Idot^C = sum (V_b x* I_b - I_b V_b x), itself a spatial inertia of zero mass):
 //
-//   dW^C_j/dtheta_j   = X_j x* W^C_j + I^C_j u_j + Idot^C_j Y_j + Y_j x* H^C_j,  u_j = A_l x X_j - Y_j x V_l
-//   dW^C_j/dtheta'_j  = Idot^C_j X_j + X_j x* H^C_j + 2 I^C_j Y_j
-//   dW^C_j/dtheta''_j = I^C_j X_j
+//   dw_dq^C_j/dtheta_j   = X_j x* W^C_j + I^C_j u_j + Idot^C_j Y_j + Y_j x* H^C_j,  u_j = A_l x X_j - Y_j x V_l
+//   dw_dq^C_j/dtheta'_j  = Idot^C_j X_j + X_j x* H^C_j + 2 I^C_j Y_j
+//   dw_dq^C_j/dtheta''_j = I^C_j X_j
 //
 // which are the columns of d d_f. The torque of step i is tau_i = X_i . W^C_i; for j on the path
 // to i (j = i included) X_i moves with W^C_i and the X_j x* W^C_i terms cancel:
@@ -30,7 +30,7 @@
 //   dtau_i/dtheta_j = r_i . u_j + q_i . Y_j,   dtau_i/dtheta'_j = q_i . X_j + 2 r_i . Y_j,
 //   dtau_i/dtheta''_j = r_i . X_j,             r_i = I^C_i X_i,  q_i = Idot^C_i X_i - X_i x* H^C_i,
 //
-// and for j beyond i, dtau_i/d(.)_j = X_i . dW^C_j/d(.)_j. Gravity (the static part) and the contact
+// and for j beyond i, dtau_i/d(.)_j = X_i . dw_dq^C_j/d(.)_j. Gravity (the static part) and the contact
 // forces (held fixed in the world) follow the same pattern; dtau/df_k is minus the velocity of the
 // point p_k under X_i. Cost: O(bodies) composites plus O(1) jet operations per (joint, joint on its
 // path) pair; tested against finite differences and forward-mode duals.
@@ -165,14 +165,14 @@ struct DynamicsDerivatives {
   // ---- values -----------------------------------------------------------------------------------
   /// d_f = wrench_inertial + wrench_static, [F; M_O]: inertial (no gravity) and static (-gravity
   /// wrench). dynamicsDerivatives.
-  Vector6<Scalar> wrenchInertial, wrenchStatic;
+  Vector6<Scalar> wrench_inertial, wrench_static;
   /// Joint torques tau = lambda torque_inertial + torque_static - torque_contact (jointTorques'
   /// convention for lambda = 1). Inertial and static: dynamicsDerivatives; contact: torqueDerivatives.
-  VectorS torqueInertial, torqueStatic, torqueContact;
+  VectorS torque_inertial, torque_static, torque_contact;
 
   // ---- partial derivatives (columns: coordinates) -----------------------------------------------
   /// d d_f_inertial / d(q, q', q'') (6 x nq each, rows [F; M_O]); d d_f_static / dq. dynamicsDerivatives.
-  MatrixS wrenchInertial_q, wrenchInertial_qd, wrenchInertial_qdd, wrenchStatic_q;
+  MatrixS wrench_inertial_q, wrench_inertial_qd, wrench_inertial_qdd, wrench_static_q;
   /// d tau / d(q, q', q'') of tau = lambda torque_inertial + torque_static - torque_contact, the
   /// world contact forces held fixed (nq x nq). torqueDerivatives.
   MatrixS torque_q, torque_qd, torque_qdd;
@@ -183,23 +183,23 @@ struct DynamicsDerivatives {
 
   // ---- structure (fixed at construction) --------------------------------------------------------
   /// For each step: the steps on the path from the root to it, it included (root side first).
-  std::vector<std::vector<int>> pathSteps;
+  std::vector<std::vector<int>> path_steps;
   /// For each point: the step reaching its body (-1 on the root body).
-  std::vector<int> pointStep;
+  std::vector<int> point_step;
   /// (i, j) coordinate pairs whose torque derivative can be nonzero (one on the other's path).
-  std::vector<std::pair<int, int>> torquePairs;
+  std::vector<std::pair<int, int>> torque_pairs;
   std::vector<LinkPoint> points;
 
   // ---- workspace --------------------------------------------------------------------------------
-  std::vector<spatial::Inertia<Scalar>> inertia, inertiaRate;  ///< per body, then composites
-  std::vector<spatial::Force<Scalar>> momentum, wrench, staticWrench, contactWrench;
-  std::vector<Matrix3<Scalar>> contactMoment;  ///< sum over the subtree's points of p f^T
+  std::vector<spatial::Inertia<Scalar>> inertia, inertia_rate;  ///< per body, then composites
+  std::vector<spatial::Force<Scalar>> momentum, wrench, static_wrench, contact_wrench;
+  std::vector<Matrix3<Scalar>> contact_moment;  ///< sum over the subtree's points of p f^T
   std::vector<spatial::Motion<Scalar>> X, Y, u;
-  std::vector<spatial::Force<Scalar>> dW, dWd, dWdd, dWs, dWc;  ///< per step: d(subtree composite)/d(own angle)
+  std::vector<spatial::Force<Scalar>> dw_dq, dw_dqd, dw_dqdd, dw_static_dq, dw_contact_dq;  ///< per step: d(subtree composite)/d(own angle)
   std::vector<spatial::Force<Scalar>> r, qv;                    ///< per step: I^C X, Idot^C X - X x* H^C
   std::vector<spatial::Motion<Scalar>> uc;                      ///< per step: lambda u + a_g x X
-  std::vector<spatial::Force<Scalar>> qc, rc, rd, cc, dWq, dWdl, dWddl;  ///< per step: combined pairing vectors
-  std::vector<Vector3<Scalar>> pointWorld;
+  std::vector<spatial::Force<Scalar>> qc, rc, rd, cc, dw_combined_dq, dw_combined_dqd, dw_combined_dqdd;  ///< per step: combined pairing vectors
+  std::vector<Vector3<Scalar>> point_world;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< of the last dynamicsDerivatives
 };
 
@@ -229,43 +229,43 @@ DynamicsDerivatives<Scalar>::DynamicsDerivatives(const Model& model, const Fixed
   if (root.nbodies() != nb) throw NumericError("DynamicsDerivatives: FixedRoot built for another model");
   const Scalar zero(0.0);
   auto zeroMatrix = [&](Eigen::Index r, Eigen::Index c) { return MatrixS::Constant(r, c, zero); };
-  torqueInertial = torqueStatic = torqueContact = VectorS::Constant(nq, zero);
-  wrenchInertial_q = wrenchInertial_qd = wrenchInertial_qdd = wrenchStatic_q = zeroMatrix(6, nq);
+  torque_inertial = torque_static = torque_contact = VectorS::Constant(nq, zero);
+  wrench_inertial_q = wrench_inertial_qd = wrench_inertial_qdd = wrench_static_q = zeroMatrix(6, nq);
   torque_q = torque_qd = torque_qdd = zeroMatrix(nq, nq);
   com_q = zeroMatrix(3, nq);
   point_q.assign(pts.size(), zeroMatrix(3, nq));
-  pathSteps.resize(ns);
+  path_steps.resize(ns);
   const auto& steps = root.steps();
   for (std::size_t n = 0; n < ns; ++n) {
     const int parent_step = root.stepOfBody()[steps[n].parent];
-    if (parent_step >= 0) pathSteps[n] = pathSteps[static_cast<std::size_t>(parent_step)];
-    pathSteps[n].push_back(static_cast<int>(n));
+    if (parent_step >= 0) path_steps[n] = path_steps[static_cast<std::size_t>(parent_step)];
+    path_steps[n].push_back(static_cast<int>(n));
   }
-  pointStep.resize(pts.size());
+  point_step.resize(pts.size());
   for (std::size_t k = 0; k < pts.size(); ++k) {
     if (pts[k].link >= model.nlinks()) throw NumericError("DynamicsDerivatives: point link index out of range");
-    pointStep[k] = root.stepOfBody()[model.links()[pts[k].link].body];
+    point_step[k] = root.stepOfBody()[model.links()[pts[k].link].body];
   }
   std::vector<char> related(static_cast<std::size_t>(nq) * nq, 0);
   for (std::size_t n = 0; n < ns; ++n)
-    for (int m : pathSteps[n]) {
+    for (int m : path_steps[n]) {
       const int ci = steps[n].coordinate, cj = steps[static_cast<std::size_t>(m)].coordinate;
       related[static_cast<std::size_t>(ci) * nq + cj] = related[static_cast<std::size_t>(cj) * nq + ci] = 1;
     }
   for (int i = 0; i < nq; ++i)
     for (int j = 0; j < nq; ++j)
-      if (related[static_cast<std::size_t>(i) * nq + j]) torquePairs.emplace_back(i, j);
+      if (related[static_cast<std::size_t>(i) * nq + j]) torque_pairs.emplace_back(i, j);
   inertia.assign(nb, spatial::zeroInertia<Scalar>());
-  inertiaRate = inertia;
+  inertia_rate = inertia;
   momentum.assign(nb, spatial::zeroForce<Scalar>());
-  wrench = staticWrench = contactWrench = momentum;
-  contactMoment.assign(nb, Matrix3<Scalar>::Constant(zero));
+  wrench = static_wrench = contact_wrench = momentum;
+  contact_moment.assign(nb, Matrix3<Scalar>::Constant(zero));
   const spatial::Motion<Scalar> zm{detail::zeroVector<Scalar>(), detail::zeroVector<Scalar>()};
   X.assign(ns, zm);
   Y = u = uc = X;
-  dW.assign(ns, spatial::zeroForce<Scalar>());
-  dWd = dWdd = dWs = dWc = r = qv = qc = rc = rd = cc = dWq = dWdl = dWddl = dW;
-  pointWorld.assign(pts.size(), detail::zeroVector<Scalar>());
+  dw_dq.assign(ns, spatial::zeroForce<Scalar>());
+  dw_dqd = dw_dqdd = dw_static_dq = dw_contact_dq = r = qv = qc = rc = rd = cc = dw_combined_dq = dw_combined_dqd = dw_combined_dqdd = dw_dq;
+  point_world.assign(pts.size(), detail::zeroVector<Scalar>());
 }
 
 /// Fills `out` (values and partial derivatives, see DynamicsDerivatives; everything but the
@@ -283,7 +283,7 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   const auto& steps = root.steps();
   const std::size_t nb = bodies.size(), ns = steps.size();
   const int nq = model.nq();
-  if (out.inertia.size() != nb || out.X.size() != ns || out.torqueInertial.size() != nq)
+  if (out.inertia.size() != nb || out.X.size() != ns || out.torque_inertial.size() != nq)
     throw NumericError("dynamicsDerivatives: workspace built for another model or root");
   const S zero(0.0);
   out.gravity = gravity;
@@ -293,11 +293,11 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   for (std::size_t b = 0; b < nb; ++b) {
     const Body& body = bodies[b];
     Inertia<S>& I = out.inertia[b];
-    Inertia<S>& Id = out.inertiaRate[b];
+    Inertia<S>& Id = out.inertia_rate[b];
     const Vector3<S>& c = data.com[b];
     const Matrix3<S> Ic = detail::symmetricSandwich(data.rotation[b], body.inertia);
-    const Motion<S> V{data.angularVelocity[b], data.linearVelocity[b]};
-    const Motion<S> A{data.angularAcceleration[b], data.linearAcceleration[b]};
+    const Motion<S> V{data.angular_velocity[b], data.linear_velocity[b]};
+    const Motion<S> A{data.angular_acceleration[b], data.linear_acceleration[b]};
     const double m = body.mass;
     I.m = m;
     I.h = Vector3<S>(c * m);
@@ -323,11 +323,11 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
     out.momentum[b] = apply(I, V);
     out.wrench[b] = apply(I, A) + crossForce(V, out.momentum[b]);
     const Eigen::Vector3d mg = -m * gravity;
-    out.staticWrench[b] = {cross(c, detail::castVector<S>(mg)), detail::castVector<S>(mg)};
+    out.static_wrench[b] = {cross(c, detail::castVector<S>(mg)), detail::castVector<S>(mg)};
   }
 
   // ---- backward pass: composites over subtrees, torque values, per-step derivative terms -------
-  for (int c = 0; c < nq; ++c) out.torqueInertial[c] = out.torqueStatic[c] = zero;
+  for (int c = 0; c < nq; ++c) out.torque_inertial[c] = out.torque_static[c] = zero;
   for (std::size_t n = ns; n-- > 0;) {
     const TraversalStep& st = steps[n];
     const std::size_t b = st.body, p = st.parent;
@@ -338,16 +338,16 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
       Xn.v = s;
     } else {
       Xn.w = s;
-      Xn.v = cross(data.jointPoint[b], s);
+      Xn.v = cross(data.joint_point[b], s);
     }
-    out.torqueInertial[st.coordinate] += dot(Xn, out.wrench[b]) * st.scale;
-    out.torqueStatic[st.coordinate] += dot(Xn, out.staticWrench[b]) * st.scale;
+    out.torque_inertial[st.coordinate] += dot(Xn, out.wrench[b]) * st.scale;
+    out.torque_static[st.coordinate] += dot(Xn, out.static_wrench[b]) * st.scale;
     // The subtree composites of b are complete here (children come later in the traversal).
     const Inertia<S>& IC = out.inertia[b];
-    const Inertia<S>& IdC = out.inertiaRate[b];
+    const Inertia<S>& IdC = out.inertia_rate[b];
     const Force<S>& HC = out.momentum[b];
-    const Motion<S> Vl{data.angularVelocity[p], data.linearVelocity[p]};
-    const Motion<S> Al{data.angularAcceleration[p], data.linearAcceleration[p]};
+    const Motion<S> Vl{data.angular_velocity[p], data.linear_velocity[p]};
+    const Motion<S> Al{data.angular_acceleration[p], data.linear_acceleration[p]};
     Motion<S>& Yn = out.Y[n];
     Yn = spatial::cross(Vl, Xn);
     out.u[n] = spatial::cross(Al, Xn) - spatial::cross(Yn, Vl);
@@ -355,28 +355,28 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
     out.r[n] = apply(IC, Xn);
     const Force<S> IdX = apply(IdC, Xn), XH = crossForce(Xn, HC);
     out.qv[n] = IdX - XH;
-    out.dW[n] = crossForce(Xn, out.wrench[b]) + apply(IC, out.u[n]) + apply(IdC, Yn) + crossForce(Yn, HC);
-    out.dWd[n] = IdX + XH + IY + IY;
-    out.dWdd[n] = out.r[n];
+    out.dw_dq[n] = crossForce(Xn, out.wrench[b]) + apply(IC, out.u[n]) + apply(IdC, Yn) + crossForce(Yn, HC);
+    out.dw_dqd[n] = IdX + XH + IY + IY;
+    out.dw_dqdd[n] = out.r[n];
     // Static: d/dtheta of sum I_b a_g over the subtree, a_g = (0, -g): X x* W_s^C + I^C (a_g x X).
-    out.dWs[n] = crossForce(Xn, out.staticWrench[b]) + apply(IC, spatial::cross(ag, Xn));
+    out.dw_static_dq[n] = crossForce(Xn, out.static_wrench[b]) + apply(IC, spatial::cross(ag, Xn));
     addTo(out.inertia[p], IC);
-    addTo(out.inertiaRate[p], IdC);
+    addTo(out.inertia_rate[p], IdC);
     out.momentum[p] = out.momentum[p] + HC;
     out.wrench[p] = out.wrench[p] + out.wrench[b];
-    out.staticWrench[p] = out.staticWrench[p] + out.staticWrench[b];
+    out.static_wrench[p] = out.static_wrench[p] + out.static_wrench[b];
   }
   const std::size_t rb = root.rootBody();
-  out.wrenchInertial << out.wrench[rb].f, out.wrench[rb].n;
-  out.wrenchStatic << out.staticWrench[rb].f, out.staticWrench[rb].n;
+  out.wrench_inertial << out.wrench[rb].f, out.wrench[rb].n;
+  out.wrench_static << out.static_wrench[rb].f, out.static_wrench[rb].n;
 
   // ---- d_f derivatives: each subtree composite's derivative with respect to its own step -------
   auto setZero = [&](typename DynamicsDerivatives<S>::MatrixS& M) {
     for (Eigen::Index j = 0; j < M.cols(); ++j)
       for (Eigen::Index i = 0; i < M.rows(); ++i) M(i, j) = zero;
   };
-  setZero(out.wrenchInertial_q), setZero(out.wrenchInertial_qd), setZero(out.wrenchInertial_qdd);
-  setZero(out.wrenchStatic_q);
+  setZero(out.wrench_inertial_q), setZero(out.wrench_inertial_qd), setZero(out.wrench_inertial_qdd);
+  setZero(out.wrench_static_q);
   auto addWrenchColumn = [](typename DynamicsDerivatives<S>::MatrixS& M, int c, const Force<S>& w, double scale) {
     for (int i = 0; i < 3; ++i) {
       M(i, c) += w.f[i] * scale;
@@ -386,10 +386,10 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
   for (std::size_t n = 0; n < ns; ++n) {
     const int c = steps[n].coordinate;
     const double sc = steps[n].scale;
-    addWrenchColumn(out.wrenchInertial_q, c, out.dW[n], sc);
-    addWrenchColumn(out.wrenchInertial_qd, c, out.dWd[n], sc);
-    addWrenchColumn(out.wrenchInertial_qdd, c, out.dWdd[n], sc);
-    addWrenchColumn(out.wrenchStatic_q, c, out.dWs[n], sc);
+    addWrenchColumn(out.wrench_inertial_q, c, out.dw_dq[n], sc);
+    addWrenchColumn(out.wrench_inertial_qd, c, out.dw_dqd[n], sc);
+    addWrenchColumn(out.wrench_inertial_qdd, c, out.dw_dqdd[n], sc);
+    addWrenchColumn(out.wrench_static_q, c, out.dw_static_dq[n], sc);
   }
 
   // ---- positions: CoM, points -------------------------------------------------------------------
@@ -405,9 +405,9 @@ void dynamicsDerivatives(const Model& model, const FixedRoot& root, const Data<S
     auto& Jp = out.point_q[k];
     setZero(Jp);
     const Vector3<S> p = pointPosition(model, data, out.points[k]);
-    out.pointWorld[k] = p;
-    if (out.pointStep[k] < 0) continue;
-    for (int n : out.pathSteps[static_cast<std::size_t>(out.pointStep[k])]) {
+    out.point_world[k] = p;
+    if (out.point_step[k] < 0) continue;
+    for (int n : out.path_steps[static_cast<std::size_t>(out.point_step[k])]) {
       const TraversalStep& st = steps[static_cast<std::size_t>(n)];
       const Motion<S>& Xn = out.X[static_cast<std::size_t>(n)];
       const Vector3<S> vp = Vector3<S>(cross(Xn.w, p) + Xn.v);  // velocity of p under X_n
@@ -436,55 +436,55 @@ void torqueDerivatives(const Model& model, const FixedRoot& root, const Eigen::M
   const S zero(0.0);
   const double lambda = inertial_scale;
   for (std::size_t b = 0; b < nb; ++b) {
-    out.contactWrench[b] = zeroForce<S>();
+    out.contact_wrench[b] = zeroForce<S>();
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out.contactMoment[b](i, j) = zero;
+      for (int j = 0; j < 3; ++j) out.contact_moment[b](i, j) = zero;
   }
   for (std::size_t k = 0; k < out.points.size(); ++k) {
     const std::size_t b = model.links()[out.points[k].link].body;
     const Vector3<S> f(forces(0, k), forces(1, k), forces(2, k));
-    const Vector3<S>& p = out.pointWorld[k];
-    out.contactWrench[b].n += cross(p, f);
-    out.contactWrench[b].f += f;
+    const Vector3<S>& p = out.point_world[k];
+    out.contact_wrench[b].n += cross(p, f);
+    out.contact_wrench[b].f += f;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out.contactMoment[b](i, j) += p[i] * f[j];
+      for (int j = 0; j < 3; ++j) out.contact_moment[b](i, j) += p[i] * f[j];
   }
   const Motion<S> ag{detail::zeroVector<S>(), detail::castVector<S>(Eigen::Vector3d(-out.gravity))};
-  for (Eigen::Index c = 0; c < out.torqueContact.size(); ++c) out.torqueContact[c] = zero;
+  for (Eigen::Index c = 0; c < out.torque_contact.size(); ++c) out.torque_contact[c] = zero;
   for (std::size_t n = ns; n-- > 0;) {
     const TraversalStep& st = steps[n];
     const std::size_t b = st.body, p = st.parent;
     const Motion<S>& Xn = out.X[n];
-    out.torqueContact[st.coordinate] += dot(Xn, out.contactWrench[b]) * st.scale;
+    out.torque_contact[st.coordinate] += dot(Xn, out.contact_wrench[b]) * st.scale;
     // As the subtree's points move with X (world forces fixed), its contact wrench changes by
     // E(X) = (P^C w - w tr P^C + v x F^C, 0), P^C = sum p f^T over the subtree's points; and
     // X_n . E(X) = ca . w + cb . v with ca = P^C^T w_n - w_n tr P^C, cb = F^C x w_n.
-    const Matrix3<S>& P = out.contactMoment[b];
-    const Vector3<S>& Fc = out.contactWrench[b].f;
+    const Matrix3<S>& P = out.contact_moment[b];
+    const Vector3<S>& Fc = out.contact_wrench[b].f;
     const S trP = P(0, 0) + P(1, 1) + P(2, 2);
-    out.dWc[n].f = detail::zeroVector<S>();
-    out.dWc[n].n = Vector3<S>(detail::mul(P, Xn.w) - Xn.w * trP + cross(Xn.v, Fc));
-    const Force<S> gc = crossForce(Xn, out.contactWrench[b]);
+    out.dw_contact_dq[n].f = detail::zeroVector<S>();
+    out.dw_contact_dq[n].n = Vector3<S>(detail::mul(P, Xn.w) - Xn.w * trP + cross(Xn.v, Fc));
+    const Force<S> gc = crossForce(Xn, out.contact_wrench[b]);
     out.cc[n].n = Vector3<S>(detail::mulTransposed(P, Xn.w) - Xn.w * trP + gc.n);
     out.cc[n].f = Vector3<S>(cross(Fc, Xn.w) + gc.f);
-    out.contactWrench[p] = out.contactWrench[p] + out.contactWrench[b];
-    out.contactMoment[p] += P;
+    out.contact_wrench[p] = out.contact_wrench[p] + out.contact_wrench[b];
+    out.contact_moment[p] += P;
     // Combined pairing vectors: lambda * inertial + static - contact.
     const Motion<S> agx = spatial::cross(ag, Xn);
     out.uc[n] = {Vector3<S>(out.u[n].w * lambda + agx.w), Vector3<S>(out.u[n].v * lambda + agx.v)};
     out.qc[n] = scaledForce(out.qv[n], lambda);
     out.rc[n] = scaledForce(out.r[n], lambda);
     out.rd[n] = scaledForce(out.r[n], 2.0 * lambda);
-    out.dWq[n] = scaledForce(out.dW[n], lambda) + out.dWs[n] - out.dWc[n];
-    out.dWdl[n] = scaledForce(out.dWd[n], lambda);
-    out.dWddl[n] = scaledForce(out.dWdd[n], lambda);
+    out.dw_combined_dq[n] = scaledForce(out.dw_dq[n], lambda) + out.dw_static_dq[n] - out.dw_contact_dq[n];
+    out.dw_combined_dqd[n] = scaledForce(out.dw_dqd[n], lambda);
+    out.dw_combined_dqdd[n] = scaledForce(out.dw_dqdd[n], lambda);
   }
-  for (const auto& [ci, cj] : out.torquePairs) out.torque_q(ci, cj) = out.torque_qd(ci, cj) = out.torque_qdd(ci, cj) = zero;
+  for (const auto& [ci, cj] : out.torque_pairs) out.torque_q(ci, cj) = out.torque_qd(ci, cj) = out.torque_qdd(ci, cj) = zero;
   for (std::size_t i = 0; i < ns; ++i) {
     const int ci = steps[i].coordinate;
     const double si = steps[i].scale;
     const Force<S>& ri = out.r[i];
-    for (int j : out.pathSteps[i]) {
+    for (int j : out.path_steps[i]) {
       const std::size_t ju = static_cast<std::size_t>(j);
       const int cj = steps[ju].coordinate;
       const double s = si * steps[ju].scale;
@@ -497,9 +497,9 @@ void torqueDerivatives(const Model& model, const FixedRoot& root, const Eigen::M
       out.torque_qdd(ci, cj) += dot(Xj, out.rc[i]) * s;
       if (ju != i) {
         // tau_j's derivative in i's variables (i beyond j): X_j . d(subtree i composite) / d(.)_i.
-        out.torque_q(cj, ci) += dot(Xj, out.dWq[i]) * s;
-        out.torque_qd(cj, ci) += dot(Xj, out.dWdl[i]) * s;
-        out.torque_qdd(cj, ci) += dot(Xj, out.dWddl[i]) * s;
+        out.torque_q(cj, ci) += dot(Xj, out.dw_combined_dq[i]) * s;
+        out.torque_qd(cj, ci) += dot(Xj, out.dw_combined_dqd[i]) * s;
+        out.torque_qdd(cj, ci) += dot(Xj, out.dw_combined_dqdd[i]) * s;
       }
     }
   }

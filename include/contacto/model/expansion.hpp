@@ -35,8 +35,8 @@ using DataJet = Data<Jet<K, T>>;
 /// Result of expandOnInterval: jets in tau = t - t_mid.
 template <int K, class T = double>
 struct IntervalExpansion {
-  double tMid = 0.0;       ///< expansion point t_mid = (t_a + t_b) / 2 (0 when given q_taylor directly)
-  double halfWidth = 0.0;  ///< h = (t_b - t_a) / 2: tau ranges over [-h, h]
+  double t_mid = 0.0;       ///< expansion point t_mid = (t_a + t_b) / 2 (0 when given q_taylor directly)
+  double half_width = 0.0;  ///< h = (t_b - t_a) / 2: tau ranges over [-h, h]
   /// d_f = [F; M_O] (6 jets of order K).
   Vector6<Jet<K, T>> wrench;
   /// World positions of the requested points, in the order given (3-vectors of jets).
@@ -108,15 +108,15 @@ void expandOnInterval(const Model& model, const FixedRoot& root, DataJet<K>& dat
   const int span = q.spanOfInterval(t_a, t_b);
   const double t_mid = 0.5 * (t_a + t_b);
   const int p = q.degree();
-  data.polynomialBuffer.resize(model.nq(), p + 1);
-  q.spanPolynomial(span, t_mid, data.polynomialBuffer);
-  data.taylorBuffer.resize(model.nq(), K + 3);
+  data.polynomial_buffer.resize(model.nq(), p + 1);
+  q.spanPolynomial(span, t_mid, data.polynomial_buffer);
+  data.taylor_buffer.resize(model.nq(), K + 3);
   const int copy = std::min(p + 1, K + 3);
-  data.taylorBuffer.leftCols(copy) = data.polynomialBuffer.leftCols(copy);
-  data.taylorBuffer.rightCols(K + 3 - copy).setZero();
-  expandOnInterval<K>(model, root, data, data.taylorBuffer, points, out);
-  out.tMid = t_mid;
-  out.halfWidth = 0.5 * (t_b - t_a);
+  data.taylor_buffer.leftCols(copy) = data.polynomial_buffer.leftCols(copy);
+  data.taylor_buffer.rightCols(K + 3 - copy).setZero();
+  expandOnInterval<K>(model, root, data, data.taylor_buffer, points, out);
+  out.t_mid = t_mid;
+  out.half_width = 0.5 * (t_b - t_a);
 }
 
 }  // namespace contacto

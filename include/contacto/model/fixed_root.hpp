@@ -26,11 +26,11 @@ struct TraversalStep {
   bool prismatic = false;
   int coordinate = 0;
   double scale = 1.0, bias = 0.0;
-  Eigen::Matrix3d rotA = Eigen::Matrix3d::Identity(), rotB = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d transA = Eigen::Vector3d::Zero(), transB = Eigen::Vector3d::Zero();
-  bool hasRotA = false, hasRotB = false, hasTransA = false, hasTransB = false;
+  Eigen::Matrix3d rot_a = Eigen::Matrix3d::Identity(), rot_b = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d trans_a = Eigen::Vector3d::Zero(), trans_b = Eigen::Vector3d::Zero();
+  bool has_rot_a = false, has_rot_b = false, has_trans_a = false, has_trans_b = false;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< in the frame after A
-  int axisKind = -1;  ///< 0/1/2: axis is +e_x/+e_y/+e_z (fast path); -1: general axis
+  int axis_kind = -1;  ///< 0/1/2: axis is +e_x/+e_y/+e_z (fast path); -1: general axis
 };
 
 /// A root link fixed at a world pose, with the traversal order of the bodies from it.
@@ -40,26 +40,26 @@ class FixedRoot {
   FixedRoot(const Model& model, const std::string& root_link, const Eigen::Isometry3d& world_pose);
   FixedRoot(const Model& model, std::size_t root_link, const Eigen::Isometry3d& world_pose);
 
-  std::size_t rootLink() const { return rootLink_; }
-  std::size_t rootBody() const { return rootBody_; }
+  std::size_t rootLink() const { return root_link_; }
+  std::size_t rootBody() const { return root_body_; }
   /// World pose of the root link (as given).
-  const Eigen::Isometry3d& rootLinkPose() const { return rootLinkPose_; }
+  const Eigen::Isometry3d& rootLinkPose() const { return root_link_pose_; }
   /// World pose of the root body frame (= root link pose * inverse(link placement in its body)).
-  const Eigen::Isometry3d& rootBodyPose() const { return rootBodyPose_; }
+  const Eigen::Isometry3d& rootBodyPose() const { return root_body_pose_; }
 
   /// Bodies other than the root in traversal order (every step's parent comes before it).
   const std::vector<TraversalStep>& steps() const { return steps_; }
   /// For each body: index into steps() of the step that reaches it, -1 for the root body.
-  const std::vector<int>& stepOfBody() const { return stepOfBody_; }
+  const std::vector<int>& stepOfBody() const { return step_of_body_; }
   /// Number of bodies of the model this root was built for (consistency check in algorithms).
-  std::size_t nbodies() const { return stepOfBody_.size(); }
+  std::size_t nbodies() const { return step_of_body_.size(); }
 
  private:
-  std::size_t rootLink_ = 0, rootBody_ = 0;
-  Eigen::Isometry3d rootLinkPose_ = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d rootBodyPose_ = Eigen::Isometry3d::Identity();
+  std::size_t root_link_ = 0, root_body_ = 0;
+  Eigen::Isometry3d root_link_pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d root_body_pose_ = Eigen::Isometry3d::Identity();
   std::vector<TraversalStep> steps_;
-  std::vector<int> stepOfBody_;
+  std::vector<int> step_of_body_;
 };
 
 }  // namespace contacto

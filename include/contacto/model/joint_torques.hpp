@@ -56,11 +56,11 @@ void bodyWrench(const Body& body, const Data<S>& data, std::size_t b, const Eige
                 bool with_gravity, Vector3<S>& F, Vector3<S>& M) {
   const Vector3<S>& c = data.com[b];
   if (inertial) {
-    const Vector3<S>& w = data.angularVelocity[b];
-    const Vector3<S>& wd = data.angularAcceleration[b];
+    const Vector3<S>& w = data.angular_velocity[b];
+    const Vector3<S>& wd = data.angular_acceleration[b];
     const Matrix3<S>& R = data.rotation[b];
-    const Vector3<S> vc = data.linearVelocity[b] + cross(w, c);
-    const Vector3<S> ac = data.linearAcceleration[b] + cross(wd, c) + cross(w, vc);
+    const Vector3<S> vc = data.linear_velocity[b] + cross(w, c);
+    const Vector3<S> ac = data.linear_acceleration[b] + cross(wd, c) + cross(w, vc);
     const double gx = with_gravity ? gravity[0] : 0.0, gy = with_gravity ? gravity[1] : 0.0,
                  gz = with_gravity ? gravity[2] : 0.0;
     F = Vector3<S>((ac[0] - gx) * body.mass, (ac[1] - gy) * body.mass, (ac[2] - gz) * body.mass);
@@ -104,9 +104,9 @@ void jointTorques(const Model& model, const FixedRoot& root, Data<Scalar>& data,
   const bool with_contacts = terms != TorqueTerms::Inertial;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     if (hasInertia(bodies[b]))
-      bodyWrench(bodies[b], data, b, gravity, inertial, with_gravity, data.subtreeForce[b], data.subtreeMoment[b]);
+      bodyWrench(bodies[b], data, b, gravity, inertial, with_gravity, data.subtree_force[b], data.subtree_moment[b]);
     else
-      data.subtreeForce[b] = data.subtreeMoment[b] = zeroVector<Scalar>();
+      data.subtree_force[b] = data.subtree_moment[b] = zeroVector<Scalar>();
   }
   if (with_contacts)
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -114,30 +114,30 @@ void jointTorques(const Model& model, const FixedRoot& root, Data<Scalar>& data,
       const std::size_t b = model.links()[points[k].link].body;
       const Vector3<Scalar> f(forces(0, k), forces(1, k), forces(2, k));
       const Vector3<Scalar> p = pointPosition(model, data, points[k]);
-      data.subtreeForce[b] -= f;
-      data.subtreeMoment[b] -= cross(p, f);
+      data.subtree_force[b] -= f;
+      data.subtree_moment[b] -= cross(p, f);
     }
   for (Eigen::Index i = 0; i < tau.size(); ++i) tau(i) = Scalar(0.0);
   const auto& steps = root.steps();
   for (std::size_t n = steps.size(); n-- > 0;) {
     const TraversalStep& st = steps[n];
-    const Vector3<Scalar>& F = data.subtreeForce[st.body];
-    const Vector3<Scalar>& M = data.subtreeMoment[st.body];
+    const Vector3<Scalar>& F = data.subtree_force[st.body];
+    const Vector3<Scalar>& M = data.subtree_moment[st.body];
     const Vector3<Scalar>& s = data.axis[st.body];
     Scalar component;
     if (st.prismatic) {
       component = s[0] * F[0] + s[1] * F[1] + s[2] * F[2];
     } else {
-      const Vector3<Scalar> Mo = M - cross(data.jointPoint[st.body], F);  // moment about the joint point
+      const Vector3<Scalar> Mo = M - cross(data.joint_point[st.body], F);  // moment about the joint point
       component = s[0] * Mo[0] + s[1] * Mo[1] + s[2] * Mo[2];
     }
     tau(st.coordinate) += component * st.scale;
-    data.subtreeForce[st.parent] += F;
-    data.subtreeMoment[st.parent] += M;
+    data.subtree_force[st.parent] += F;
+    data.subtree_moment[st.parent] += M;
   }
   if (root_residual) {
     const std::size_t rb = root.rootBody();
-    (*root_residual) << data.subtreeForce[rb], data.subtreeMoment[rb];
+    (*root_residual) << data.subtree_force[rb], data.subtree_moment[rb];
   }
 }
 

@@ -42,13 +42,13 @@ void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, 
     const Matrix3<S>& Rp = data.rotation[st.parent];
     const Vector3<S>& pp = data.translation[st.parent];
     // Frame J after the constant part A.
-    Matrix3<S> RJ = st.hasRotA ? mulConst(Rp, st.rotA) : Rp;
-    Vector3<S> pJ = st.hasTransA ? Vector3<S>(pp + mulConst(Rp, st.transA)) : pp;
+    Matrix3<S> RJ = st.has_rot_a ? mulConst(Rp, st.rot_a) : Rp;
+    Vector3<S> pJ = st.has_trans_a ? Vector3<S>(pp + mulConst(Rp, st.trans_a)) : pp;
     const S theta = q[st.coordinate] * st.scale + st.bias;
-    data.jointValue[st.body] = theta;
+    data.joint_value[st.body] = theta;
     const Vector3<S> axisW = mulConst(RJ, st.axis);
     data.axis[st.body] = axisW;
-    data.jointPoint[st.body] = pJ;
+    data.joint_point[st.body] = pJ;
     Matrix3<S> RM;
     Vector3<S> pM;
     if (st.prismatic) {
@@ -57,13 +57,13 @@ void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, 
     } else {
       S s, c;
       sinCos(theta, s, c);
-      RM = st.axisKind >= 0 ? mulAxisRotation(RJ, st.axisKind, c, s) : mul(RJ, axisRotation<S>(st.axis, c, s));
+      RM = st.axis_kind >= 0 ? mulAxisRotation(RJ, st.axis_kind, c, s) : mul(RJ, axisRotation<S>(st.axis, c, s));
       pM = pJ;
     }
     Matrix3<S>& Rc = data.rotation[st.body];
     Vector3<S>& pc = data.translation[st.body];
-    Rc = st.hasRotB ? mulConst(RM, st.rotB) : RM;
-    pc = st.hasTransB ? Vector3<S>(pM + mulConst(RM, st.transB)) : pM;
+    Rc = st.has_rot_b ? mulConst(RM, st.rot_b) : RM;
+    pc = st.has_trans_b ? Vector3<S>(pM + mulConst(RM, st.trans_b)) : pM;
     data.com[st.body] = pc + mulConst(Rc, bodies[st.body].com);
   }
 }
@@ -72,19 +72,19 @@ void forwardPositions(const Model& model, const FixedRoot& root, Data<S>& data, 
 template <class S, class QVec>
 void forwardVelocities(const FixedRoot& root, Data<S>& data, const QVec& qd) {
   const std::size_t rb = root.rootBody();
-  data.angularVelocity[rb] = zeroVector<S>();
-  data.linearVelocity[rb] = zeroVector<S>();
+  data.angular_velocity[rb] = zeroVector<S>();
+  data.linear_velocity[rb] = zeroVector<S>();
   for (const TraversalStep& st : root.steps()) {
     const S rate = qd[st.coordinate] * st.scale;
     const Vector3<S>& s = data.axis[st.body];
     if (st.prismatic) {
-      data.angularVelocity[st.body] = data.angularVelocity[st.parent];
-      data.linearVelocity[st.body] = data.linearVelocity[st.parent] + scaled(s, rate);
+      data.angular_velocity[st.body] = data.angular_velocity[st.parent];
+      data.linear_velocity[st.body] = data.linear_velocity[st.parent] + scaled(s, rate);
     } else {
       // Motion subspace of a revolute joint at the world origin: S = (s, j x s).
-      const Vector3<S> js = cross(data.jointPoint[st.body], s);
-      data.angularVelocity[st.body] = data.angularVelocity[st.parent] + scaled(s, rate);
-      data.linearVelocity[st.body] = data.linearVelocity[st.parent] + scaled(js, rate);
+      const Vector3<S> js = cross(data.joint_point[st.body], s);
+      data.angular_velocity[st.body] = data.angular_velocity[st.parent] + scaled(s, rate);
+      data.linear_velocity[st.body] = data.linear_velocity[st.parent] + scaled(js, rate);
     }
   }
 }
@@ -93,25 +93,25 @@ void forwardVelocities(const FixedRoot& root, Data<S>& data, const QVec& qd) {
 template <class S, class QVec, class QdVec>
 void forwardAccelerations(const FixedRoot& root, Data<S>& data, const QVec& qd, const QdVec& qdd) {
   const std::size_t rb = root.rootBody();
-  data.angularAcceleration[rb] = zeroVector<S>();
-  data.linearAcceleration[rb] = zeroVector<S>();
+  data.angular_acceleration[rb] = zeroVector<S>();
+  data.linear_acceleration[rb] = zeroVector<S>();
   for (const TraversalStep& st : root.steps()) {
     const S rate = qd[st.coordinate] * st.scale;
     const S acc = qdd[st.coordinate] * st.scale;
     const Vector3<S>& s = data.axis[st.body];
-    const Vector3<S>& w = data.angularVelocity[st.body];
-    const Vector3<S>& v = data.linearVelocity[st.body];
+    const Vector3<S>& w = data.angular_velocity[st.body];
+    const Vector3<S>& v = data.linear_velocity[st.body];
     if (st.prismatic) {
       const Vector3<S> sq = scaled(s, rate);
-      data.angularAcceleration[st.body] = data.angularAcceleration[st.parent];
-      data.linearAcceleration[st.body] = data.linearAcceleration[st.parent] + scaled(s, acc) + cross(w, sq);
+      data.angular_acceleration[st.body] = data.angular_acceleration[st.parent];
+      data.linear_acceleration[st.body] = data.linear_acceleration[st.parent] + scaled(s, acc) + cross(w, sq);
     } else {
-      const Vector3<S> js = cross(data.jointPoint[st.body], s);
+      const Vector3<S> js = cross(data.joint_point[st.body], s);
       const Vector3<S> sq = scaled(s, rate), jsq = scaled(js, rate);
       // Spatial motion cross product (w, v) x (a, b) = (w x a, w x b + v x a).
-      data.angularAcceleration[st.body] = data.angularAcceleration[st.parent] + scaled(s, acc) + cross(w, sq);
-      data.linearAcceleration[st.body] =
-          data.linearAcceleration[st.parent] + scaled(js, acc) + cross(w, jsq) + cross(v, sq);
+      data.angular_acceleration[st.body] = data.angular_acceleration[st.parent] + scaled(s, acc) + cross(w, sq);
+      data.linear_acceleration[st.body] =
+          data.linear_acceleration[st.parent] + scaled(js, acc) + cross(w, jsq) + cross(v, sq);
     }
   }
 }
@@ -127,7 +127,7 @@ void forwardKinematics(const Model& model, const FixedRoot& root, Data<Scalar>& 
   detail::forwardPositions(model, root, data, q.derived());
 }
 
-/// Forward kinematics and body velocities (data.angularVelocity, data.linearVelocity).
+/// Forward kinematics and body velocities (data.angular_velocity, data.linear_velocity).
 template <class Scalar, class D1, class D2>
 void forwardKinematics(const Model& model, const FixedRoot& root, Data<Scalar>& data,
                        const Eigen::MatrixBase<D1>& q, const Eigen::MatrixBase<D2>& qd) {
@@ -137,7 +137,7 @@ void forwardKinematics(const Model& model, const FixedRoot& root, Data<Scalar>& 
   detail::forwardVelocities(root, data, qd.derived());
 }
 
-/// Forward kinematics, velocities and accelerations (adds data.angularAcceleration, data.linearAcceleration).
+/// Forward kinematics, velocities and accelerations (adds data.angular_acceleration, data.linear_acceleration).
 template <class Scalar, class D1, class D2, class D3>
 void forwardKinematics(const Model& model, const FixedRoot& root, Data<Scalar>& data,
                        const Eigen::MatrixBase<D1>& q, const Eigen::MatrixBase<D2>& qd,

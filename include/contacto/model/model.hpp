@@ -25,22 +25,22 @@ const char* jointTypeName(JointType type);
 struct JointInfo {
   std::string name;
   JointType type = JointType::Fixed;
-  std::string parentLink, childLink;
+  std::string parent_link, child_link;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< child link frame in the parent link frame at q = 0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();            ///< unit axis, in the joint (child) frame
   double lower = -std::numeric_limits<double>::infinity();    ///< position limits (rad or m); +-inf if none
   double upper = std::numeric_limits<double>::infinity();
   double velocity = std::numeric_limits<double>::infinity();  ///< |velocity| limit; inf if none / zero in URDF
   double effort = std::numeric_limits<double>::infinity();    ///< |effort| limit; inf if none / zero in URDF
-  bool isMimic = false;
-  std::string mimicJoint;   ///< master joint name (as written) if isMimic
+  bool is_mimic = false;
+  std::string mimic_joint;   ///< master joint name (as written) if is_mimic
   double multiplier = 1.0;  ///< q = multiplier * q_master + offset (as written)
   double offset = 0.0;
   /// Index into q of the independent coordinate this joint follows (-1 for fixed joints). For a
-  /// mimic joint, the master's coordinate, with coordinateScale/coordinateBias composed along chains.
+  /// mimic joint, the master's coordinate, with coordinate_scale/coordinate_bias composed along chains.
   int coordinate = -1;
-  double coordinateScale = 1.0;
-  double coordinateBias = 0.0;
+  double coordinate_scale = 1.0;
+  double coordinate_bias = 0.0;
 };
 
 /// One URDF link: the frame users name. Its pose is body pose * placement.
@@ -61,7 +61,7 @@ struct Body {
 
 /// A moving joint between two bodies, oriented as in the URDF (parent -> child).
 struct Edge {
-  std::size_t parentBody = 0, childBody = 0;
+  std::size_t parent_body = 0, child_body = 0;
   std::size_t joint = 0;  ///< index into Model::joints()
   bool prismatic = false;
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< joint frame (= child body frame at q = 0) in the parent body frame
@@ -89,13 +89,13 @@ class Model {
   const std::string& sourceName() const { return source_; }
 
   /// Number of independent joint coordinates (non-fixed, non-mimic joints, URDF order).
-  int nq() const { return static_cast<int>(coordinateNames_.size()); }
+  int nq() const { return static_cast<int>(coordinate_names_.size()); }
   /// Names of the independent joints, index = coordinate in q.
-  const std::vector<std::string>& jointNames() const { return coordinateNames_; }
+  const std::vector<std::string>& jointNames() const { return coordinate_names_; }
   /// Coordinate index of an independent joint; throws InputError for unknown, fixed or mimic joints.
   int jointIndex(const std::string& name) const;
   /// True if `name` is an independent joint (has a coordinate).
-  bool hasJoint(const std::string& name) const { return coordinateIndex_.count(name) != 0; }
+  bool hasJoint(const std::string& name) const { return coordinate_index_.count(name) != 0; }
 
   /// All URDF joints (fixed and mimic included), in URDF document order.
   const std::vector<JointInfo>& joints() const { return joints_; }
@@ -107,7 +107,7 @@ class Model {
   std::size_t nlinks() const { return links_.size(); }
   /// Index of a link frame; throws InputError naming the model source if unknown.
   std::size_t linkIndex(const std::string& name) const;
-  bool hasLink(const std::string& name) const { return linkIndex_.count(name) != 0; }
+  bool hasLink(const std::string& name) const { return link_index_.count(name) != 0; }
   const std::string& linkName(std::size_t link) const { return links_.at(link).name; }
   /// Convenience: a point given in the frame of the named link.
   LinkPoint linkPoint(const std::string& link, const Eigen::Vector3d& point) const {
@@ -121,8 +121,8 @@ class Model {
   const std::vector<Edge>& edges() const { return edges_; }
 
   /// Name and index of the URDF's root link (the floating-base link of the URDF).
-  const std::string& urdfRootLink() const { return links_[urdfRoot_].name; }
-  std::size_t urdfRootLinkIndex() const { return urdfRoot_; }
+  const std::string& urdfRootLink() const { return links_[urdf_root_].name; }
+  std::size_t urdfRootLinkIndex() const { return urdf_root_; }
 
   /// Limits of the independent coordinates (size nq). Continuous joints: -inf / +inf.
   const Eigen::VectorXd& lowerLimits() const { return lower_; }
@@ -130,11 +130,11 @@ class Model {
   const Eigen::VectorXd& velocityLimits() const { return velocity_; }
   const Eigen::VectorXd& effortLimits() const { return effort_; }
 
-  double totalMass() const { return totalMass_; }
+  double totalMass() const { return total_mass_; }
   /// Gravity acceleration in the world frame [m/s^2] (as Pinocchio's model.gravity): (0, 0, -9.81).
   const Eigen::Vector3d& gravity() const { return gravity_; }
   /// The robot's weight |g| * total mass [N] (the scale of every contact force).
-  double weight() const { return totalMass_ * gravity_.norm(); }
+  double weight() const { return total_mass_ * gravity_.norm(); }
   /// The all-zero posture (size nq).
   Eigen::VectorXd neutral() const { return Eigen::VectorXd::Zero(nq()); }
 
@@ -147,12 +147,12 @@ class Model {
   std::vector<LinkInfo> links_;
   std::vector<Body> bodies_;
   std::vector<Edge> edges_;
-  std::vector<std::string> coordinateNames_;
-  std::unordered_map<std::string, int> coordinateIndex_;
-  std::unordered_map<std::string, std::size_t> jointIndex_, linkIndex_;
-  std::size_t urdfRoot_ = 0;
+  std::vector<std::string> coordinate_names_;
+  std::unordered_map<std::string, int> coordinate_index_;
+  std::unordered_map<std::string, std::size_t> joint_index_, link_index_;
+  std::size_t urdf_root_ = 0;
   Eigen::VectorXd lower_, upper_, velocity_, effort_;
-  double totalMass_ = 0.0;
+  double total_mass_ = 0.0;
   Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
 };
 

@@ -94,7 +94,7 @@ class BSpline {
   std::vector<double> knots_;
   Eigen::MatrixXd P_;
   std::vector<double> breakpoints_;
-  int lastSpan_;  // n - 1: the last non-empty span of a clamped knot vector
+  int last_span_;  // n - 1: the last non-empty span of a clamped knot vector
 };
 
 }  // namespace contacto

@@ -5,8 +5,8 @@
 /// control points. The joint spline is in normalized time s in [0, 1], so a goal "at a time" is at
 /// a fraction s of the duration and does not depend on T.
 ///
-/// Jacobian layout: columns i * nq + c for the control points i listed in `controlPoints` (in
-/// order), i.e. block b of nq columns belongs to control point controlPoints[b].
+/// Jacobian layout: columns i * nq + c for the control points i listed in `control_points` (in
+/// order), i.e. block b of nq columns belongs to control point control_points[b].
 #include <cstddef>
 #include <vector>
 
@@ -21,8 +21,8 @@ namespace contacto {
 
 struct GoalValue {
   Eigen::VectorXd value;
-  Eigen::MatrixXd jacobian;        ///< value.size() x (controlPoints.size() * nq)
-  std::vector<int> controlPoints;  ///< the control points the goal depends on
+  Eigen::MatrixXd jacobian;        ///< value.size() x (control_points.size() * nq)
+  std::vector<int> control_points;  ///< the control points the goal depends on
 };
 
 /// CoM(Q(s_end)) - CoM(Q(s_start)) - offset (3). Usually s_start = 0, s_end = 1 (then, on a clamped

@@ -43,8 +43,8 @@ struct SpanBasis {
   int span = 0;        ///< knot span of the interval
   int first = 0;       ///< first control point acting on it (span - degree)
   int degree = 0;      ///< p
-  double sMid = 0.0;   ///< expansion point (normalized time)
-  double halfWidth = 0.0;
+  double s_mid = 0.0;   ///< expansion point (normalized time)
+  double half_width = 0.0;
   /// rows j = 0..rows-1 (coefficient of sigma^j), columns k = 0..p: b_k(sigma) = sum_j B(j, k) sigma^j
   /// (zero rows beyond the degree).
   Eigen::MatrixXd coefficients;
@@ -62,26 +62,26 @@ struct IntervalDerivatives {
 
   IntervalDerivatives(const Model& model, const FixedRoot& root, const std::vector<LinkPoint>& points, int degree);
 
-  int nq = 0, localColumns = 0;  ///< nq and (p + 1) nq
+  int nq = 0, local_columns = 0;  ///< nq and (p + 1) nq
   double duration = 1.0;         ///< T of the last expansion
   SpanBasis basis;
 
   // ---- expandWithDerivatives ---------------------------------------------------------------------
-  /// d_f = wrenchInertial / T^2 + wrenchStatic, [F; M_O], jets in sigma (the physical wrench at
+  /// d_f = wrench_inertial / T^2 + wrench_static, [F; M_O], jets in sigma (the physical wrench at
   /// t = T (s_mid + sigma)).
-  Vector6<JetK> wrench, wrenchInertial;
+  Vector6<JetK> wrench, wrench_inertial;
   Vector3<JetK> com;
   std::vector<Vector3<JetK>, Eigen::aligned_allocator<Vector3<JetK>>> points;
   /// Jacobians of the coefficients (rows output * (K + 1) + m): w.r.t. the local columns, and w.r.t. T.
-  Eigen::MatrixXd wrench_x;             ///< 6 (K+1) x localColumns
-  Eigen::VectorXd wrench_T;             ///< 6 (K+1): -2 wrenchInertial / T^3
+  Eigen::MatrixXd wrench_x;             ///< 6 (K+1) x local_columns
+  Eigen::VectorXd wrench_T;             ///< 6 (K+1): -2 wrench_inertial / T^3
   Eigen::MatrixXd com_x;                ///< 3 (K+1) x localColumns (no T dependence)
-  std::vector<Eigen::MatrixXd> points_x;  ///< 3 (K+1) x localColumns each
+  std::vector<Eigen::MatrixXd> points_x;  ///< 3 (K+1) x local_columns each
 
   // ---- torquesWithDerivatives ----------------------------------------------------------------------
   /// tau = torque_inertial / T^2 + torque_static - sum_k J_k^T f_k (URDF convention), jets in sigma.
   Eigen::Matrix<JetK, Eigen::Dynamic, 1> torque;
-  Eigen::MatrixXd torque_x;  ///< nq (K+1) x localColumns, at fixed world forces
+  Eigen::MatrixXd torque_x;  ///< nq (K+1) x local_columns, at fixed world forces
   Eigen::VectorXd torque_T;  ///< nq (K+1)
   // d tau / d f_k = -partials.point_q[k]^T (jets): contract with the forces' own Jacobians.
 
@@ -89,8 +89,8 @@ struct IntervalDerivatives {
   DataJet<K> data;
   DynamicsDerivatives<JetK> partials;
   IntervalExpansion<K> expansion;
-  Eigen::MatrixXd controlBlock, taylor;  ///< nq x (p+1), nq x (K+3)
-  Eigen::Matrix<JetK, 6, Eigen::Dynamic> wrenchPartial_q;  ///< combined d d_f / dq (6 x nq)
+  Eigen::MatrixXd control_block, taylor;  ///< nq x (p+1), nq x (K+3)
+  Eigen::Matrix<JetK, 6, Eigen::Dynamic> wrench_partial_q;  ///< combined d d_f / dq (6 x nq)
 };
 
 namespace detail {
@@ -148,21 +148,21 @@ template <int K>
 IntervalDerivatives<K>::IntervalDerivatives(const Model& model, const FixedRoot& root,
                                             const std::vector<LinkPoint>& pts, int degree)
     : nq(model.nq()),
-      localColumns((degree + 1) * model.nq()),
+      local_columns((degree + 1) * model.nq()),
       data(model),
       partials(model, root, pts),
-      controlBlock(model.nq(), degree + 1),
+      control_block(model.nq(), degree + 1),
       taylor(model.nq(), K + 3),
-      wrenchPartial_q(6, model.nq()) {
+      wrench_partial_q(6, model.nq()) {
   if (degree < 0 || degree > BSpline::kMaxDegree) throw InputError("IntervalDerivatives: bad spline degree");
   const JetK zero(0.0);
   points.assign(pts.size(), Vector3<JetK>::Constant(zero));
   torque = Eigen::Matrix<JetK, Eigen::Dynamic, 1>::Constant(nq, zero);
-  wrench_x = Eigen::MatrixXd::Zero(6 * kRows, localColumns);
+  wrench_x = Eigen::MatrixXd::Zero(6 * kRows, local_columns);
   wrench_T = Eigen::VectorXd::Zero(6 * kRows);
-  com_x = Eigen::MatrixXd::Zero(3 * kRows, localColumns);
-  points_x.assign(pts.size(), Eigen::MatrixXd::Zero(3 * kRows, localColumns));
-  torque_x = Eigen::MatrixXd::Zero(nq * kRows, localColumns);
+  com_x = Eigen::MatrixXd::Zero(3 * kRows, local_columns);
+  points_x.assign(pts.size(), Eigen::MatrixXd::Zero(3 * kRows, local_columns));
+  torque_x = Eigen::MatrixXd::Zero(nq * kRows, local_columns);
   torque_T = Eigen::VectorXd::Zero(nq * kRows);
   basis.coefficients = Eigen::MatrixXd::Zero(K + 3, degree + 1);
   expansion.points.resize(0);
@@ -177,7 +177,7 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
                            const std::optional<Eigen::Vector3d>& gravity = std::nullopt) {
   const int nq = model.nq();
   const int p = q.degree();
-  if (q.dimension() != nq || (p + 1) * nq != out.localColumns)
+  if (q.dimension() != nq || (p + 1) * nq != out.local_columns)
     throw NumericError("expandWithDerivatives: spline dimension / degree do not match the workspace");
   if (!(duration > 0.0) || !std::isfinite(duration))
     throw NumericError("expandWithDerivatives: duration T = " + std::to_string(duration) + ", expected finite > 0");
@@ -188,18 +188,18 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
   B.span = q.spanOfInterval(s_a, s_b);
   B.first = q.firstControlPoint(B.span);
   B.degree = p;
-  B.sMid = 0.5 * (s_a + s_b);
-  B.halfWidth = 0.5 * (s_b - s_a);
+  B.s_mid = 0.5 * (s_a + s_b);
+  B.half_width = 0.5 * (s_b - s_a);
   const int copy = std::min(p + 1, K + 3);
   {
     Eigen::Matrix<double, BSpline::kMaxDegree + 1, BSpline::kMaxDegree + 1> Mbuf;
     auto M = Mbuf.topLeftCorner(p + 1, p + 1);
-    q.spanPolynomialMatrix(B.span, B.sMid, M);
+    q.spanPolynomialMatrix(B.span, B.s_mid, M);
     B.coefficients.setZero();
     B.coefficients.topRows(copy) = M.topRows(copy);
   }
-  out.controlBlock = q.controlPoints().middleCols(B.first, p + 1);
-  out.taylor.noalias() = out.controlBlock * B.coefficients.transpose();
+  out.control_block = q.controlPoints().middleCols(B.first, p + 1);
+  out.taylor.noalias() = out.control_block * B.coefficients.transpose();
   // Values: the model layer's expansion (jets of q, q', q'' in sigma), then the analytic partials.
   static const std::vector<LinkPoint> kNoPoints;
   expandOnInterval<K>(model, root, out.data, out.taylor, kNoPoints, out.expansion);
@@ -208,13 +208,13 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
   constexpr int R = K + 1;
   const double dlambda = -2.0 / (duration * duration * duration);
   for (int i = 0; i < 6; ++i) {
-    out.wrenchInertial[i] = d.wrenchInertial[i];
-    out.wrench[i] = d.wrenchInertial[i] * lambda + d.wrenchStatic[i];
-    for (int m = 0; m <= K; ++m) out.wrench_T[i * R + m] = d.wrenchInertial[i][m] * dlambda;
-    for (int c = 0; c < nq; ++c) out.wrenchPartial_q(i, c) = d.wrenchInertial_q(i, c) * lambda + d.wrenchStatic_q(i, c);
+    out.wrench_inertial[i] = d.wrench_inertial[i];
+    out.wrench[i] = d.wrench_inertial[i] * lambda + d.wrench_static[i];
+    for (int m = 0; m <= K; ++m) out.wrench_T[i * R + m] = d.wrench_inertial[i][m] * dlambda;
+    for (int c = 0; c < nq; ++c) out.wrench_partial_q(i, c) = d.wrench_inertial_q(i, c) * lambda + d.wrench_static_q(i, c);
   }
   out.com = out.expansion.com;
-  for (std::size_t k = 0; k < out.points.size(); ++k) out.points[k] = d.pointWorld[k];
+  for (std::size_t k = 0; k < out.points.size(); ++k) out.points[k] = d.point_world[k];
 
   // Contractions with the basis polynomials.
   const Eigen::MatrixXd& Bc = B.coefficients;
@@ -222,8 +222,8 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
   out.com_x.setZero();
   for (int c = 0; c < nq; ++c) {
     for (int i = 0; i < 6; ++i) {
-      const Jet<K> wd = d.wrenchInertial_qd(i, c) * lambda, wdd = d.wrenchInertial_qdd(i, c) * lambda;
-      detail::contractPartials<K>(&out.wrenchPartial_q(i, c), &wd, &wdd, Bc, nq, c, out.wrench_x, i * R);
+      const Jet<K> wd = d.wrench_inertial_qd(i, c) * lambda, wdd = d.wrench_inertial_qdd(i, c) * lambda;
+      detail::contractPartials<K>(&out.wrench_partial_q(i, c), &wd, &wdd, Bc, nq, c, out.wrench_x, i * R);
     }
     for (int a = 0; a < 3; ++a)
       detail::contractPartials<K>(&d.com_q(a, c), nullptr, nullptr, Bc, nq, c, out.com_x, a * R);
@@ -231,11 +231,11 @@ void expandWithDerivatives(const Model& model, const FixedRoot& root, const BSpl
   for (std::size_t k = 0; k < out.points.size(); ++k) {
     Eigen::MatrixXd& J = out.points_x[k];
     J.setZero();
-    if (d.pointStep[k] < 0) continue;  // on the root body: fixed
-    for (int n : d.pathSteps[static_cast<std::size_t>(d.pointStep[k])]) {
+    if (d.point_step[k] < 0) continue;  // on the root body: fixed
+    for (int n : d.path_steps[static_cast<std::size_t>(d.point_step[k])]) {
       const int c = root.steps()[static_cast<std::size_t>(n)].coordinate;
       bool seen = false;  // a coordinate driving several steps of the path is contracted once
-      for (int n2 : d.pathSteps[static_cast<std::size_t>(d.pointStep[k])]) {
+      for (int n2 : d.path_steps[static_cast<std::size_t>(d.point_step[k])]) {
         if (n2 == n) break;
         if (root.steps()[static_cast<std::size_t>(n2)].coordinate == c) seen = true;
       }
@@ -258,11 +258,11 @@ void torquesWithDerivatives(const Model& model, const FixedRoot& root, const Eig
   torqueDerivatives(model, root, forces, d, lambda);
   constexpr int R = K + 1;
   for (int i = 0; i < out.nq; ++i) {
-    out.torque[i] = d.torqueInertial[i] * lambda + d.torqueStatic[i] - d.torqueContact[i];
-    for (int m = 0; m <= K; ++m) out.torque_T[i * R + m] = d.torqueInertial[i][m] * dlambda;
+    out.torque[i] = d.torque_inertial[i] * lambda + d.torque_static[i] - d.torque_contact[i];
+    for (int m = 0; m <= K; ++m) out.torque_T[i * R + m] = d.torque_inertial[i][m] * dlambda;
   }
   out.torque_x.setZero();
-  for (const auto& [i, c] : d.torquePairs)
+  for (const auto& [i, c] : d.torque_pairs)
     detail::contractPartials<K>(&d.torque_q(i, c), &d.torque_qd(i, c), &d.torque_qdd(i, c), out.basis.coefficients,
                                 out.nq, c, out.torque_x, i * R);
 }

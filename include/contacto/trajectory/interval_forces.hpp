@@ -44,10 +44,10 @@ struct TrajectoryContacts {
   std::vector<Eigen::Matrix3d> axes;  ///< per point: (t1, t2, n) in the link frame
   std::vector<double> mu;
   std::vector<int> surface;           ///< per point: index in the ContactSet
-  int rootPoints = 0, movingPoints = 0;
-  int reducedDimension = 0;           ///< D = 3k - 6
+  int root_points = 0, moving_points = 0;
+  int reduced_dimension = 0;           ///< D = 3k - 6
   FedParametrization fed;
-  std::vector<Eigen::Matrix3d> rootFrames;  ///< per root point: world rotation of its surface axes
+  std::vector<Eigen::Matrix3d> root_frames;  ///< per root point: world rotation of its surface axes
 };
 
 template <int K>
@@ -57,22 +57,22 @@ struct IntervalForces {
 
   IntervalForces(const TrajectoryContacts& contacts, int nq, int joint_degree, int force_degree);
 
-  int nq = 0, qColumns = 0, fColumns = 0;  ///< (p + 1) nq and (p_f + 1) D
-  SpanBasis forceBasis;                    ///< f~'s span on the interval (rows 0..K)
+  int nq = 0, q_columns = 0, f_columns = 0;  ///< (p + 1) nq and (p_f + 1) D
+  SpanBasis force_basis;                    ///< f~'s span on the interval (rows 0..K)
   std::vector<Vector3<JetK>, Eigen::aligned_allocator<Vector3<JetK>>> world, local;  ///< per point
   /// per point, rows a * (K + 1) + m (component a of u, coefficient m)
-  std::vector<Eigen::MatrixXd> local_q, local_f;  ///< 3 (K+1) x qColumns, 3 (K+1) x fColumns
+  std::vector<Eigen::MatrixXd> local_q, local_f;  ///< 3 (K+1) x q_columns, 3 (K+1) x f_columns
   std::vector<Eigen::VectorXd> local_T;           ///< 3 (K+1)
   /// The same for the world forces (torques and the force cost use them).
   std::vector<Eigen::MatrixXd> world_q, world_f;
   std::vector<Eigen::VectorXd> world_T;
-  /// d tau / d C_f (nq (K+1) x fColumns): torquesWithDerivatives gives the rest of tau's Jacobian.
+  /// d tau / d C_f (nq (K+1) x f_columns): torquesWithDerivatives gives the rest of tau's Jacobian.
   Eigen::MatrixXd torque_f;
   /// World force jets as a 3 x k matrix (the argument of torquesWithDerivatives).
-  Eigen::Matrix<JetK, 3, Eigen::Dynamic> worldMatrix;
+  Eigen::Matrix<JetK, 3, Eigen::Dynamic> world_matrix;
 
   // workspace
-  Eigen::MatrixXd forceBlock;                  ///< D x (p_f + 1)
+  Eigen::MatrixXd force_block;                  ///< D x (p_f + 1)
   std::vector<JetK> ftilde;                    ///< D jets
   Vector6<JetK> residual;                      ///< d_f - sum_j A(p_j) f_j
   Eigen::MatrixXd residual_q, residual_f;      ///< 6 (K+1) x columns
@@ -99,25 +99,25 @@ void addColumnJet(Eigen::MatrixXd& J, Eigen::Index row0, Eigen::Index col, const
 
 template <int K>
 IntervalForces<K>::IntervalForces(const TrajectoryContacts& c, int nq_, int joint_degree, int force_degree)
-    : nq(nq_), qColumns((joint_degree + 1) * nq_), fColumns((force_degree + 1) * c.reducedDimension) {
+    : nq(nq_), q_columns((joint_degree + 1) * nq_), f_columns((force_degree + 1) * c.reduced_dimension) {
   const std::size_t k = c.points.size();
   const JetK zero(0.0);
   world.assign(k, Vector3<JetK>::Constant(zero));
   local = world;
   const Eigen::Index R3 = 3 * kRows;
-  local_q.assign(k, Eigen::MatrixXd::Zero(R3, qColumns));
-  local_f.assign(k, Eigen::MatrixXd::Zero(R3, fColumns));
+  local_q.assign(k, Eigen::MatrixXd::Zero(R3, q_columns));
+  local_f.assign(k, Eigen::MatrixXd::Zero(R3, f_columns));
   local_T.assign(k, Eigen::VectorXd::Zero(R3));
   world_q = local_q;
   world_f = local_f;
   world_T = local_T;
-  torque_f = Eigen::MatrixXd::Zero(nq * kRows, fColumns);
-  worldMatrix = Eigen::Matrix<JetK, 3, Eigen::Dynamic>::Constant(3, static_cast<Eigen::Index>(k), zero);
-  forceBasis.coefficients = Eigen::MatrixXd::Zero(K + 1, force_degree + 1);
-  forceBlock = Eigen::MatrixXd::Zero(c.reducedDimension, force_degree + 1);
-  ftilde.assign(static_cast<std::size_t>(c.reducedDimension), zero);
-  residual_q = Eigen::MatrixXd::Zero(6 * kRows, qColumns);
-  residual_f = Eigen::MatrixXd::Zero(6 * kRows, fColumns);
+  torque_f = Eigen::MatrixXd::Zero(nq * kRows, f_columns);
+  world_matrix = Eigen::Matrix<JetK, 3, Eigen::Dynamic>::Constant(3, static_cast<Eigen::Index>(k), zero);
+  force_basis.coefficients = Eigen::MatrixXd::Zero(K + 1, force_degree + 1);
+  force_block = Eigen::MatrixXd::Zero(c.reduced_dimension, force_degree + 1);
+  ftilde.assign(static_cast<std::size_t>(c.reduced_dimension), zero);
+  residual_q = Eigen::MatrixXd::Zero(6 * kRows, q_columns);
+  residual_f = Eigen::MatrixXd::Zero(6 * kRows, f_columns);
   residual_T = Eigen::VectorXd::Zero(6 * kRows);
   angular = Eigen::Matrix<JetK, 3, Eigen::Dynamic>::Constant(3, nq, zero);
   seen.assign(static_cast<std::size_t>(nq), 0);
@@ -126,36 +126,36 @@ IntervalForces<K>::IntervalForces(const TrajectoryContacts& c, int nq_, int join
 /// Forces of the interval [s_a, s_b] (normalized time) for the f~ spline `ftilde` (normalized
 /// time, dimension D) and the kinematics `kin` (expandWithDerivatives on the same interval, built
 /// with contacts.points). Fills values and Jacobians of `out`; call torquesWithDerivatives(model,
-/// root, out.worldMatrix, kin) after it for the torques. No allocation once `out` is built.
+/// root, out.world_matrix, kin) after it for the torques. No allocation once `out` is built.
 template <int K>
 void forcesWithDerivatives(const Model& model, const FixedRoot& root, const TrajectoryContacts& c,
                            const BSpline& ftilde, double s_a, double s_b, const IntervalDerivatives<K>& kin,
                            IntervalForces<K>& out) {
   using J = Jet<K>;
   constexpr int R = K + 1;
-  const int D = c.reducedDimension, kf = c.rootPoints, kj = c.movingPoints, n2 = 3 * kf - 6;
+  const int D = c.reduced_dimension, kf = c.root_points, kj = c.moving_points, n2 = 3 * kf - 6;
   const int pf = ftilde.degree(), nq = model.nq();
-  if (ftilde.dimension() != D || (pf + 1) * D != out.fColumns || kin.localColumns != out.qColumns)
+  if (ftilde.dimension() != D || (pf + 1) * D != out.f_columns || kin.local_columns != out.q_columns)
     throw NumericError("forcesWithDerivatives: f~ spline or kinematics do not match the workspace");
   if (kin.points.size() != c.points.size())
     throw NumericError("forcesWithDerivatives: the kinematics were built for another point list");
   // f~ on the interval: coefficients in sigma (rows 0..K of the span polynomial matrix).
-  SpanBasis& Bf = out.forceBasis;
+  SpanBasis& Bf = out.force_basis;
   Bf.span = ftilde.spanOfInterval(s_a, s_b);
   Bf.first = ftilde.firstControlPoint(Bf.span);
   Bf.degree = pf;
-  Bf.sMid = 0.5 * (s_a + s_b);
-  Bf.halfWidth = 0.5 * (s_b - s_a);
-  if (std::abs(Bf.sMid - kin.basis.sMid) > 1e-12) throw NumericError("forcesWithDerivatives: interval mismatch");
+  Bf.s_mid = 0.5 * (s_a + s_b);
+  Bf.half_width = 0.5 * (s_b - s_a);
+  if (std::abs(Bf.s_mid - kin.basis.s_mid) > 1e-12) throw NumericError("forcesWithDerivatives: interval mismatch");
   {
     Eigen::Matrix<double, BSpline::kMaxDegree + 1, BSpline::kMaxDegree + 1> Mbuf;
     auto M = Mbuf.topLeftCorner(pf + 1, pf + 1);
-    ftilde.spanPolynomialMatrix(Bf.span, Bf.sMid, M);
+    ftilde.spanPolynomialMatrix(Bf.span, Bf.s_mid, M);
     Bf.coefficients.setZero();
     const int copy = std::min(pf + 1, K + 1);
     Bf.coefficients.topRows(copy) = M.topRows(copy);
   }
-  out.forceBlock = ftilde.controlPoints().middleCols(Bf.first, pf + 1);
+  out.force_block = ftilde.controlPoints().middleCols(Bf.first, pf + 1);
   auto basisJet = [&](int kk) {
     J b;
     for (int m = 0; m <= K; ++m) b[m] = Bf.coefficients(m, kk);
@@ -163,7 +163,7 @@ void forcesWithDerivatives(const Model& model, const FixedRoot& root, const Traj
   };
   for (int d = 0; d < D; ++d) {
     J v;
-    for (int m = 0; m <= K; ++m) v[m] = Bf.coefficients.row(m).dot(out.forceBlock.row(d));
+    for (int m = 0; m <= K; ++m) v[m] = Bf.coefficients.row(m).dot(out.force_block.row(d));
     out.ftilde[static_cast<std::size_t>(d)] = v;
   }
   for (auto* M : {&out.residual_q, &out.residual_f}) M->setZero();
@@ -183,7 +183,7 @@ void forcesWithDerivatives(const Model& model, const FixedRoot& root, const Traj
     }
     // d/dC_q: -(dp/dx) x f on the columns where p moves.
     const Eigen::MatrixXd& Px = kin.points_x[pj];
-    for (Eigen::Index col = 0; col < out.qColumns; ++col) {
+    for (Eigen::Index col = 0; col < out.q_columns; ++col) {
       bool zero = true;
       for (Eigen::Index r = 0; r < Px.rows() && zero; ++r) zero = Px(r, col) == 0.0;
       if (zero) continue;
@@ -235,7 +235,7 @@ void forcesWithDerivatives(const Model& model, const FixedRoot& root, const Traj
       out.world[ru][a] = v;
     }
     // u = A^T f, A constant.
-    const Eigen::Matrix3d& A = c.rootFrames[ru];
+    const Eigen::Matrix3d& A = c.root_frames[ru];
     Eigen::MatrixXd& Lq = out.local_q[ru];
     Eigen::MatrixXd& Lf = out.local_f[ru];
     Eigen::VectorXd& LT = out.local_T[ru];
@@ -289,16 +289,16 @@ void forcesWithDerivatives(const Model& model, const FixedRoot& root, const Traj
       }
     }
     // d u / d q_c = A^T (f x w_c), w_c = sum of the path's step axes driven by q_c.
-    const int step = dd.pointStep[pj];
+    const int step = dd.point_step[pj];
     if (step < 0) continue;
     for (int cc = 0; cc < nq; ++cc)
       for (int a = 0; a < 3; ++a) out.angular(a, cc) = J(0.0);
-    for (int n : dd.pathSteps[static_cast<std::size_t>(step)]) {
+    for (int n : dd.path_steps[static_cast<std::size_t>(step)]) {
       const TraversalStep& st = steps[static_cast<std::size_t>(n)];
       for (int a = 0; a < 3; ++a) out.angular(a, st.coordinate) += dd.X[static_cast<std::size_t>(n)].w[a] * st.scale;
     }
     std::fill(out.seen.begin(), out.seen.end(), 0);
-    for (int n : dd.pathSteps[static_cast<std::size_t>(step)]) {
+    for (int n : dd.path_steps[static_cast<std::size_t>(step)]) {
       const int cc = steps[static_cast<std::size_t>(n)].coordinate;
       if (out.seen[static_cast<std::size_t>(cc)]) continue;
       out.seen[static_cast<std::size_t>(cc)] = 1;
@@ -311,12 +311,12 @@ void forcesWithDerivatives(const Model& model, const FixedRoot& root, const Traj
     }
   }
   for (std::size_t k = 0; k < c.points.size(); ++k)
-    for (int a = 0; a < 3; ++a) out.worldMatrix(a, static_cast<Eigen::Index>(k)) = out.world[k][a];
+    for (int a = 0; a < 3; ++a) out.world_matrix(a, static_cast<Eigen::Index>(k)) = out.world[k][a];
   // d tau / d C_f = -J_j^T d f_j / d C_f (moving points; J_j^T = point_q^T, jets).
   out.torque_f.setZero();
   for (int j = 0; j < kj; ++j) {
     const std::size_t pj = static_cast<std::size_t>(kf + j);
-    if (dd.pointStep[pj] < 0) continue;
+    if (dd.point_step[pj] < 0) continue;
     for (int i = 0; i < nq; ++i)
       for (int a = 0; a < 3; ++a) {
         const J& g = dd.point_q[pj](a, i);

@@ -24,7 +24,7 @@ namespace contacto {
 struct LimitPolynomial {
   Eigen::VectorXd coefficients;  ///< g_j, j = 0..degree
   Eigen::MatrixXd jacobian;      ///< d g_j / d P_{first+k, joint}: (degree + 1) x (p + 1)
-  Eigen::VectorXd durationJacobian;  ///< d g_j / d T (zero for position limits)
+  Eigen::VectorXd duration_jacobian;  ///< d g_j / d T (zero for position limits)
 };
 
 /// q_c(sigma) - lower and upper - q_c(sigma) (degree p). Infinite bounds give infinite constants

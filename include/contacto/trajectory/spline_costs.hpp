@@ -48,7 +48,7 @@ class SplineQuadraticCost {
   Eigen::VectorXd weights_;
   Eigen::MatrixXd G_, C_;      // n x n, n x n_ref
   Eigen::MatrixXd R_;          // nq x n_ref (empty for the jerk)
-  double referenceTerm_ = 0.0;  // tr(W R G_r R^T)
+  double reference_term_ = 0.0;  // tr(W R G_r R^T)
 };
 
 }  // namespace contacto

@@ -92,27 +92,27 @@ struct TrajectorySetup {
 
   const Model& model;
   FixedRoot root;
-  ContactSet contactSet;
+  ContactSet contact_set;
   TrajectoryContacts contacts;
   Eigen::VectorXd q0;
   TrajectorySettings settings;
-  int nq = 0, jointControlPoints = 0, forceControlPoints = 0;
+  int nq = 0, joint_control_points = 0, force_control_points = 0;
   static constexpr int kFixedFront = 3;  ///< P_0..P_2 = q0
-  std::vector<double> knotsQ, knotsF;
+  std::vector<double> knots_q, knots_f;
   std::vector<double> cuts;  ///< interval boundaries in normalized time
-  double forceScale = 1.0;   ///< W = weight / k [N]
+  double force_scale = 1.0;   ///< W = weight / k [N]
   /// Held points (indices into contacts.points) and their positions at q0 (world).
-  std::vector<int> heldPoints;
-  Eigen::Matrix3Xd heldStart;
-  Eigen::Vector3d comTarget;
-  std::vector<int> torqueJoints;  ///< joints with a finite, positive effort limit (when enforced)
+  std::vector<int> held_points;
+  Eigen::Matrix3Xd held_start;
+  Eigen::Vector3d com_target;
+  std::vector<int> torque_joints;  ///< joints with a finite, positive effort limit (when enforced)
   /// Initial f~ (a static, Newton–Euler-consistent minimum-norm distribution at q0), D values.
-  Eigen::VectorXd initialForce;
+  Eigen::VectorXd initial_force;
 
   int intervalCount() const { return static_cast<int>(cuts.size()) - 1; }
-  Eigen::Index jointVariables() const { return static_cast<Eigen::Index>(jointControlPoints - kFixedFront) * nq; }
+  Eigen::Index jointVariables() const { return static_cast<Eigen::Index>(joint_control_points - kFixedFront) * nq; }
   Eigen::Index forceVariables() const {
-    return static_cast<Eigen::Index>(forceControlPoints) * contacts.reducedDimension;
+    return static_cast<Eigen::Index>(force_control_points) * contacts.reduced_dimension;
   }
 };
 
@@ -131,8 +131,8 @@ class TrajectoryEvaluation {
   /// Global column of local joint column `local` of interval i, or -1 for a fixed control point.
   Eigen::Index qColumn(int interval, int local) const;
   Eigen::Index fColumn(int interval, int local) const;
-  Eigen::Index qOffset() const { return qOffset_; }
-  Eigen::Index fOffset() const { return fOffset_; }
+  Eigen::Index qOffset() const { return q_offset_; }
+  Eigen::Index fOffset() const { return f_offset_; }
 
   const Kin& kin(int i) const { return *kin_[static_cast<std::size_t>(i)]; }
   const Forces& forces(int i) const { return *forces_[static_cast<std::size_t>(i)]; }
@@ -144,12 +144,12 @@ class TrajectoryEvaluation {
 
  private:
   std::shared_ptr<const TrajectorySetup> setup_;
-  Eigen::Index qOffset_ = 0, fOffset_ = 0;
+  Eigen::Index q_offset_ = 0, f_offset_ = 0;
   BSpline Q_, F_;
   Eigen::MatrixXd P_, PF_;
   std::vector<std::unique_ptr<Kin>> kin_;
   std::vector<std::unique_ptr<Forces>> forces_;
-  Eigen::VectorXd lastX_;
+  Eigen::VectorXd last_x_;
   int updates_ = 0;
 };
 
@@ -179,7 +179,7 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// The linear form of a row: value = offset + sum_a weights[a] * (jet a of the quantity)(tau),
   /// scaled. Quantities: friction u of the point (3 jets); torque tau_j (1); drift p_a (1).
   void rowValue(const Slot& slot, const sip::Cut& cut, double& value) const;
-  /// Value and gradient w.r.t. the interval's local columns (joint: qColumns, force: fColumns).
+  /// Value and gradient w.r.t. the interval's local columns (joint: q_columns, force: f_columns).
   void rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                    Eigen::Ref<Eigen::VectorXd> gf) const;
   /// Whether the rows depend on C_f.
@@ -222,7 +222,7 @@ struct TrajectoryResult {
   std::optional<BSpline> ftilde;  ///< f~(s), normalized time
   double duration = 0.0;
   double setup_time_s = 0.0;
-  std::vector<std::string> familyNames;
+  std::vector<std::string> family_names;
 };
 
 /// The families of a setup, in row order (friction, torque if enforced, drift if any non-root surface).
