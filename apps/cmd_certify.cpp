@@ -16,6 +16,7 @@
 #include "contacto/core/error.hpp"
 #include "contacto/core/output_folder.hpp"
 #include "contacto/io/certify_outputs.hpp"
+#include "contacto/io/solution_folder.hpp"
 
 namespace contacto::cli {
 namespace {
@@ -29,7 +30,8 @@ struct CertifyOptions {
 
 int runCertify(const CertifyOptions& o) {
   if (!o.json.empty() && o.json != "-") validateNewOutputFile(o.json, "--json");
-  const io::LoadedSolution loaded = io::loadSolution(o.dir);
+  const io::SolutionFolder loaded = io::loadSolutionFolder(o.dir);
+  if (loaded.intervals.empty()) throw InputError(loaded.solution_file + ": intervals: expected at least one interval");
   io::ScenarioCertify sc = loaded.scenario.certify;
   if (o.order > 0) sc.order = o.order;
   if (o.max_depth >= 0) sc.max_depth = o.max_depth;

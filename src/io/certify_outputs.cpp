@@ -4,75 +4,15 @@
 #include <cstdio>
 
 #include "contacto/core/error.hpp"
-#include "contacto/io/json_file.hpp"
-#include "contacto/io/scenario_problem.hpp"
-#include "contacto/io/solve_outputs.hpp"
 
 namespace contacto::io {
 
-namespace fs = std::filesystem;
-
 namespace {
-
-Eigen::Isometry3d poseFromJson(const nlohmann::json& j, const std::string& file) {
-  try {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    const auto& R = j.at("rotation");
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        T.linear()(r, c) = R.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
-    for (int i = 0; i < 3; ++i) T.translation()(i) = j.at("translation").at(static_cast<std::size_t>(i)).get<double>();
-    return T;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": root_pose: " + e.what());
-  }
-}
 
 /// JSON has no infinity: null stands for a non-finite figure.
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
-
-LoadedSolution loadSolution(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a `contacto solve` output)");
-  const fs::path report_path = dir / "report.json", solution_path = dir / "solution.json";
-  const nlohmann::json report = readJson(report_path);
-  const nlohmann::json solution = readJson(solution_path);
-  const std::string sp = solution_path.string();
-  if (requireField(solution, "format", sp) != "contacto-solution-1")
-    throw InputError(sp + ": format: expected contacto-solution-1");
-  Scenario scenario;
-  ScenarioOverrides overrides;
-  try {
-    scenario = parseScenario(solution.at("scenario_yaml").get<std::string>(), solution.at("scenario_file").get<std::string>(),
-                             solution.at("scenario_dir").get<std::string>());
-    const auto& ov = solution.at("overrides");
-    if (ov.contains("formulation")) overrides.formulation = ov.at("formulation").get<std::string>();
-    if (ov.contains("mu")) overrides.mu = ov.at("mu").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(sp + ": " + e.what());
-  }
-  scenario = applyOverrides(scenario, overrides);
-  ScenarioSetup setup = buildScenarioSetup(scenario);
-  const std::string root_link = requireField(solution, "root_link", sp).get<std::string>();
-  const Eigen::Isometry3d root_pose = poseFromJson(requireField(solution, "root_pose", sp), sp);
-  BSpline motion = splineFromJson(requireField(solution, "motion_spline", sp), sp + ": motion_spline");
-  BSpline force_spline = splineFromJson(requireField(solution, "force_spline", sp), sp + ": force_spline");
-  ForceOptimizationInput input = assembleInput(scenario, std::move(setup), std::move(motion), root_link, root_pose);
-  if (force_spline.dimension() != input.contacts.reducedDimension())
-    throw InputError(sp + ": force_spline: dimension " + std::to_string(force_spline.dimension()) +
-                     ", expected 3k - 6 = " + std::to_string(input.contacts.reducedDimension()));
-  std::vector<std::pair<double, double>> intervals;
-  try {
-    for (const auto& iv : solution.at("intervals")) intervals.emplace_back(iv.at(0).get<double>(), iv.at(1).get<double>());
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(sp + ": intervals: " + e.what());
-  }
-  if (intervals.empty()) throw InputError(sp + ": intervals: expected at least one interval");
-  std::string status = requireField(report, "status", report_path.string()).get<std::string>();
-  return LoadedSolution{std::move(scenario), std::move(input), std::move(force_spline), std::move(intervals),
-                        std::move(status)};
-}
 
 certify::ContactCertificateSettings certifySettings(const ScenarioCertify& c) {
   certify::ContactCertificateSettings s;

@@ -6,7 +6,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <set>
 
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
@@ -15,6 +14,7 @@
 #include "contacto/io/json_file.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
+#include "contacto/io/solution_folder.hpp"
 #include "contacto/io/solve_outputs.hpp"
 #include "contacto/nlp/solver_status.hpp"
 
@@ -33,77 +33,13 @@ constexpr double kUnitVectorTolerance = 1e-12; ///< normals
 constexpr double kRelativeTolerance = 1e-9;    ///< forces and dense-check values, relative to the weight
 constexpr double kExactTolerance = 1e-12;      ///< relative: numbers copied from the model or scenario
 
-/// The keys solution.json has (makeSolution); any other is a file contacto did not write.
-const std::set<std::string>& solutionKeys() {
-  static const std::set<std::string> keys{"format",      "scenario_file", "scenario_dir",  "scenario_yaml",
-                                          "overrides",   "root_link",     "root_pose",     "joint_names",
-                                          "motion_spline", "force_spline", "intervals",    "output_rate_hz"};
-  return keys;
-}
-
-// ---- typed access to the JSON files: a wrong type or a missing key is a malformed file (InputError) ----
-
-std::string where(const std::string& file, const std::string& path) { return file + ": " + path; }
-
-const nlohmann::json& field(const nlohmann::json& obj, const std::string& key, const std::string& file,
-                            const std::string& path) {
-  return requireField(obj, key, file, path);
-}
-
-double numberField(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
-  const nlohmann::json& v = field(obj, key, file, path);
-  if (!v.is_number()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a number");
-  return v.get<double>();
-}
+// ---- typed access to the JSON files (json_file.hpp): a wrong type or a missing key is a malformed file ----
 
 /// report.json numbers: null stands for a non-finite value (JSON has none), +inf for ratios.
 double reportNumber(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
-  const nlohmann::json& v = field(obj, key, file, path);
+  const nlohmann::json& v = requireField(obj, key, file, path);
   if (v.is_null()) return kInf;
-  return numberField(obj, key, file, path);
-}
-
-std::string stringField(const nlohmann::json& obj, const std::string& key, const std::string& file,
-                        const std::string& path) {
-  const nlohmann::json& v = field(obj, key, file, path);
-  if (!v.is_string()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a string");
-  return v.get<std::string>();
-}
-
-bool boolField(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& path) {
-  const nlohmann::json& v = field(obj, key, file, path);
-  if (!v.is_boolean()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected true or false");
-  return v.get<bool>();
-}
-
-const nlohmann::json& arrayField(const nlohmann::json& obj, const std::string& key, const std::string& file,
-                                 const std::string& path) {
-  const nlohmann::json& v = field(obj, key, file, path);
-  if (!v.is_array()) throw InputError(where(file, path.empty() ? key : path + "." + key) + ": expected a list");
-  return v;
-}
-
-Eigen::Vector3d vector3(const nlohmann::json& v, const std::string& what) {
-  if (!v.is_array() || v.size() != 3) throw InputError(what + ": expected a list of 3 numbers");
-  Eigen::Vector3d out;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!v[i].is_number()) throw InputError(what + ": expected a list of 3 numbers");
-    out(static_cast<Eigen::Index>(i)) = v[i].get<double>();
-  }
-  return out;
-}
-
-Eigen::Isometry3d poseFromJson(const nlohmann::json& j, const std::string& file) {
-  if (!j.is_object()) throw InputError(file + ": root_pose: expected {rotation, translation}");
-  const nlohmann::json& R = arrayField(j, "rotation", file, "root_pose");
-  if (R.size() != 3) throw InputError(file + ": root_pose.rotation: expected 3 rows");
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r)
-    T.linear().row(r) = vector3(R[static_cast<std::size_t>(r)], file + ": root_pose.rotation").transpose();
-  T.translation() = vector3(field(j, "translation", file, "root_pose"), file + ": root_pose.translation");
-  if (!T.matrix().allFinite() || (T.linear() * T.linear().transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9)
-    throw InputError(file + ": root_pose.rotation: expected a rotation matrix");
-  return T;
+  return requireNumber(obj, key, file, path);
 }
 
 nlp::SolverStatus statusFromString(const std::string& name, const std::string& file) {
@@ -112,99 +48,6 @@ nlp::SolverStatus statusFromString(const std::string& name, const std::string& f
 }
 
 // ---- the steps of the check ----
-
-/// The files of an output folder, parsed.
-struct OutputFiles {
-  fs::path dir;
-  std::string report_file, solution_file;
-  nlohmann::json report, solution;
-  CsvTable forces, trajectory, surface_forces;
-};
-
-OutputFiles readOutputFiles(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a `contacto solve` output)");
-  OutputFiles f;
-  f.dir = dir;
-  f.report_file = (dir / "report.json").string();
-  f.solution_file = (dir / "solution.json").string();
-  f.report = readJson(f.report_file);
-  f.solution = readJson(f.solution_file);
-  if (!f.report.is_object()) throw InputError(f.report_file + ": expected a JSON object");
-  if (!f.solution.is_object()) throw InputError(f.solution_file + ": expected a JSON object");
-  if (stringField(f.solution, "format", f.solution_file, "") != "contacto-solution-1")
-    throw InputError(f.solution_file + ": format: expected contacto-solution-1");
-  for (auto it = f.solution.begin(); it != f.solution.end(); ++it)
-    if (!solutionKeys().count(it.key()))
-      throw InputError(f.solution_file + ": " + it.key() + ": unknown field (contacto does not write it)");
-  f.forces = readCsv(dir / "forces.csv");
-  f.trajectory = readCsv(dir / "trajectory.csv");
-  f.surface_forces = readCsv(dir / "surface_forces.csv");
-  return f;
-}
-
-/// The problem rebuilt from solution.json and the scenario it embeds.
-struct RebuiltRun {
-  Scenario scenario;
-  ForceOptimizationInput input;
-  BSpline force_spline;
-  std::vector<std::pair<double, double>> intervals;
-};
-
-RebuiltRun rebuildRunFromFiles(const OutputFiles& f);
-
-/// A numerical precondition that fails on the files' numbers (knots out of order, a non-finite
-/// control point) is a malformed file, not a bug.
-RebuiltRun rebuildRun(const OutputFiles& f) {
-  try {
-    return rebuildRunFromFiles(f);
-  } catch (const NumericError& e) {
-    throw InputError(f.solution_file + ": " + e.what());
-  }
-}
-
-RebuiltRun rebuildRunFromFiles(const OutputFiles& f) {
-  const nlohmann::json& sol = f.solution;
-  const std::string& sp = f.solution_file;
-  Scenario scenario = parseScenario(stringField(sol, "scenario_yaml", sp, ""), stringField(sol, "scenario_file", sp, ""),
-                                    stringField(sol, "scenario_dir", sp, ""));
-  ScenarioOverrides overrides;
-  const nlohmann::json& ov = field(sol, "overrides", sp, "");
-  if (!ov.is_object()) throw InputError(sp + ": overrides: expected a map");
-  for (auto it = ov.begin(); it != ov.end(); ++it)
-    if (it.key() != "formulation" && it.key() != "mu") throw InputError(sp + ": overrides." + it.key() + ": unknown field");
-  if (ov.contains("formulation")) overrides.formulation = stringField(ov, "formulation", sp, "overrides");
-  if (ov.contains("mu")) overrides.mu = numberField(ov, "mu", sp, "overrides");
-  scenario = applyOverrides(scenario, overrides);
-  ScenarioSetup setup = buildScenarioSetup(scenario);
-  const std::string root_link = stringField(sol, "root_link", sp, "");
-  if (!setup.model->hasLink(root_link)) throw InputError(sp + ": root_link: not a link of the robot: '" + root_link + "'");
-  const Eigen::Isometry3d root_pose = poseFromJson(field(sol, "root_pose", sp, ""), sp);
-  BSpline motion = splineFromJson(field(sol, "motion_spline", sp, ""), sp + ": motion_spline");
-  BSpline force_spline = splineFromJson(field(sol, "force_spline", sp, ""), sp + ": force_spline");
-  if (motion.dimension() != setup.model->nq())
-    throw InputError(sp + ": motion_spline: dimension " + std::to_string(motion.dimension()) + ", expected nq = " +
-                     std::to_string(setup.model->nq()));
-  if (field(sol, "joint_names", sp, "") != nlohmann::json(setup.model->jointNames()))
-    throw InputError(sp + ": joint_names: not the joints of " + scenario.robot.urdf.string());
-  checkScenarioSizes(scenario, motion.t1() - motion.t0());
-  ForceOptimizationInput input = assembleInput(scenario, std::move(setup), std::move(motion), root_link, root_pose);
-  if (force_spline.dimension() != input.contacts.reducedDimension())
-    throw InputError(sp + ": force_spline: dimension " + std::to_string(force_spline.dimension()) + ", expected 3k - 6 = " +
-                     std::to_string(input.contacts.reducedDimension()));
-  if (force_spline.t0() != input.motion.t0() || force_spline.t1() != input.motion.t1())
-    throw InputError(sp + ": force_spline: its time range is not the motion's");
-  std::vector<std::pair<double, double>> intervals;
-  for (const nlohmann::json& iv : arrayField(sol, "intervals", sp, "")) {
-    if (!iv.is_array() || iv.size() != 2 || !iv[0].is_number() || !iv[1].is_number())
-      throw InputError(sp + ": intervals: expected a list of [t0, t1] pairs");
-    const double a = iv[0].get<double>(), b = iv[1].get<double>();
-    if (!(a >= input.motion.t0() && a < b && b <= input.motion.t1()))
-      throw InputError(sp + ": intervals: [" + std::to_string(a) + ", " + std::to_string(b) +
-                       "] is not an interval of the motion's time range");
-    intervals.emplace_back(a, b);
-  }
-  return RebuiltRun{std::move(scenario), std::move(input), std::move(force_spline), std::move(intervals)};
-}
 
 /// Collects the table rows and the verdicts.
 class CheckBuilder {
@@ -250,10 +93,10 @@ struct CsvExtremes {
 
 /// forces.csv, trajectory.csv and surface_forces.csv against the recomputed tables, and the
 /// Newton-Euler residual and cone margins from forces.csv's own numbers.
-CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEvaluator& evaluator,
+CsvExtremes compareCsvFiles(const SolutionFolder& f, ForceEvaluator& evaluator,
                             const std::vector<double>& times, const std::map<std::string, double>& mu, double weight,
                             CheckBuilder& check) {
-  const OutputTables expected = sampleOutputs(run.input, evaluator, times);
+  const OutputTables expected = sampleOutputs(f.input, evaluator, times);
   const auto requireShape = [&](const CsvTable& file, const CsvTable& want, const char* name) {
     if (file.columns != want.columns)
       throw InputError((f.dir / name).string() + ": the columns are not those of the scenario's contact points and joints (expected " +
@@ -262,7 +105,7 @@ CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEv
     if (file.values.rows() != want.values.rows())
       throw InputError((f.dir / name).string() + ": " + std::to_string(file.values.rows()) + " rows, expected " +
                        std::to_string(want.values.rows()) + " (output rate " +
-                       std::to_string(run.scenario.output.rate) + " Hz)");
+                       std::to_string(f.scenario.output.rate) + " Hz)");
   };
   requireShape(f.forces, expected.forces, "forces.csv");
   requireShape(f.trajectory, expected.trajectory, "trajectory.csv");
@@ -327,41 +170,41 @@ CsvExtremes compareCsvFiles(const OutputFiles& f, const RebuiltRun& run, ForceEv
 }
 
 /// report.json's numbers that are facts of the model and the scenario, and the contacts it lists.
-std::map<std::string, double> compareReportFacts(const OutputFiles& f, const RebuiltRun& run, double weight,
+std::map<std::string, double> compareReportFacts(const SolutionFolder& f, double weight,
                                                  CheckBuilder& check) {
   const std::string& rp = f.report_file;
-  const ContactSet& contacts = run.input.contacts;
-  check.fact("report.json mass_kg", numberField(f.report, "mass_kg", rp, ""), run.input.model->totalMass());
-  check.fact("report.json weight_n", numberField(f.report, "weight_n", rp, ""), weight);
-  check.fact("solution.json output_rate_hz", numberField(f.solution, "output_rate_hz", f.solution_file, ""),
-             run.scenario.output.rate);
+  const ContactSet& contacts = f.input.contacts;
+  check.fact("report.json mass_kg", requireNumber(f.report, "mass_kg", rp, ""), f.input.model->totalMass());
+  check.fact("report.json weight_n", requireNumber(f.report, "weight_n", rp, ""), weight);
+  check.fact("solution.json output_rate_hz", requireNumber(f.solution, "output_rate_hz", f.solution_file, ""),
+             f.scenario.output.rate);
   std::map<std::string, double> mu;
   double mu_diff = 0, point_diff = 0, normal_diff = 0;
   bool same_links = true;
-  const nlohmann::json& listed = arrayField(f.report, "contacts", rp, "");
+  const nlohmann::json& listed = requireArray(f.report, "contacts", rp, "");
   for (std::size_t i = 0; i < listed.size(); ++i) {
     const std::string path = "contacts[" + std::to_string(i) + "]";
     const nlohmann::json& c = listed[i];
     if (!c.is_object()) throw InputError(rp + ": " + path + ": expected a map");
-    const std::string name = stringField(c, "name", rp, path);
+    const std::string name = requireString(c, "name", rp, path);
     const Eigen::Index si = contacts.find(name);
     if (si < 0) throw InputError(rp + ": " + path + ".name: no contact '" + name + "' in the scenario");
     if (mu.count(name)) throw InputError(rp + ": " + path + ".name: contact '" + name + "' listed twice");
     const ContactSurface& surface = contacts.surface(si);
-    mu[name] = numberField(c, "mu", rp, path);
+    mu[name] = requireNumber(c, "mu", rp, path);
     mu_diff = std::max(mu_diff, std::abs(mu[name] - surface.mu));
-    same_links = same_links && stringField(c, "link", rp, path) == surface.link &&
-                 boolField(c, "root", rp, path) == (surface.name == contacts.root().name);
-    const nlohmann::json& points = arrayField(c, "points", rp, path);
+    same_links = same_links && requireString(c, "link", rp, path) == surface.link &&
+                 requireBool(c, "root", rp, path) == (surface.name == contacts.root().name);
+    const nlohmann::json& points = requireArray(c, "points", rp, path);
     if (static_cast<Eigen::Index>(points.size()) != surface.points.cols())
       throw InputError(rp + ": " + path + ".points: " + std::to_string(points.size()) + " points, the surface has " +
                        std::to_string(surface.points.cols()));
     for (std::size_t k = 0; k < points.size(); ++k)
-      point_diff = std::max(point_diff, (vector3(points[k], rp + ": " + path + ".points") -
+      point_diff = std::max(point_diff, (vector3FromJson(points[k], rp + ": " + path + ".points") -
                                          surface.points.col(static_cast<Eigen::Index>(k)))
                                             .cwiseAbs()
                                             .maxCoeff());
-    normal_diff = std::max(normal_diff, (vector3(field(c, "inward_normal", rp, path), rp + ": " + path + ".inward_normal") -
+    normal_diff = std::max(normal_diff, (vector3FromJson(requireField(c, "inward_normal", rp, path), rp + ": " + path + ".inward_normal") -
                                          surface.inwardNormal())
                                             .cwiseAbs()
                                             .maxCoeff());
@@ -379,19 +222,19 @@ std::map<std::string, double> compareReportFacts(const OutputFiles& f, const Reb
 }
 
 /// The dense check recomputed, compared with report.json's, and within its limits.
-void compareDenseCheck(const OutputFiles& f, const DenseCheck& dc, const CsvExtremes& csv, double weight,
+void compareDenseCheck(const SolutionFolder& f, const DenseCheck& dc, const CsvExtremes& csv, double weight,
                        CheckBuilder& check) {
   const std::string& rp = f.report_file;
-  const nlohmann::json& rdc = field(f.report, "dense_check", rp, "");
+  const nlohmann::json& rdc = requireField(f.report, "dense_check", rp, "");
   if (!rdc.is_object()) throw InputError(rp + ": dense_check: expected a map");
   const DenseCheckLimits limits;
-  check.fact("report.json dense_check.fed_residual_limit", numberField(rdc, "fed_residual_limit", rp, "dense_check"),
+  check.fact("report.json dense_check.fed_residual_limit", requireNumber(rdc, "fed_residual_limit", rp, "dense_check"),
              limits.fed_relative * weight);
-  check.fact("report.json dense_check.margin_limit", numberField(rdc, "margin_limit", rp, "dense_check"),
+  check.fact("report.json dense_check.margin_limit", requireNumber(rdc, "margin_limit", rp, "dense_check"),
              limits.min_margin);
-  check.fact("report.json dense_check.samples", numberField(rdc, "samples", rp, "dense_check"), dc.samples);
+  check.fact("report.json dense_check.samples", requireNumber(rdc, "samples", rp, "dense_check"), dc.samples);
   const bool passes = denseCheckPasses(dc, weight, limits);
-  const bool reported_pass = boolField(rdc, "passed", rp, "dense_check");
+  const bool reported_pass = requireBool(rdc, "passed", rp, "dense_check");
   check.add(CheckRow{"report.json dense_check.passed", reported_pass ? 1.0 : 0.0, passes ? 1.0 : 0.0, kNaN, kNaN,
                      reported_pass == passes ? "ok" : "report.json disagrees with the recomputation",
                      reported_pass == passes},
@@ -438,25 +281,24 @@ void compareDenseCheck(const OutputFiles& f, const DenseCheck& dc, const CsvExtr
 }  // namespace
 
 OutputCheck checkOutputDirectory(const fs::path& dir) {
-  const OutputFiles files = readOutputFiles(dir);
-  const RebuiltRun run = rebuildRun(files);
-  const double weight = run.input.model->weight();
-  ForceEvaluator evaluator(run.input, run.force_spline);
+  const SolutionFolder f = loadSolutionFolder(dir);
+  const double weight = f.input.model->weight();
+  ForceEvaluator evaluator(f.input, f.force_spline);
 
   OutputCheck out;
-  out.status = stringField(files.report, "status", files.report_file, "");
-  const nlp::SolverStatus status = statusFromString(out.status, files.report_file);
+  out.status = f.status;
+  const nlp::SolverStatus status = statusFromString(out.status, f.report_file);
   CheckBuilder check(out);
-  const std::map<std::string, double> mu = compareReportFacts(files, run, weight, check);
-  const std::vector<double> times = outputTimes(evaluator.t0(), evaluator.t1(), run.scenario.output.rate);
+  const std::map<std::string, double> mu = compareReportFacts(f, weight, check);
+  const std::vector<double> times = outputTimes(evaluator.t0(), evaluator.t1(), f.scenario.output.rate);
   out.csv_samples = static_cast<int>(times.size());
-  const CsvExtremes csv = compareCsvFiles(files, run, evaluator, times, mu, weight, check);
+  const CsvExtremes csv = compareCsvFiles(f, evaluator, times, mu, weight, check);
 
-  ForceOptimizationResult result{SolverResults{}, run.force_spline};
-  result.intervals = run.intervals;
-  const DenseCheck dc = denseCheck(evaluator, run.input, result, times);
+  ForceOptimizationResult result{SolverResults{}, f.force_spline};
+  result.intervals = f.intervals;
+  const DenseCheck dc = denseCheck(evaluator, f.input, result, times);
   out.dense_samples = dc.samples;
-  compareDenseCheck(files, dc, csv, weight, check);
+  compareDenseCheck(f, dc, csv, weight, check);
 
   const bool solved = nlp::isSolved(status);
   check.add(CheckRow{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, solved ? out.status : "not solved: " + out.status,

@@ -74,4 +74,34 @@ double requireNumber(const nlohmann::json& object, const std::string& key, const
   return v.get<double>();
 }
 
+std::string requireString(const nlohmann::json& object, const std::string& key, const std::string& file,
+                          const std::string& path) {
+  const nlohmann::json& v = requireField(object, key, file, path);
+  if (!v.is_string()) throw InputError(file + ": " + (path.empty() ? key : path + "." + key) + ": expected a string");
+  return v.get<std::string>();
+}
+
+bool requireBool(const nlohmann::json& object, const std::string& key, const std::string& file, const std::string& path) {
+  const nlohmann::json& v = requireField(object, key, file, path);
+  if (!v.is_boolean()) throw InputError(file + ": " + (path.empty() ? key : path + "." + key) + ": expected true or false");
+  return v.get<bool>();
+}
+
+const nlohmann::json& requireArray(const nlohmann::json& object, const std::string& key, const std::string& file,
+                                   const std::string& path) {
+  const nlohmann::json& v = requireField(object, key, file, path);
+  if (!v.is_array()) throw InputError(file + ": " + (path.empty() ? key : path + "." + key) + ": expected a list");
+  return v;
+}
+
+Eigen::Vector3d vector3FromJson(const nlohmann::json& v, const std::string& what) {
+  if (!v.is_array() || v.size() != 3) throw InputError(what + ": expected a list of 3 numbers");
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number()) throw InputError(what + ": expected a list of 3 numbers");
+    out(static_cast<Eigen::Index>(i)) = v[i].get<double>();
+  }
+  return out;
+}
+
 }  // namespace contacto::io

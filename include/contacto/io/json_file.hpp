@@ -2,6 +2,9 @@
 // JSON files (report.json, solution.json) with nlohmann::json: reading with InputError naming the
 // file, writing with full double precision (nlohmann prints the shortest round-tripping form).
 #include <filesystem>
+#include <string>
+
+#include <Eigen/Core>
 
 #include <nlohmann/json.hpp>
 
@@ -19,5 +22,14 @@ const nlohmann::json& requireField(const nlohmann::json& object, const std::stri
                                    const std::string& path = "");
 double requireNumber(const nlohmann::json& object, const std::string& key, const std::string& file,
                      const std::string& path = "");
+/// The same for a string, true / false and a list ("<file>: <path>: expected a string" ...).
+std::string requireString(const nlohmann::json& object, const std::string& key, const std::string& file,
+                          const std::string& path = "");
+bool requireBool(const nlohmann::json& object, const std::string& key, const std::string& file,
+                 const std::string& path = "");
+const nlohmann::json& requireArray(const nlohmann::json& object, const std::string& key, const std::string& file,
+                                   const std::string& path = "");
+/// A list of 3 numbers; InputError "<what>: expected a list of 3 numbers" otherwise.
+Eigen::Vector3d vector3FromJson(const nlohmann::json& value, const std::string& what);
 
 }  // namespace contacto::io
