@@ -1,7 +1,8 @@
 // `contacto certify DIR [--order K] [--max-depth D] [--split N] [--tightness R]`: a rigorous
 // proof that the solution of a `contacto solve` output satisfies every constraint for all t
 // (docs/certificate.md): interval Taylor models of the exact cone margin, normal force and
-// Newton–Euler residual on every interval, bisected where needed. Prints the verdict and the
+// Newton–Euler residual on every interval, bisected where needed; for a motion.optimized run also
+// the joint position / velocity / torque limits and the contact drift it enforced. Prints the verdict and the
 // figures; writes nothing unless --json NEW_FILE (never overwritten; `--json -` prints the JSON
 // instead of the summary). Exit codes: 0 certified, 6 not certified or violated, 2 bad or
 // missing files.
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <ostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
@@ -40,22 +42,34 @@ int runCertify(const CertifyOptions& o) {
   settings.certify.tightness = o.tightness;
   const certify::ContactCertificate c =
       certify::certifyContactForces(loaded.input, loaded.force_spline, loaded.intervals, settings);
+  // motion.optimized: the trajectory problem's own constraints too (joint limits, torques, drift).
+  std::optional<certify::TrajectoryCertificate> trajectory;
+  if (const auto limits = io::trajectoryLimits(loaded.scenario))
+    trajectory = certify::certifyTrajectory(loaded.input, loaded.force_spline, loaded.intervals, *limits, settings.certify);
+  const certify::Verdict verdict = trajectory ? io::worseVerdict(c.verdict, trajectory->verdict) : c.verdict;
+  const auto json = [&] {
+    nlohmann::json j = io::certificateJson(c);
+    if (trajectory) io::addTrajectoryCertificate(j, *trajectory);
+    return j;
+  };
+  const int code = verdict == certify::Verdict::Certified ? kExitSolved : kExitCheckFailed;
   if (o.json == "-") {  // the certificate as JSON on stdout, nothing else (for scripts)
-    std::printf("%s\n", io::certificateJson(c).dump(1).c_str());
-    return c.verdict == certify::Verdict::Certified ? kExitSolved : kExitCheckFailed;
+    std::printf("%s\n", json().dump(1).c_str());
+    return code;
   }
   if (!o.json.empty()) {
-    const std::string text = io::certificateJson(c).dump(2) + "\n";
+    const std::string text = json().dump(2) + "\n";
     writeNewFileAtomically(o.json, "--json", [&](std::ostream& os) { os << text; });  // a new file only
   }
   std::printf("solution      %s (status %s)\n", o.dir.c_str(), loaded.status.c_str());
   std::printf("%s", io::formatCertificate(c).c_str());
-  if (c.verdict == certify::Verdict::Certified) {
+  if (trajectory) std::printf("%s", io::formatTrajectoryCertificate(*trajectory).c_str());
+  if (verdict == certify::Verdict::Certified) {
     std::printf("certified: every constraint holds for all t on every interval\n");
     return kExitSolved;
   }
-  std::printf("%s\n", c.verdict == certify::Verdict::Violated ? "VIOLATED: an exact sample is below zero"
-                                                               : "not certified: some proven bound is below zero (see above)");
+  std::printf("%s\n", verdict == certify::Verdict::Violated ? "VIOLATED: an exact sample is below zero"
+                                                             : "not certified: some proven bound is below zero (see above)");
   return kExitCheckFailed;
 }
 

@@ -147,11 +147,17 @@ int runSolve(const SolveOptions& o) {
   run.diagnosis = &diagnosis;
   // `certify: true`: the certificate of a solved run goes into report.json (docs/certificate.md).
   std::optional<certify::ContactCertificate> certificate;
+  std::optional<certify::TrajectoryCertificate> trajectory_certificate;
   if (scenario.certify.enabled && nlp::isSolved(result.solver.status)) {
     if (!o.quiet) std::fprintf(stderr, "contacto solve: certifying the solution (interval Taylor models)\n");
     certificate = certify::certifyContactForces(input, result.force_spline, result.intervals,
                                                 io::certifySettings(scenario.certify));
     run.certificate = io::certificateJson(*certificate);
+    if (const auto limits = io::trajectoryLimits(scenario)) {  // motion.optimized: its own constraints too
+      trajectory_certificate = certify::certifyTrajectory(input, result.force_spline, result.intervals, *limits,
+                                                          io::certifySettings(scenario.certify).certify);
+      io::addTrajectoryCertificate(*run.certificate, *trajectory_certificate);
+    }
   }
   // --view: the page is made from the files just written, inside the same atomic directory write.
   // Like the figures, a page that cannot be made is a warning (in report.json), not a lost solve.
@@ -180,6 +186,7 @@ int runSolve(const SolveOptions& o) {
 
   int code = exitCodeFor(result.solver.status);
   if (certificate && certificate->verdict != certify::Verdict::Certified) code = kExitCheckFailed;
+  if (trajectory_certificate && trajectory_certificate->verdict != certify::Verdict::Certified) code = kExitCheckFailed;
   const double weight = input.model->weight();
   std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario.path.string().c_str());
   std::printf("status        %s (%s), exit code %d\n", std::string(nlp::toString(result.solver.status)).c_str(),
@@ -209,6 +216,7 @@ int runSolve(const SolveOptions& o) {
               io::denseCheckPasses(run.dense, weight) ? "passed" : "FAILED");
   if (!nlp::isSolved(result.solver.status)) printDiagnosis(diagnosis);
   if (certificate) std::printf("%s", io::formatCertificate(*certificate).c_str());
+  if (trajectory_certificate) std::printf("%s", io::formatTrajectoryCertificate(*trajectory_certificate).c_str());
   if (optimized) {
     const auto t = trajectory->trajectoryLine();
     std::printf("trajectory    %s\n", t.c_str());

@@ -1,5 +1,6 @@
 #include "contacto/io/certify_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -124,6 +125,132 @@ std::string formatCertificate(const certify::ContactCertificate& c) {
                       ib.lower[k], ib.sampled[k], ib.t_sampled[k], ib.depth);
         s += line;
       }
+  }
+  return s;
+}
+
+std::optional<certify::TrajectoryLimits> trajectoryLimits(const Scenario& scenario) {
+  if (scenario.motion.source != MotionSource::Optimized) return std::nullopt;
+  const OptimizedMotionParams& p = scenario.motion.optimized;
+  certify::TrajectoryLimits l;
+  l.positions = p.position_limits;
+  l.velocities = p.velocity_limits;
+  l.torques = p.torque_limits;
+  l.velocity_scale = p.velocity_scale;
+  l.torque_scale = p.torque_scale;
+  l.drift_tolerance = p.contact_drift;
+  return l;
+}
+
+certify::Verdict worseVerdict(certify::Verdict a, certify::Verdict b) {
+  auto rank = [](certify::Verdict v) {
+    return v == certify::Verdict::Violated ? 2 : (v == certify::Verdict::NotCertified ? 1 : 0);
+  };
+  return rank(a) >= rank(b) ? a : b;
+}
+
+nlohmann::json trajectoryCertificateJson(const certify::TrajectoryCertificate& c) {
+  nlohmann::json j;
+  j["verdict"] = certify::toString(c.verdict);
+  j["certified"] = c.verdict == certify::Verdict::Certified;
+  j["time_s"] = c.time_s;
+  nlohmann::json families = nlohmann::json::array();
+  for (const certify::FamilyCertificate& f : c.families) {
+    const auto& fc = f.functions;
+    auto where = [&](int i) {
+      if (i < 0) return nlohmann::json(nullptr);
+      return nlohmann::json({fc.intervals[static_cast<std::size_t>(i)].t_a, fc.intervals[static_cast<std::size_t>(i)].t_b});
+    };
+    nlohmann::json fj;
+    fj["family"] = certify::toString(f.family);
+    fj["unit"] = certify::marginUnit(f.family);
+    fj["verdict"] = certify::toString(f.verdict);
+    fj["constraints"] = f.constraint_names.size();
+    fj["order"] = fc.order;
+    fj["max_depth"] = fc.max_depth;
+    fj["depth_used"] = fc.depth_used;
+    fj["pieces"] = fc.pieces;
+    fj["expansions"] = fc.expansions;
+    fj["samples"] = fc.samples;
+    fj["time_s"] = fc.time_s;
+    fj["min_margin_bound"] = {{"value", number(f.min_margin_bound)},
+                              {"interval", where(f.worst_interval)},
+                              {"constraint", f.worst_constraint}};
+    fj["sampled_min_margin"] = {{"value", number(f.sampled_min_margin)},
+                                {"t", f.t_sampled_min_margin},
+                                {"constraint", f.sampled_constraint}};
+    nlohmann::json uncertified = nlohmann::json::array();
+    for (int i : f.uncertified_intervals) uncertified.push_back(where(i));
+    fj["uncertified_intervals"] = uncertified;
+    if (f.family == certify::TrajectoryFamily::ContactDrift) fj["proven_max_drift_m"] = number(f.proven_max_drift);
+    nlohmann::json per = nlohmann::json::array();
+    for (const auto& ib : fc.intervals) {
+      double bound = INFINITY, sampled = INFINITY;
+      for (std::size_t k = 0; k < ib.lower.size(); ++k) {
+        bound = std::min(bound, std::isnan(ib.lower[k]) ? -INFINITY : ib.lower[k]);
+        sampled = std::min(sampled, ib.sampled[k]);
+      }
+      per.push_back({{"interval", {ib.t_a, ib.t_b}},
+                     {"certified", ib.certified},
+                     {"depth", ib.depth},
+                     {"pieces", ib.pieces},
+                     {"margin_bound", number(bound)},
+                     {"sampled_margin", number(sampled)}});
+    }
+    fj["per_interval"] = per;
+    families.push_back(fj);
+  }
+  j["families"] = families;
+  return j;
+}
+
+void addTrajectoryCertificate(nlohmann::json& certificate, const certify::TrajectoryCertificate& c) {
+  const std::string contact = certificate.at("verdict").get<std::string>();
+  const certify::Verdict contact_verdict = contact == "certified"       ? certify::Verdict::Certified
+                                           : contact == "not certified" ? certify::Verdict::NotCertified
+                                                                        : certify::Verdict::Violated;
+  const certify::Verdict both = worseVerdict(contact_verdict, c.verdict);
+  certificate["contact_verdict"] = contact;
+  certificate["verdict"] = certify::toString(both);
+  certificate["certified"] = both == certify::Verdict::Certified;
+  certificate["trajectory"] = trajectoryCertificateJson(c);
+}
+
+std::string formatTrajectoryCertificate(const certify::TrajectoryCertificate& c) {
+  std::string s;
+  char line[640];
+  std::snprintf(line, sizeof line, "trajectory    %s: %zu families, %.1f ms\n", certify::toString(c.verdict), c.families.size(),
+                1e3 * c.time_s);
+  s += line;
+  std::snprintf(line, sizeof line, "  %-15s %-13s %-10s %13s  %-34s %13s %6s %7s\n", "family", "verdict", "unit",
+                "proven min", "where", "sampled min", "depth", "pieces");
+  s += line;
+  for (const certify::FamilyCertificate& f : c.families) {
+    const auto& fc = f.functions;
+    char where[160] = "-";
+    if (f.worst_interval >= 0)
+      std::snprintf(where, sizeof where, "%s [%.4f, %.4f] s", f.worst_constraint.c_str(),
+                    fc.intervals[static_cast<std::size_t>(f.worst_interval)].t_a,
+                    fc.intervals[static_cast<std::size_t>(f.worst_interval)].t_b);
+    std::snprintf(line, sizeof line, "  %-15s %-13s %-10s %13.6g  %-34s %13.6g %6d %7d\n", certify::toString(f.family),
+                  certify::toString(f.verdict), certify::marginUnit(f.family), f.min_margin_bound, where,
+                  f.sampled_min_margin, fc.depth_used, fc.pieces);
+    s += line;
+    if (f.family == certify::TrajectoryFamily::ContactDrift) {
+      std::snprintf(line, sizeof line, "    proven: every held point within %.9g m of where it starts (the bound eps is the margin's zero)\n",
+                    f.proven_max_drift);
+      s += line;
+    }
+    for (int i : f.uncertified_intervals) {
+      const auto& ib = fc.intervals[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < ib.lower.size(); ++k)
+        if (!(ib.lower[k] >= 0.0)) {
+          std::snprintf(line, sizeof line, "    %s [%.4f, %.4f] s: %s proven >= %.6g, sampled min %.6g (t = %.4f s), after %d bisections\n",
+                        ib.sampled[k] < 0.0 ? "VIOLATED     " : "not certified", ib.t_a, ib.t_b, f.constraint_names[k].c_str(),
+                        ib.lower[k], ib.sampled[k], ib.t_sampled[k], ib.depth);
+          s += line;
+        }
+    }
   }
   return s;
 }
