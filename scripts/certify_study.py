@@ -80,7 +80,15 @@ def main():
     commit = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     summary = {"commit": commit or "unknown", "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
                "scenarios": [], "frontier": []}
-    for name in names:
+    # CERTIFY_STUDY_ONLY=trajectory: only the trajectory runs, merged into an existing summary.json.
+    only_trajectory = os.environ.get("CERTIFY_STUDY_ONLY") == "trajectory"
+    summary_path = os.path.join(out, "summary.json")
+    if only_trajectory and os.path.exists(summary_path):
+        with open(summary_path) as f:
+            kept = json.load(f)
+        kept["trajectory_commit"], kept["trajectory_date"] = summary["commit"], summary["date"]
+        summary = kept
+    for name in ([] if only_trajectory else names):
         d = os.path.join(out, name)
         os.makedirs(d, exist_ok=True)
         solve_dir = os.path.join(d, "solve")
@@ -109,7 +117,32 @@ def main():
         summary["scenarios"].append(entry)
         print("certify study: %s done" % name, flush=True)
 
-    if frontier_csv and os.path.exists(frontier_csv):
+    # motion.optimized scenarios: the contact certificate and the trajectory families (joint
+    # position / velocity / torque limits, contact drift), K = 5 and 7.
+    summary["trajectory"] = []
+    for name in ["hrp2_squat_trajopt"]:
+        d = os.path.join(out, name)
+        os.makedirs(d, exist_ok=True)
+        solve_dir = os.path.join(d, "solve")
+        code, text, secs = run([cli, "solve", os.path.join(examples, name + ".yaml"), "--out", solve_dir, "--quiet",
+                                "--no-figures"])
+        entry = {"name": name, "solve_exit_code": code, "solve_wall_s": secs, "certificates": {}}
+        if os.path.exists(os.path.join(solve_dir, "report.json")):
+            with open(os.path.join(solve_dir, "report.json")) as f:
+                rep = json.load(f)
+            dc = rep["dense_check"]
+            entry["dense"] = {k: dc.get(k) for k in ("min_cone_margin", "max_joint_limit_violation", "max_velocity_limit_ratio",
+                                                      "max_torque_limit_ratio", "max_contact_drift_m", "contact_drift_limit_m")}
+            entry["intervals"] = rep["intervals"]
+            for k in (5, 7):
+                c = certify(cli, solve_dir, os.path.join(d, "certificate_K%d.json" % k), ["--order", str(k)])
+                for fam in c.get("trajectory", {}).get("families", []):
+                    fam.pop("per_interval", None)
+                entry["certificates"]["K%d" % k] = c
+        summary["trajectory"].append(entry)
+        print("certify study: %s done" % name, flush=True)
+
+    if frontier_csv and os.path.exists(frontier_csv) and not only_trajectory:
         smallest = {}
         with open(frontier_csv) as f:
             for row in csv.DictReader(f):
@@ -134,7 +167,7 @@ def main():
                     e["certificate"] = certify(cli, solve_dir, os.path.join(d, "certificate.json"), [])
                 summary["frontier"].append(e)
                 print("certify study: frontier %s margin %g done" % (name, margin), flush=True)
-    with open(os.path.join(out, "summary.json"), "w") as f:
+    with open(summary_path, "w") as f:
         json.dump(summary, f, indent=1)
 
 

@@ -123,6 +123,40 @@ def certificate_section(res):
         L.append("Not certified (or errors), with where:\n")
         L.extend("- " + n for n in notes)
         L.append("")
+    if S.get("trajectory"):
+        L.append("### Trajectory runs (motion.optimized): joint limits, torques and contact drift\n")
+        L.append("The shipped trajectory-optimization scenarios solved as shipped, then `contacto certify` "
+                 "(docs/certificate.md, \"Trajectory families\"): the contact part as above and, per family, the "
+                 "proven lower bound of the margin over every interval (positions in rad; velocities and torques in "
+                 "fractions of their limit, 1 - |v| / L; drift in m, eps - |p(t) - p(t0)|), the certificate's "
+                 "smallest exact sample, the bisection depth and the pieces. Generated at commit %s, %s.\n" % (
+                     S.get("trajectory_commit", S.get("commit", "?")), S.get("trajectory_date", S.get("date", "?"))))
+        L.append("| scenario | K | part | verdict | proven min margin | where | sampled min | depth / pieces | ms |")
+        L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+        for e in S["trajectory"]:
+            for key in ("K5", "K7"):
+                c = e["certificates"].get(key)
+                if not ok(c):
+                    L.append("| %s | %s | - | %s | | | | | |" % (e["name"], key[1:], "error" if c else "not run (exit %s)" % e["solve_exit_code"]))
+                    continue
+                L.append("| %s | %s | contact (cone margin, N) | %s | %s | %s | %s | %d / %d | %.0f |" % (
+                    e["name"], key[1:], c.get("contact_verdict", c["verdict"]), fmt(c["min_cone_margin_bound"]["value"]),
+                    "%s %s" % (c["min_cone_margin_bound"]["point"], c["min_cone_margin_bound"]["interval"]),
+                    fmt(c["sampled_min_cone_margin"]), c["depth_used"], c["pieces"], 1e3 * c["time_s"]))
+                for f in c.get("trajectory", {}).get("families", []):
+                    m, smp = f["min_margin_bound"], f["sampled_min_margin"]
+                    L.append("| %s | %s | %s (%s) | %s | %s | %s %s | %s | %d / %d | %.0f |" % (
+                        e["name"], key[1:], f["family"], f["unit"].replace("|", " or "), f["verdict"], fmt(m["value"], "%.6g"), m["constraint"],
+                        m["interval"], fmt(smp["value"], "%.6g"), f["depth_used"], f["pieces"], 1e3 * f["time_s"]))
+            dn = e.get("dense", {})
+            if dn:
+                L.append("")
+                L.append("%s, the solve's dense check: max velocity ratio %s, max torque ratio %s, max contact drift "
+                         "%s m (bound %s m, which the dense check passes up to x (1 + 1e-3)), joint limit violation %s."
+                         % (e["name"], fmt(dn.get("max_velocity_limit_ratio"), "%.6g"), fmt(dn.get("max_torque_limit_ratio"), "%.6g"),
+                            fmt(dn.get("max_contact_drift_m"), "%.10g"), fmt(dn.get("contact_drift_limit_m")),
+                            fmt(dn.get("max_joint_limit_violation"))))
+                L.append("")
     if S.get("frontier"):
         L.append("### The frontier through the certificate\n")
         L.append("At continuous-min's smallest solved mu of the frontier study (Section 3), every scenario solved "
