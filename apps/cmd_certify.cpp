@@ -27,6 +27,7 @@ struct CertifyOptions {
   std::string dir;
   int order = 0, max_depth = -1, split = 1;
   double tightness = 0.0;
+  bool hull_models = false;
   std::string json;
 };
 
@@ -40,6 +41,7 @@ int runCertify(const CertifyOptions& o) {
   certify::ContactCertificateSettings settings = io::certifySettings(sc);
   settings.certify.initial_split = o.split;
   settings.certify.tightness = o.tightness;
+  settings.hull_taylor_models = o.hull_models;
   const certify::ContactCertificate c =
       certify::certifyContactForces(loaded.input, loaded.force_spline, loaded.intervals, settings);
   // motion.optimized: the trajectory problem's own constraints too (joint limits, torques, drift).
@@ -88,6 +90,9 @@ const CommandRegistrar registrar{Command{
                      "Also bisect (up to --max-depth) while a proven bound is below R x its smallest sample on the interval, "
                      "0 < R <= 1 (tightness study; default 0: stop once certified)")
           ->check(CLI::Range(0.0, 1.0));
+      sub.add_flag("--hull-models", o->hull_models,
+                   "Remainders from hull expansions in first-order Taylor models of the expansion point (experimental, "
+                   "contact part only)");
       sub.add_option("--json", o->json, "Also write the certificate (report.json's `certificate`) to this new file; - : print only that JSON");
       return [o] { return runCertify(*o); };
     }}};

@@ -47,10 +47,11 @@ const SolvedScenario& solved(const std::string& name) {
   return it->second;
 }
 
-void certifyScenario(benchmark::State& state, const std::string& name, int order) {
+void certifyScenario(benchmark::State& state, const std::string& name, int order, bool hull_models = false) {
   const SolvedScenario& s = solved(name);
   certify::ContactCertificateSettings settings;
   settings.certify.order = order;
+  settings.hull_taylor_models = hull_models;
   certify::ContactCertificate c;
   for (auto _ : state) {
     c = certify::certifyContactForces(s.problem.input, s.result.force_spline, s.result.intervals, settings);
@@ -68,6 +69,13 @@ void BM_Certify_Hrp2DoubleSupport(benchmark::State& state) {
   certifyScenario(state, "hrp2_double_support", static_cast<int>(state.range(0)));
 }
 void BM_Certify_Hrp2Sway(benchmark::State& state) { certifyScenario(state, "hrp2_sway", static_cast<int>(state.range(0))); }
+/// The same with the hull expansions in first-order Taylor models (ContactCertificateSettings::hull_taylor_models).
+void BM_Certify_Hrp2DoubleSupportHullModels(benchmark::State& state) {
+  certifyScenario(state, "hrp2_double_support", static_cast<int>(state.range(0)), true);
+}
+void BM_Certify_Hrp2SwayHullModels(benchmark::State& state) {
+  certifyScenario(state, "hrp2_sway", static_cast<int>(state.range(0)), true);
+}
 
 /// The squat run's folder, loaded once (nullptr without CONTACTO_BENCH_SQUAT_DIR).
 const io::SolutionFolder* squatRun() {
@@ -164,6 +172,8 @@ void BM_IntervalJetMultiply(benchmark::State& state) {
 
 BENCHMARK(BM_Certify_Hrp2DoubleSupport)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Certify_Hrp2Sway)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Certify_Hrp2DoubleSupportHullModels)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Certify_Hrp2SwayHullModels)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Certify_Hrp2SquatTrajoptContact)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Certify_Hrp2SquatTrajoptFamilies)
     ->Args({5, -1})

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 
 #include "contacto/certify/interval_spline.hpp"
 #include "contacto/contact/fed_parametrization.hpp"
@@ -13,6 +14,7 @@
 #include "contacto/model/detail/small_ops.hpp"
 #include "contacto/model/expansion.hpp"
 #include "contacto/model/fixed_root.hpp"
+#include "contacto/taylor/linear_taylor_model.hpp"
 
 namespace contacto::certify {
 
@@ -22,14 +24,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 template <int N>
 using IJet = Jet<N, Interval>;
 
-/// Buffers of one expansion order (allocated on first use, then reused).
-template <int N>
+/// Buffers of one expansion order and coefficient type (allocated on first use, then reused).
+template <int N, class T = Interval>
 struct Workspace {
-  DataJet<N, Interval> data;
-  IntervalExpansion<N, Interval> expansion;
-  Eigen::Matrix<IJet<N>, 6, 1> wrench;
-  Eigen::Matrix<IJet<N>, 3, Eigen::Dynamic> moving;
-  Eigen::Matrix<IJet<N>, Eigen::Dynamic, 1> ftilde, f;
+  DataJet<N, T> data;
+  IntervalExpansion<N, T> expansion;
+  Eigen::Matrix<Jet<N, T>, 6, 1> wrench;
+  Eigen::Matrix<Jet<N, T>, 3, Eigen::Dynamic> moving;
+  Eigen::Matrix<Jet<N, T>, Eigen::Dynamic, 1> ftilde, f;
+  std::vector<Jet<N, T>> out;  // the functions (hull expansions in Taylor models)
   explicit Workspace(const Model& model) : data(model) {}
 };
 }  // namespace
@@ -58,6 +61,12 @@ struct ContactFunctionSet::Impl {
   std::tuple<std::unique_ptr<Workspace<3>>, std::unique_ptr<Workspace<4>>, std::unique_ptr<Workspace<5>>,
              std::unique_ptr<Workspace<6>>, std::unique_ptr<Workspace<7>>, std::unique_ptr<Workspace<8>>>
       workspaces;
+  using LTM = LinearTaylorModel;
+  std::tuple<std::unique_ptr<Workspace<3, LTM>>, std::unique_ptr<Workspace<4, LTM>>, std::unique_ptr<Workspace<5, LTM>>,
+             std::unique_ptr<Workspace<6, LTM>>, std::unique_ptr<Workspace<7, LTM>>, std::unique_ptr<Workspace<8, LTM>>>
+      workspaces_tm;
+  bool hull_taylor_models = false;
+  Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic> qa, fa;  // point coefficients at t_mid (hull models)
 
   Impl(const ForceOptimizationInput& in, const BSpline& fs, double bound)
       : model(in.model),
@@ -103,14 +112,20 @@ struct ContactFunctionSet::Impl {
     weight = model->weight();
   }
 
-  template <int N>
-  Workspace<N>& workspace() {
-    auto& w = std::get<N - 3>(workspaces);
+  template <int N, class T = Interval>
+  Workspace<N, T>& workspace() {
+    auto& w = [&]() -> auto& {
+      if constexpr (std::is_same_v<T, Interval>)
+        return std::get<N - 3>(workspaces);
+      else
+        return std::get<N - 3>(workspaces_tm);
+    }();
     if (!w) {
-      w = std::make_unique<Workspace<N>>(*model);
+      w = std::make_unique<Workspace<N, T>>(*model);
       w->moving.resize(3, kj);
       w->ftilde.resize(D);
       w->f.resize(3 * k);
+      w->out.resize(static_cast<std::size_t>(4 * k + 6 + n2));
     }
     return *w;
   }
@@ -146,12 +161,51 @@ struct ContactFunctionSet::Impl {
     have_e = true;
   }
 
+  /// Taylor coefficient j about t* = t_mid + d of the polynomial with coefficients a (about t_mid),
+  /// for every d in [-h, h], as a first-order Taylor model: a_j + (j + 1) a_(j+1) d + the rest.
+  static LTM coefficientModel(const Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic>& a, int row, int j, double h) {
+    const int p = static_cast<int>(a.cols()) - 1;
+    const Interval x0 = j <= p ? a(row, j) : Interval(0.0);
+    const Interval x1 = j + 1 <= p ? a(row, j + 1) * static_cast<double>(j + 1) : Interval(0.0);
+    Interval r(0.0);
+    double binom = (j + 1.0);  // C(m, j) for m = j + 1
+    for (int m = j + 2; m <= p; ++m) {
+      binom = binom * m / (m - j);  // C(m, j) = C(m - 1, j) m / (m - j): exact small integers
+      Interval he(1.0);  // h^e, enclosed
+      for (int e = 0; e < m - j; ++e) he = he * h;
+      const Interval De = (m - j) % 2 == 0 ? Interval(0.0, he.upper()) : Interval(-he.upper(), he.upper());
+      r += a(row, m) * binom * De;
+    }
+    return LTM(x0, x1, r, h);
+  }
+
   template <int N>
   void expand(const Interval& t, std::span<IJet<N>> g) {
-    Workspace<N>& w = workspace<N>();
-    DataJet<N, Interval>& data = w.data;
     const int motion_span = motion.spanOfInterval(t.lower(), t.upper());
     const int force_span = force.spanOfInterval(t.lower(), t.upper());
+    if (hull_taylor_models && !t.isPoint()) {
+      // The hull expansion with first-order Taylor models in the expansion point (d = t* - t_mid).
+      Workspace<N, LTM>& w = workspace<N, LTM>();
+      const double t_mid = 0.5 * t.lower() + 0.5 * t.upper();
+      const double h = rounding::up(std::max(t.upper() - t_mid, t_mid - t.lower()));
+      motion_expansion.taylorCoefficients(motion_span, Interval(t_mid), std::max(N + 2, motion.degree()), qa);
+      force_expansion.taylorCoefficients(force_span, Interval(t_mid), std::max(N, force.degree()), fa);
+      for (int i = 0; i < nq; ++i)
+        for (int j = 0; j <= N; ++j) {
+          w.data.q[static_cast<std::size_t>(i)][j] = coefficientModel(qa, i, j, h);
+          w.data.qd[static_cast<std::size_t>(i)][j] = coefficientModel(qa, i, j + 1, h) * LTM(static_cast<double>(j + 1));
+          w.data.qdd[static_cast<std::size_t>(i)][j] =
+              coefficientModel(qa, i, j + 2, h) * LTM(static_cast<double>((j + 1) * (j + 2)));
+        }
+      for (int m = 0; m < D; ++m)
+        for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = coefficientModel(fa, m, j, h);
+      functions<N, LTM>(w, std::span<Jet<N, LTM>>(w.out));
+      for (std::size_t i = 0; i < w.out.size(); ++i)
+        for (int j = 0; j <= N; ++j) g[i][j] = w.out[i][j].range();
+      return;
+    }
+    Workspace<N>& w = workspace<N>();
+    DataJet<N, Interval>& data = w.data;
     motion_expansion.taylorCoefficients(motion_span, t, N + 2, qc);
     force_expansion.taylorCoefficients(force_span, t, N, fc);
     for (int i = 0; i < nq; ++i) {
@@ -164,23 +218,32 @@ struct ContactFunctionSet::Impl {
         qdd[j] = qc(i, j + 2) * static_cast<double>((j + 1) * (j + 2));
       }
     }
-    expandJointJets(*model, root, data, links, w.expansion);
-    if (!have_e) computeResidualMatrices<N>(w.expansion);
     for (int m = 0; m < D; ++m)
       for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = fc(m, j);
+    functions<N, Interval>(w, g);
+  }
+
+  /// The functions from the joint jets (w.data.q, qd, qdd) and f~'s jets (w.ftilde).
+  template <int N, class T>
+  void functions(Workspace<N, T>& w, std::span<Jet<N, T>> g) {
+    using J = Jet<N, T>;
+    DataJet<N, T>& data = w.data;
+    expandJointJets(*model, root, data, links, w.expansion);
+    if constexpr (std::is_same_v<T, Interval>)
+      if (!have_e) computeResidualMatrices<N>(w.expansion);
     for (int j = 0; j < kj; ++j) w.moving.col(j) = w.expansion.points[static_cast<std::size_t>(kf + j)];
     for (int c = 0; c < 6; ++c) w.wrench(c) = w.expansion.wrench(c);
     fed.forces(w.wrench, w.moving, w.ftilde, w.f);  // eq. (11)
     // Per point: f_n, g_c, m, |f_t|^2.
     for (int p = 0; p < k; ++p) {
-      const Vector3<IJet<N>> n = contacto::detail::mulConst(data.rotation[bodies[static_cast<std::size_t>(p)]],
+      const Vector3<J> n = contacto::detail::mulConst(data.rotation[bodies[static_cast<std::size_t>(p)]],
                                                   normal_body[static_cast<std::size_t>(p)]);
-      const IJet<N>& fx = w.f(3 * p);
-      const IJet<N>& fy = w.f(3 * p + 1);
-      const IJet<N>& fz = w.f(3 * p + 2);
-      const IJet<N> fn = fx * n[0] + fy * n[1] + fz * n[2];
-      const IJet<N> tx = fx - fn * n[0], ty = fy - fn * n[1], tz = fz - fn * n[2];
-      const IJet<N> ft2 = square(tx) + square(ty) + square(tz);
+      const J& fx = w.f(3 * p);
+      const J& fy = w.f(3 * p + 1);
+      const J& fz = w.f(3 * p + 2);
+      const J fn = fx * n[0] + fy * n[1] + fz * n[2];
+      const J tx = fx - fn * n[0], ty = fy - fn * n[1], tz = fz - fn * n[2];
+      const J ft2 = square(tx) + square(ty) + square(tz);
       const double m = mu[static_cast<std::size_t>(p)];
       g[static_cast<std::size_t>(4 * p)] = fn;
       g[static_cast<std::size_t>(4 * p + 1)] = square(fn) * (m * m) - ft2;
@@ -188,15 +251,15 @@ struct ContactFunctionSet::Impl {
       g[static_cast<std::size_t>(4 * p + 3)] = ft2;
     }
     // r = d_f - sum_moving [f_j; p_j x f_j] (as in FedParametrization::forces), and f2.
-    IJet<N> r[6];
+    J r[6];
     for (int c = 0; c < 6; ++c) r[c] = w.wrench(c);
     for (int j = 0; j < kj; ++j) {
-      const IJet<N>& fx = w.f(3 * (kf + j));
-      const IJet<N>& fy = w.f(3 * (kf + j) + 1);
-      const IJet<N>& fz = w.f(3 * (kf + j) + 2);
-      const IJet<N>& px = w.moving(0, j);
-      const IJet<N>& py = w.moving(1, j);
-      const IJet<N>& pz = w.moving(2, j);
+      const J& fx = w.f(3 * (kf + j));
+      const J& fy = w.f(3 * (kf + j) + 1);
+      const J& fz = w.f(3 * (kf + j) + 2);
+      const J& px = w.moving(0, j);
+      const J& py = w.moving(1, j);
+      const J& pz = w.moving(2, j);
       r[0] -= fx;
       r[1] -= fy;
       r[2] -= fz;
@@ -297,6 +360,7 @@ std::string ContactFunctionSet::constraintName(int k) const {
 }
 
 double ContactFunctionSet::fedBound() const { return impl_->fed_bound; }
+void ContactFunctionSet::setHullTaylorModels(bool on) { impl_->hull_taylor_models = on; }
 double ContactFunctionSet::weight() const { return impl_->weight; }
 
 std::vector<double> ContactFunctionSet::breakpoints() const {
@@ -336,6 +400,7 @@ ContactCertificate certifyContactForces(const ForceOptimizationInput& input, con
   if (!input.model) throw InputError("certify: input.model: expected a robot model, got none");
   const double weight = input.model->weight();
   ContactFunctionSet fs(input, force_spline, settings.fed_relative * weight);
+  fs.setHullTaylorModels(settings.hull_taylor_models);
   for (const auto& [a, b] : intervals)
     if (!(a < b) || a < input.motion.t0() || b > input.motion.t1())
       throw InputError("certify: interval [" + std::to_string(a) + ", " + std::to_string(b) +

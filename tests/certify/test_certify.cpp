@@ -253,6 +253,61 @@ TEST(ContactCertificate, AViolatedSolutionIsNeverCertified) {
   EXPECT_LE(std::min(cert_lo.min_cone_margin_bound, cert_lo.min_normal_force_bound), minMargin(lo) + 1e-12);
 }
 
+TEST(ContactCertificate, HullTaylorModelsAreSoundAndTighter) {
+  // The remainders from hull expansions in first-order Taylor models of the expansion point:
+  // every proven bound still below a 5 kHz dense sampling, and the bounds at depth 0 tighter than
+  // with interval hulls; a solution nudged just outside the cone is still never certified.
+  const Solved& s = solvedHrp2();
+  certify::ContactCertificateSettings plain, models;
+  plain.certify.max_depth = models.certify.max_depth = 0;
+  models.hull_taylor_models = true;
+  const auto a = certify::certifyContactForces(s.input, s.result.force_spline, s.result.intervals, plain);
+  const auto b = certify::certifyContactForces(s.input, s.result.force_spline, s.result.intervals, models);
+  EXPECT_EQ(b.verdict, certify::Verdict::Certified);
+  ForceEvaluator ev(s.input, s.result.force_spline);
+  double worst_plain = 1e300, worst_models = 1e300;
+  for (std::size_t i = 0; i < b.functions.intervals.size(); ++i) {
+    const auto& ib = b.functions.intervals[i];
+    std::vector<double> cone, normal;
+    denseMinima(ev, ib.t_a, ib.t_b, 600, cone, normal);
+    for (std::size_t c = 0; c < b.kinds.size(); ++c) {
+      const int p = static_cast<int>(c / 2);
+      if (b.kinds[c] == certify::ContactConstraintKind::ConeMargin) {
+        EXPECT_LE(ib.lower[c], cone[p] + 1e-12) << b.constraint_names[c];
+        worst_models = std::min(worst_models, ib.lower[c] / cone[p]);
+        worst_plain = std::min(worst_plain, a.functions.intervals[i].lower[c] / cone[p]);
+      } else if (b.kinds[c] == certify::ContactConstraintKind::NormalForce) {
+        EXPECT_LE(ib.lower[c], normal[p] + 1e-12) << b.constraint_names[c];
+      }
+    }
+  }
+  EXPECT_GT(worst_models, worst_plain);
+  RecordProperty("worst_ratio_interval_hulls", std::to_string(worst_plain));
+  RecordProperty("worst_ratio_taylor_model_hulls", std::to_string(worst_models));
+  std::printf("worst proven / dense cone margin per interval, depth 0: interval hulls %.4f, Taylor-model hulls %.4f\n",
+              worst_plain, worst_models);
+  // Nudged outside the cone between samples (as in AViolatedSolutionIsNeverCertified): never certified.
+  ForceEvaluator ev0(s.input, s.result.force_spline);
+  auto minMargin = [&](double push) {
+    ForceEvaluator e(s.input, nudged(s, 1.1, push));
+    std::vector<double> cone, normal;
+    denseMinima(e, s.input.motion.t0(), s.input.motion.t1(), 11000, cone, normal);
+    double m = 1e300;
+    for (std::size_t p = 0; p < cone.size(); ++p) m = std::min({m, cone[p], normal[p]});
+    return m;
+  };
+  double lo = 0.0, hi = 400.0;
+  for (int it = 0; it < 30; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (minMargin(mid) > 0.0 ? lo : hi) = mid;
+  }
+  ASSERT_LT(minMargin(hi), 0.0);
+  certify::ContactCertificateSettings deep;
+  deep.hull_taylor_models = true;
+  EXPECT_NE(certify::certifyContactForces(s.input, nudged(s, 1.1, hi), s.result.intervals, deep).verdict,
+            certify::Verdict::Certified);
+}
+
 TEST(ContactCertificate, OrdersAndBisectionTightenTheBound) {
   const Solved& s = solvedHrp2();
   double previous = -1e300;

@@ -29,6 +29,9 @@ struct ContactCertificateSettings {
   CertifySettings certify;
   /// Newton–Euler: the residual must stay <= fed_relative x the weight (M g) on every interval.
   double fed_relative = 1e-9;
+  /// The hull expansions (the remainders) with first-order Taylor models in the expansion point
+  /// (taylor/linear_taylor_model.hpp) instead of intervals: less wrapping, ~3x the cost per hull.
+  bool hull_taylor_models = false;
 };
 
 enum class ContactConstraintKind { NormalForce, ConeMargin, NewtonEuler };
@@ -55,6 +58,8 @@ class ContactFunctionSet {
   /// Output index of the point of a point constraint (-1 for Newton–Euler).
   int pointOf(int k) const;
   double fedBound() const;
+  /// See ContactCertificateSettings::hull_taylor_models.
+  void setHullTaylorModels(bool on);
   double weight() const;
   /// Knots of the motion and force splines (where the functions may not be smooth).
   std::vector<double> breakpoints() const;
