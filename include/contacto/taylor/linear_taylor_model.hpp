@@ -56,6 +56,14 @@ class LinearTaylorModel {
     return {a.x0_ * b.x0_, a.x0_ * b.x1_ + a.x1_ * b.x0_, r, h};
   }
   friend LinearTaylorModel operator/(const LinearTaylorModel& a, const LinearTaylorModel& b) { return a * inverse(b); }
+  // With a double (the model's constants: masses, inertias, axes): no promotion to a model.
+  friend LinearTaylorModel operator+(const LinearTaylorModel& a, double b) { return {a.x0_ + b, a.x1_, a.r_, a.h_}; }
+  friend LinearTaylorModel operator+(double a, const LinearTaylorModel& b) { return b + a; }
+  friend LinearTaylorModel operator-(const LinearTaylorModel& a, double b) { return {a.x0_ - b, a.x1_, a.r_, a.h_}; }
+  friend LinearTaylorModel operator-(double a, const LinearTaylorModel& b) { return {a - b.x0_, -b.x1_, -b.r_, b.h_}; }
+  friend LinearTaylorModel operator*(const LinearTaylorModel& a, double b) { return {a.x0_ * b, a.x1_ * b, a.r_ * b, a.h_}; }
+  friend LinearTaylorModel operator*(double a, const LinearTaylorModel& b) { return b * a; }
+  friend LinearTaylorModel operator/(const LinearTaylorModel& a, double b) { return {a.x0_ / b, a.x1_ / b, a.r_ / b, a.h_}; }
 
   friend LinearTaylorModel inverse(const LinearTaylorModel& y) {
     const Interval D = y.domain();
@@ -104,6 +112,10 @@ class LinearTaylorModel {
   LinearTaylorModel& operator-=(const LinearTaylorModel& b) { return *this = *this - b; }
   LinearTaylorModel& operator*=(const LinearTaylorModel& b) { return *this = *this * b; }
   LinearTaylorModel& operator/=(const LinearTaylorModel& b) { return *this = *this / b; }
+  LinearTaylorModel& operator+=(double b) { return *this = *this + b; }
+  LinearTaylorModel& operator-=(double b) { return *this = *this - b; }
+  LinearTaylorModel& operator*=(double b) { return *this = *this * b; }
+  LinearTaylorModel& operator/=(double b) { return *this = *this / b; }
 
  private:
   static LinearTaylorModel entireModel(double h) { return {Interval::entire(), Interval(0.0), Interval::entire(), h}; }
