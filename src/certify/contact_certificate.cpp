@@ -294,7 +294,10 @@ struct ContactFunctionSet::Impl {
     } else {
       implied = (Interval(fn.lower) * mu_p - ft_upper.upper()).lower();
     }
-    return std::max(best, implied);
+    // Always true as well (m = mu f_n - |f_t| >= mu L(f_n) - sqrt(U(|f_t|^2))): the better bound
+    // near the apex, where f_n and |f_t|^2 are tight on a short piece but g_c's conversion is not.
+    const double direct = (Interval(fn.lower) * mu_p - ft_upper.upper()).lower();
+    return std::max({best, implied, direct});
   }
 
   /// Proven sup |residual|_inf over a piece: residual = sum_k A(p_k) f_k - d_f with the root forces
