@@ -1,8 +1,14 @@
 #include "contacto/forces/force_exchange.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include "contacto/core/error.hpp"
 
 #include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
@@ -102,6 +108,99 @@ double FrictionFamily::lowestMargin(const Eigen::VectorXd& x) const {
     lowest = std::min(lowest, slot_lowest);
   });
   return lowest;
+}
+
+void ForceExchangeSubproblem::quadraticCost(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& c, double& f0) const {
+  // ForceCost: (sum_i x_i^T A_i x_i + 2 b_i^T x_i + c_i) / scale, so H = 2 A / scale, c = 2 b / scale.
+  // Every interval's block covers a contiguous range of variables, so column j of H's lower
+  // triangle is the dense run of rows j .. (last variable of the intervals containing j):
+  // assembled in place, without triplets or a sort.
+  const ForceProblemSetup& s = *setup_;
+  const double inv = 1.0 / ForceNlp::objectiveScale(s);
+  const Eigen::Index n = s.numVariables();
+  std::vector<Eigen::Index> last(static_cast<std::size_t>(n), -1);
+  for (const IntervalTaylorModel& iv : s.intervals())
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      Eigen::Index& l = last[static_cast<std::size_t>(iv.first_variable + v)];
+      l = std::max(l, iv.first_variable + iv.local_variables - 1);
+    }
+  lower.resize(n, n);
+  Eigen::Index nonzeros = 0;
+  for (Eigen::Index j = 0; j < n; ++j) nonzeros += std::max<Eigen::Index>(last[static_cast<std::size_t>(j)] - j + 1, 0);
+  lower.resizeNonZeros(nonzeros);
+  int* outer = lower.outerIndexPtr();
+  int* inner = lower.innerIndexPtr();
+  double* value = lower.valuePtr();
+  outer[0] = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    int k = outer[j];
+    for (Eigen::Index i = j; i <= last[static_cast<std::size_t>(j)]; ++i, ++k) {
+      inner[k] = static_cast<int>(i);
+      value[k] = 0.0;
+    }
+    outer[j + 1] = k;
+  }
+  c.setZero(n);
+  f0 = 0.0;
+  for (std::size_t i = 0; i < s.intervals().size(); ++i) {
+    const IntervalTaylorModel& iv = s.intervals()[i];
+    const ForceProblemSetup::IntervalCost& ic = s.intervalCosts()[i];
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      const Eigen::Index col = iv.first_variable + v;
+      c[col] += 2.0 * inv * ic.b(v);
+      double* column = value + outer[col] - col;  // column[row] for row >= col
+      for (Eigen::Index u = v; u < iv.local_variables; ++u) column[iv.first_variable + u] += 2.0 * inv * ic.A(u, v);
+    }
+    f0 += ic.c;
+  }
+  f0 *= inv;
+}
+
+void ForceExchangeSubproblem::linearRow(std::size_t family, std::size_t slot, const sip::Cut& cut,
+                                        std::vector<Eigen::Index>& columns, std::vector<double>& values,
+                                        double& offset, double& lower) const {
+  // FrictionConstraints' exchange rows (updateSlot): at fixed tau, w_m = tau^m, the row is
+  // inv * sum_m w_m a . u_m(x) >= 0 with u the constraint-shifted surface-frame coefficients, a the
+  // function's weights (or the cone's tangent plane at cut.direction), inv 1 / its scale.
+  const ForceProblemSetup& s = *setup_;
+  if (family != 0 || slot >= s.slots().size())
+    throw LogicError("ForceExchangeSubproblem::linearRow: family " + std::to_string(family) + ", slot " +
+                     std::to_string(slot) + " of " + std::to_string(s.slots().size()));
+  const FrictionSlot where = s.slots()[slot];
+  const IntervalTaylorModel& iv = s.intervals()[static_cast<std::size_t>(where.interval)];
+  const PointTaylorModel& pm = iv.points[static_cast<std::size_t>(where.point)];
+  if (!(std::abs(cut.tau) <= iv.h * (1.0 + 1e-12)))
+    throw LogicError("ForceExchangeSubproblem::linearRow: cut at tau = " + std::to_string(cut.tau) +
+                     " outside its interval [-h, h], h = " + std::to_string(iv.h));
+  const bool plane = cut.hasDirection();
+  if (isQuadratic(where.function) && !plane)
+    throw LogicError("ForceExchangeSubproblem::linearRow: a cone cut without a direction is not a linear row");
+  const Eigen::Vector3d a = plane ? coneTangentPlaneWeights(pm.mu, cut.direction) : frictionWeights(where.function, pm.mu);
+  const double inv = 1.0 / s.functionScale(plane ? FrictionFunction::Normal : where.function);
+  const int n = s.order() + 1;
+  double w[kMaxTaylorOrder + 1];
+  double power = 1.0;
+  for (int m = 0; m < n; ++m, power *= cut.tau) w[m] = power;
+  // Offset: the coefficients at x = 0 (local_offset, u_n shifted by -margin / mu).
+  double value = 0.0;
+  for (int m = 0; m < n; ++m) {
+    double um = a[0] * pm.local_offset(0, m) + a[1] * pm.local_offset(1, m) + a[2] * pm.local_offset(2, m);
+    if (m == 0) um -= a[2] * s.input().settings.constraint_margin / pm.mu;
+    value += w[m] * um;
+  }
+  offset = value * inv;
+  lower = 0.0;
+  const auto nc = static_cast<Eigen::Index>(pm.columns.size());
+  for (Eigen::Index col = 0; col < nc; ++col) {
+    double v = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (a[axis] == 0.0) continue;
+      const Eigen::MatrixXd& L = pm.local_linear[static_cast<std::size_t>(axis)];
+      for (int m = 0; m < n; ++m) v += a[axis] * w[m] * L(m, col);
+    }
+    columns.push_back(iv.first_variable + pm.columns[static_cast<std::size_t>(col)]);
+    values.push_back(v * inv);
+  }
 }
 
 nlp::Problem& ForceExchangeSubproblem::assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) {

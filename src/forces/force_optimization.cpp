@@ -66,7 +66,11 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
                                         const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
                                         const ProgressCallback& progress, Clock::time_point t0) {
   const ForceProblemSettings& settings = input.settings;
-  const Eigen::VectorXd x0 = warm ? setup->variablesOf(warm->force_spline) : setup->unconstrainedMinimizer();
+  // Without a warm start the loop starts at the cost's unconstrained minimizer; the active-set
+  // rounds take it from their own factorization of the cost's Hessian (an empty x0).
+  const Eigen::VectorXd x0 = warm                         ? setup->variablesOf(warm->force_spline)
+                             : settings.exchange_by_ipopt ? setup->unconstrainedMinimizer()
+                                                          : Eigen::VectorXd();
   const FrictionFamily family(*setup, settings.exchange_tolerance);
   const sip::SemiInfiniteFamily* families[] = {&family};
   ForceExchangeSubproblem subproblem(setup);

@@ -1,5 +1,6 @@
 #include "contacto/forces/force_setup.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -265,6 +266,12 @@ void ForceProblemSetup::buildCosts() {
   const int D = reduced_;
   const double rho = input_.settings.regularization;
   costs_.resize(intervals_.size());
+  // Workspaces sized once: the largest point block (a root point's, all local variables).
+  Eigen::Index max_columns = 0;
+  for (const IntervalTaylorModel& iv : intervals_)
+    for (const PointTaylorModel& pm : iv.points) max_columns = std::max(max_columns, static_cast<Eigen::Index>(pm.columns.size()));
+  Eigen::MatrixXd G(K + 1, K + 1), GL(K + 1, max_columns), Al(max_columns, max_columns);
+  Eigen::VectorXd bl(max_columns), o(K + 1);
   for (std::size_t i = 0; i < intervals_.size(); ++i) {
     const IntervalTaylorModel& iv = intervals_[i];
     IntervalCost& ic = costs_[i];
@@ -273,27 +280,33 @@ void ForceProblemSetup::buildCosts() {
     ic.b.setZero(nl);
     ic.c = 0.0;
     // G_ij = integral tau^(i+j): integral (sum_i f_i tau^i).(sum_j f_j tau^j) = sum_ij f_i.f_j G_ij.
-    Eigen::MatrixXd G(K + 1, K + 1);
     for (int a = 0; a <= K; ++a)
       for (int b = 0; b <= K; ++b) G(a, b) = moment(a + b, iv.h);
     for (const PointTaylorModel& pm : iv.points) {
       const Eigen::Index nc = static_cast<Eigen::Index>(pm.columns.size());
-      Eigen::MatrixXd Al = Eigen::MatrixXd::Zero(nc, nc);
-      Eigen::VectorXd bl = Eigen::VectorXd::Zero(nc);
+      auto al = Al.topLeftCorner(nc, nc);
+      auto b_local = bl.head(nc);
+      auto gl = GL.leftCols(nc);
+      al.setZero();
+      b_local.setZero();
       for (int a = 0; a < 3; ++a) {
         const Eigen::MatrixXd& L = pm.world_linear[static_cast<std::size_t>(a)];
-        const Eigen::VectorXd o = pm.world_offset.row(a).transpose();
-        const Eigen::MatrixXd GL = G * L;
-        Al.noalias() += L.transpose() * GL;
-        bl.noalias() += GL.transpose() * o;
+        o = pm.world_offset.row(a).transpose();
+        gl.noalias() = G * L;
+        // L^T G L is symmetric: its lower triangle only (half the products).
+        al.triangularView<Eigen::Lower>() += L.transpose() * gl;
+        b_local.noalias() += gl.transpose() * o;
         ic.c += o.dot(G * o);
       }
-      for (Eigen::Index u = 0; u < nc; ++u) {
-        ic.b(pm.columns[static_cast<std::size_t>(u)]) += bl(u);
-        for (Eigen::Index v = 0; v < nc; ++v)
-          ic.A(pm.columns[static_cast<std::size_t>(u)], pm.columns[static_cast<std::size_t>(v)]) += Al(u, v);
+      // pm.columns increases with the local index, so the lower triangle maps into ic.A's.
+      for (Eigen::Index v = 0; v < nc; ++v) {
+        const Eigen::Index cv = pm.columns[static_cast<std::size_t>(v)];
+        ic.b(cv) += b_local(v);
+        for (Eigen::Index u = v; u < nc; ++u) ic.A(pm.columns[static_cast<std::size_t>(u)], cv) += al(u, v);
       }
     }
+    for (Eigen::Index v = 0; v < nl; ++v)
+      for (Eigen::Index u = v + 1; u < nl; ++u) ic.A(v, u) = ic.A(u, v);
     if (rho > 0.0 && p >= 2) {
       // integral |f~''|^2: f~''(tau) = sum_m (m+1)(m+2) f~_{m+2} tau^m (exact: f~ is a polynomial here).
       const Eigen::MatrixXd& M = iv.force_span_matrix;

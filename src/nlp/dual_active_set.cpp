@@ -26,17 +26,22 @@ bool close(double a, double b) { return std::abs(a - b) <= kModelCheckTolerance 
 double DualActiveSetQp::normalDot(int k, const Eigen::VectorXd& v) const {
   const Row& r = rows_[static_cast<std::size_t>(k)];
   double s = 0.0;
-  for (RowMatrix::InnerIterator it(C_, r.row); it; ++it) s += it.value() * v[it.col()];
+  const auto row = static_cast<std::size_t>(r.row);
+  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e)
+    s += row_values_[static_cast<std::size_t>(e)] * v[row_columns_[static_cast<std::size_t>(e)]];
   return r.sign * s;
 }
 
 void DualActiveSetQp::scatterNormal(int k, Eigen::VectorXd& dense) const {
   const Row& r = rows_[static_cast<std::size_t>(k)];
-  for (RowMatrix::InnerIterator it(C_, r.row); it; ++it) dense[it.col()] = r.sign * it.value();
+  const auto row = static_cast<std::size_t>(r.row);
+  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e)
+    dense[row_columns_[static_cast<std::size_t>(e)]] += r.sign * row_values_[static_cast<std::size_t>(e)];  // dense is 0 here
 }
 
 void DualActiveSetQp::clearNormal(int k, Eigen::VectorXd& dense) const {
-  for (RowMatrix::InnerIterator it(C_, rows_[static_cast<std::size_t>(k)].row); it; ++it) dense[it.col()] = 0.0;
+  const auto row = static_cast<std::size_t>(rows_[static_cast<std::size_t>(k)].row);
+  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e) dense[row_columns_[static_cast<std::size_t>(e)]] = 0.0;
 }
 
 void DualActiveSetQp::coldStart() {
@@ -103,11 +108,7 @@ void DualActiveSetQp::load(Problem& problem, std::span<const Eigen::Index> previ
     hess_structure_ = problem.hessianStructure();
     c_ = c;
     f0_ = f0;
-    llt_.compute(H_);
-    ++factorizations_;
-    have_factor_ = llt_.info() == Eigen::Success;
-    if (!have_factor_) throw LogicError("DualActiveSetQp: the objective's Hessian is not positive definite");
-    x_free_ = -llt_.solve(c_);
+    factor();
   }
 
   std::vector<Row> rows;
@@ -141,29 +142,116 @@ void DualActiveSetQp::load(Problem& problem, std::span<const Eigen::Index> previ
     }
     const int k = old.sign > 0 ? lower_of[static_cast<std::size_t>(i)] : upper_of[static_cast<std::size_t>(i)];
     keep = k >= 0 && rows[static_cast<std::size_t>(k)].b == old.b;
-    RowMatrix::InnerIterator a(C, i), b(C_, old.row);
-    for (; keep && a && b; ++a, ++b) keep = a.index() == b.index() && a.value() == b.value();
-    keep = keep && !a && !b;
+    RowMatrix::InnerIterator a(C, i);
+    const auto old_row = static_cast<std::size_t>(old.row);
+    Eigen::Index e = row_start_[old_row];
+    for (; keep && a && e < row_start_[old_row + 1]; ++a, ++e)
+      keep = a.index() == row_columns_[static_cast<std::size_t>(e)] && a.value() == row_values_[static_cast<std::size_t>(e)];
+    keep = keep && !a && e == row_start_[old_row + 1];
     active[j] = k;
   }
 
   n_ = n;
   m_ = m;
-  C_ = std::move(C);
-  g0_ = std::move(g0);
+  row_start_.assign(C.outerIndexPtr(), C.outerIndexPtr() + m + 1);
+  row_columns_.assign(C.innerIndexPtr(), C.innerIndexPtr() + C.nonZeros());
+  row_values_.assign(C.valuePtr(), C.valuePtr() + C.nonZeros());
+  g0_.assign(g0.data(), g0.data() + m);
+  gl_.assign(gl.data(), gl.data() + m);
+  gu_.assign(gu.data(), gu.data() + m);
   rows_ = std::move(rows);
   lower_of_ = std::move(lower_of);
   upper_of_ = std::move(upper_of);
-  a_dense_ = Eigen::VectorXd::Zero(n);
-  w_.resize(n);
-  z_.resize(n);
-  slack_.resize(m);
+  resizeScratch();
   if (keep) {
     active_ = std::move(active);
     ++warm_loads_;
   } else {
     coldStart();
   }
+}
+
+void DualActiveSetQp::factor() {
+  llt_.compute(H_);
+  ++factorizations_;
+  have_factor_ = llt_.info() == Eigen::Success;
+  if (!have_factor_) throw LogicError("DualActiveSetQp: the objective's Hessian is not positive definite");
+  x_free_ = -llt_.solve(c_);
+}
+
+void DualActiveSetQp::resizeScratch() {
+  if (a_dense_.size() != n_) a_dense_ = Eigen::VectorXd::Zero(n_);
+  w_.resize(n_);
+  z_.resize(n_);
+  slack_.resize(m_);
+}
+
+void DualActiveSetQp::setCost(const Eigen::SparseMatrix<double>& lower, const Eigen::VectorXd& c, double f0) {
+  const Eigen::Index n = c.size();
+  if (lower.rows() != n || lower.cols() != n)
+    throw LogicError("DualActiveSetQp::setCost: H is " + std::to_string(lower.rows()) + " x " +
+                     std::to_string(lower.cols()) + ", c has " + std::to_string(n) + " entries");
+  if (!c.allFinite() || !std::isfinite(f0)) throw LogicError("DualActiveSetQp::setCost: c or f0 not finite");
+  H_ = lower;  // only its lower triangle is read (the factorization's and the objective's Lower views)
+  c_ = c;
+  f0_ = f0;
+  hess_values_.resize(0);
+  hess_structure_.clear();  // a later load() sees another cost and refactors
+  n_ = n;
+  m_ = 0;
+  row_start_.assign(1, 0);
+  row_columns_.clear();
+  row_values_.clear();
+  g0_.clear();
+  gl_.clear();
+  gu_.clear();
+  rows_.clear();
+  lower_of_.clear();
+  upper_of_.clear();
+  factor();
+  coldStart();
+  resizeScratch();
+}
+
+void DualActiveSetQp::appendRows(std::span<const Eigen::Index> start, std::span<const Eigen::Index> columns,
+                                 std::span<const double> values, std::span<const double> offset,
+                                 std::span<const double> lower) {
+  if (!have_factor_) throw LogicError("DualActiveSetQp::appendRows: setCost() first");
+  const std::size_t added = lower.size();
+  if (start.size() != added + 1 || offset.size() != added || start.front() != 0 ||
+      static_cast<std::size_t>(start.back()) != columns.size() || columns.size() != values.size())
+    throw LogicError("DualActiveSetQp::appendRows: inconsistent row arrays");
+  const Eigen::Index base = row_start_.back();
+  for (std::size_t i = 0; i < added; ++i) {
+    const Eigen::Index row = m_ + static_cast<Eigen::Index>(i);
+    for (Eigen::Index e = start[i]; e < start[i + 1]; ++e) {
+      const Eigen::Index col = columns[static_cast<std::size_t>(e)];
+      const double v = values[static_cast<std::size_t>(e)];
+      if (col < 0 || col >= n_ || !std::isfinite(v))
+        throw LogicError("DualActiveSetQp::appendRows: row " + std::to_string(row) + ": column " +
+                         std::to_string(col) + " of " + std::to_string(n_) + " or a value not finite");
+      row_columns_.push_back(col);
+      row_values_.push_back(v);
+      a_dense_[col] += v;  // repeated columns add up, as in a problem's Jacobian
+    }
+    double norm2 = 0.0;
+    for (Eigen::Index e = start[i]; e < start[i + 1]; ++e) {
+      double& d = a_dense_[columns[static_cast<std::size_t>(e)]];
+      norm2 += d * d;
+      d = 0.0;  // counted once; a_dense_ is zero again after the row
+    }
+    row_start_.push_back(base + start[i + 1]);
+    if (!std::isfinite(offset[i]) || !std::isfinite(lower[i]))
+      throw LogicError("DualActiveSetQp::appendRows: row " + std::to_string(row) + ": offset or bound not finite");
+    g0_.push_back(offset[i]);
+    gl_.push_back(lower[i]);
+    gu_.push_back(std::numeric_limits<double>::infinity());
+    lower_of_.push_back(static_cast<int>(rows_.size()));
+    upper_of_.push_back(-1);
+    rows_.push_back({row, 1.0, lower[i] - offset[i], std::sqrt(norm2)});
+  }
+  m_ += static_cast<Eigen::Index>(added);
+  resizeScratch();
 }
 
 void DualActiveSetQp::appendActive(int k, double multiplier, const Eigen::VectorXd& w, const Eigen::VectorXd& s,
@@ -232,6 +320,11 @@ void DualActiveSetQp::refresh() {
 SolverResults DualActiveSetQp::solve(const Problem& problem, const QpSettings& settings) {
   if (!have_factor_ || problem.numVariables() != n_ || problem.numConstraints() != m_)
     throw LogicError("DualActiveSetQp::solve: load() this problem first");
+  return solve(settings);
+}
+
+SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
+  if (!have_factor_) throw LogicError("DualActiveSetQp::solve: load() or setCost() first");
   const auto start = std::chrono::steady_clock::now();
   SolverResults out;
   out.status = SolverStatus::Error;
@@ -239,7 +332,12 @@ SolverResults DualActiveSetQp::solve(const Problem& problem, const QpSettings& s
   int iterations = 0;
   for (;;) {
     // The most violated row (per unit norm of its coefficients).
-    slack_.noalias() = C_ * x_;
+    for (Eigen::Index i = 0; i < m_; ++i) {
+      double s = 0.0;
+      for (Eigen::Index e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
+        s += row_values_[static_cast<std::size_t>(e)] * x_[row_columns_[static_cast<std::size_t>(e)]];
+      slack_[i] = s;
+    }
     int p = -1;
     double worst = -settings.feasibility_tolerance;
     for (std::size_t k = 0; k < rows_.size(); ++k) {
@@ -340,8 +438,13 @@ SolverResults DualActiveSetQp::solve(const Problem& problem, const QpSettings& s
   out.iterations = iterations;
   out.x = x_;
   out.objective = f0_ + c_.dot(x_) + 0.5 * x_.dot(H_.selfadjointView<Eigen::Lower>() * x_);
-  out.g = g0_;
-  out.g.noalias() += C_ * x_;
+  out.g.resize(m_);
+  for (Eigen::Index i = 0; i < m_; ++i) {
+    double s = g0_[static_cast<std::size_t>(i)];
+    for (Eigen::Index e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
+      s += row_values_[static_cast<std::size_t>(e)] * x_[row_columns_[static_cast<std::size_t>(e)]];
+    out.g[i] = s;
+  }
   out.lambda = Eigen::VectorXd::Zero(m_);
   for (std::size_t j = 0; j < active_.size(); ++j) {
     const Row& r = rows_[static_cast<std::size_t>(active_[j])];
@@ -351,9 +454,8 @@ SolverResults DualActiveSetQp::solve(const Problem& problem, const QpSettings& s
   out.z_lower = Eigen::VectorXd::Zero(n_);
   out.z_upper = Eigen::VectorXd::Zero(n_);
   double violation = 0.0;
-  const Eigen::VectorXd& gl = problem.constraintLower();
-  const Eigen::VectorXd& gu = problem.constraintUpper();
-  for (Eigen::Index i = 0; i < m_; ++i) violation = std::max({violation, gl[i] - out.g[i], out.g[i] - gu[i]});
+  for (Eigen::Index i = 0; i < m_; ++i)
+    violation = std::max({violation, gl_[static_cast<std::size_t>(i)] - out.g[i], out.g[i] - gu_[static_cast<std::size_t>(i)]});
   out.max_constraint_violation = violation;
   if (out.status == SolverStatus::Solved && !(out.x.allFinite() && std::isfinite(out.objective))) {
     out.status = SolverStatus::Error;

@@ -92,7 +92,64 @@ nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSet
   return nlp::solve(problem, round_solver, warm, shifted);
 }
 
+// The rows of the cuts not yet in the QP (slot by slot; `in_qp[k]`: how many of global slot k's
+// cuts it holds), appended to it; `pool_slot` / `pool_position` record each QP row's slot and
+// position in it.
+void appendNewRows(std::span<const SemiInfiniteFamily* const> families, const ExchangeSubproblem& subproblem,
+                   const CutSet& cuts, std::vector<std::size_t>& in_qp, std::vector<std::size_t>& pool_slot,
+                   std::vector<std::size_t>& pool_position, nlp::DualActiveSetQp& qp) {
+  std::vector<Eigen::Index> start{0}, columns;
+  std::vector<double> values, offset, lower;
+  std::size_t global = 0;
+  for (std::size_t f = 0; f < families.size(); ++f)
+    for (std::size_t slot = 0; slot < cuts.slotCount(f); ++slot, ++global) {
+      const std::vector<Cut>& list = cuts.cuts(f, slot);
+      for (std::size_t c = in_qp[global]; c < list.size(); ++c) {
+        double o = 0.0, l = 0.0;
+        subproblem.linearRow(f, slot, list[c], columns, values, o, l);
+        start.push_back(static_cast<Eigen::Index>(columns.size()));
+        offset.push_back(o);
+        lower.push_back(l);
+        pool_slot.push_back(global);
+        pool_position.push_back(c);
+      }
+      in_qp[global] = list.size();
+    }
+  if (values.size() != columns.size()) throw LogicError("exchange: linearRow gave columns and values of other sizes");
+  qp.appendRows(start, columns, values, offset, lower);
+}
+
+// A QP result over the pool's rows, reordered to the CutSet's row order (g and lambda).
+void toCutOrder(const CutSet& cuts, const std::vector<std::size_t>& pool_slot,
+                const std::vector<std::size_t>& pool_position, nlp::SolverResults& res) {
+  std::vector<Eigen::Index> first;  // first row of every global slot
+  first.reserve(pool_slot.size());
+  Eigen::Index row = 0;
+  for (std::size_t f = 0; f < cuts.familyCount(); ++f)
+    for (std::size_t slot = 0; slot < cuts.slotCount(f); ++slot) {
+      first.push_back(row);
+      row += static_cast<Eigen::Index>(cuts.cuts(f, slot).size());
+    }
+  Eigen::VectorXd g(res.g.size()), lambda(res.lambda.size());
+  for (std::size_t r = 0; r < pool_slot.size(); ++r) {
+    const Eigen::Index to = first[pool_slot[r]] + static_cast<Eigen::Index>(pool_position[r]);
+    g[to] = res.g[static_cast<Eigen::Index>(r)];
+    lambda[to] = res.lambda[static_cast<Eigen::Index>(r)];
+  }
+  res.g = std::move(g);
+  res.lambda = std::move(lambda);
+}
+
 }  // namespace
+
+void ExchangeSubproblem::quadraticCost(Eigen::SparseMatrix<double>&, Eigen::VectorXd&, double&) const {
+  throw LogicError("ExchangeSubproblem::quadraticCost: this subproblem provides no linear rows");
+}
+
+void ExchangeSubproblem::linearRow(std::size_t, std::size_t, const Cut&, std::vector<Eigen::Index>&,
+                                   std::vector<double>&, double&, double&) const {
+  throw LogicError("ExchangeSubproblem::linearRow: this subproblem provides no linear rows");
+}
 
 ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> families, ExchangeSubproblem& subproblem,
                                const Eigen::VectorXd& x0, const ExchangeSettings& settings,
@@ -103,8 +160,20 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   if (settings.max_active_set_changes < 0)
     throw InputError("exchange: max_active_set_changes = " + std::to_string(settings.max_active_set_changes) +
                      ": expected >= 0");
+  const bool qp_rows = settings.round_solver == RoundSolver::DualActiveSet && subproblem.providesLinearRows();
+  nlp::DualActiveSetQp qp;
+  if (settings.round_solver == RoundSolver::DualActiveSet) nlp::validateSettings(solver);
   ExchangeResult out;
-  out.x = x0;
+  if (qp_rows) {
+    Eigen::SparseMatrix<double> lower;
+    Eigen::VectorXd c;
+    double f0 = 0.0;
+    subproblem.quadraticCost(lower, c, f0);
+    qp.setCost(lower, c, f0);
+  }
+  if (x0.size() == 0 && !qp_rows)
+    throw LogicError("exchange: an empty x0 needs a subproblem with linear rows solved by the dual active-set QP");
+  out.x = x0.size() == 0 ? qp.unconstrainedMinimizer() : x0;
   out.cuts = CutSet(slotCounts(families));
   out.worst_margins.assign(families.size(), std::numeric_limits<double>::quiet_NaN());
   std::vector<double> worst;
@@ -127,29 +196,44 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   const auto solve_start = Clock::now();
   const std::clock_t cpu_start = std::clock();
   CutSet solved_cuts;  // the rows of the previous round
-  nlp::DualActiveSetQp qp;
-  if (settings.round_solver == RoundSolver::DualActiveSet) nlp::validateSettings(solver);
+  std::size_t total_slots = 0;
+  for (std::size_t f = 0; f < families.size(); ++f) total_slots += out.cuts.slotCount(f);
+  std::vector<std::size_t> in_qp(total_slots, 0), pool_slot, pool_position;
   for (int round = 0; round < settings.max_rounds; ++round) {
-    nlp::Problem& problem = subproblem.assemble(out.cuts, out.x);
-    if (problem.numConstraints() < out.cuts.rows())
-      throw LogicError("exchange: the subproblem has " + std::to_string(problem.numConstraints()) + " rows for " +
-                       std::to_string(out.cuts.rows()) + " cuts");
-    nlp::SolverResults res;
+    nlp::Problem* problem = nullptr;
+    Eigen::Index rows = 0;
     const auto a = Clock::now();
+    if (qp_rows) {
+      appendNewRows(families, subproblem, out.cuts, in_qp, pool_slot, pool_position, qp);
+      rows = qp.rowCount();
+    } else {
+      problem = &subproblem.assemble(out.cuts, out.x);
+      rows = problem->numConstraints();
+      if (rows < out.cuts.rows())
+        throw LogicError("exchange: the subproblem has " + std::to_string(rows) + " rows for " +
+                         std::to_string(out.cuts.rows()) + " cuts");
+    }
+    nlp::SolverResults res;
     if (settings.round_solver == RoundSolver::DualActiveSet) {
-      // Rows are only appended: the previous optimum and active set start this round.
-      const Eigen::Index fixed_rows = problem.numConstraints() - out.cuts.rows();
-      qp.load(problem, round == 0 ? std::vector<Eigen::Index>{} : out.cuts.rowMap(solved_cuts, fixed_rows));
       nlp::QpSettings qp_settings;
       qp_settings.max_iterations = std::max(0, settings.max_active_set_changes - iterations);
-      res = qp.solve(problem, qp_settings);
+      if (qp_rows) {
+        // Rows are only appended to the QP: its optimum and active set start this round.
+        res = qp.solve(qp_settings);
+        toCutOrder(out.cuts, pool_slot, pool_position, res);
+      } else {
+        // Rows are only appended: the previous optimum and active set start this round.
+        const Eigen::Index fixed_rows = rows - out.cuts.rows();
+        qp.load(*problem, round == 0 ? std::vector<Eigen::Index>{} : out.cuts.rowMap(solved_cuts, fixed_rows));
+        res = qp.solve(*problem, qp_settings);
+      }
       if (progress) {
         nlp::IterationInfo info;
         info.iteration = iterations + res.iterations;
         info.objective = res.objective;
         info.inf_pr = res.max_constraint_violation;
         info.round = round + 1;
-        info.constraints = static_cast<long>(problem.numConstraints());
+        info.constraints = static_cast<long>(rows);
         if (!progress(info) && nlp::isSolved(res.status)) {
           res.status = nlp::SolverStatus::UserStop;
           res.message = "exchange: stopped by the progress callback";
@@ -161,7 +245,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
         res.message = "exchange: max_cpu_time reached after round " + std::to_string(round + 1);
       }
     } else {
-      res = solveRoundByIpopt(problem, solver, iterations, secondsSince(solve_start), round, out, solved_cuts,
+      res = solveRoundByIpopt(*problem, solver, iterations, secondsSince(solve_start), round, out, solved_cuts,
                               settings.warm_start, start, progress);
     }
     out.solve_time_s += secondsSince(a);
@@ -170,7 +254,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
     res.iterations = iterations;
     ++out.rounds;
     if (res.x.size() == out.x.size()) out.x = res.x;
-    out.constraints = problem.numConstraints();
+    out.constraints = rows;
     out.solver = std::move(res);
     if (!nlp::isSolved(out.solver.status)) break;  // infeasible, limits, errors: reported as such
     const int added = addViolatedCuts(families, out.x, settings.rule, out.cuts, worst);

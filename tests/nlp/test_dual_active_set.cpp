@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <Eigen/Dense>
+
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/dual_active_set.hpp"
 #include "contacto/nlp/solve.hpp"
@@ -159,6 +161,65 @@ TEST(DualActiveSet, AppendedRowsContinueFromThePreviousActiveSetLikeAColdSolve) 
   EXPECT_EQ(qp.warmLoads(), 1);
   const SolverResults rw = qp.solve(p2, QpSettings{});
   EXPECT_NEAR(rw.objective, rc.objective, 1e-12 * std::abs(rc.objective));
+}
+
+TEST(DualActiveSet, RowsAppendedDirectlyGiveTheSolveOfTheAssembledProblem) {
+  // The same random QP given directly (setCost, then its rows appended in two batches, as an
+  // exchange loop appends a round's new cuts) against a cold solve of the assembled problem.
+  const RandomQp data(300, 240);
+  Problem assembled;
+  data.build(assembled, allRows(data.m));
+  DualActiveSetQp reference;
+  reference.load(assembled);
+  const SolverResults rc = reference.solve(assembled, QpSettings{});
+  ASSERT_EQ(rc.status, SolverStatus::Solved) << rc.message;
+
+  // H and c from the problem's own evaluations at 0 (H's lower triangle).
+  assembled.setVariables(Eigen::VectorXd::Zero(data.n));
+  Eigen::VectorXd hess(assembled.hessianNonZeros()), c(data.n);
+  assembled.hessianValues(1.0, Eigen::VectorXd::Zero(data.m), hess);
+  assembled.gradient(c);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (std::size_t e = 0; e < assembled.hessianStructure().size(); ++e) {
+    const MatrixEntry& me = assembled.hessianStructure()[e];
+    entries.emplace_back(std::max(me.row, me.col), std::min(me.row, me.col), hess[static_cast<Eigen::Index>(e)]);
+  }
+  Eigen::SparseMatrix<double> H(data.n, data.n);
+  H.setFromTriplets(entries.begin(), entries.end());
+  DualActiveSetQp qp;
+  qp.setCost(H, c, assembled.objective());
+  const Eigen::SparseMatrix<double> full = H.selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd dense_minimizer = -Eigen::MatrixXd(full).ldlt().solve(c);
+  EXPECT_LT((qp.unconstrainedMinimizer() - dense_minimizer).cwiseAbs().maxCoeff(), 1e-10);
+  // Row i: a_i^T x <= b_i, i.e. g(x) = -a_i^T x >= -b_i.
+  auto append = [&](Eigen::Index from, Eigen::Index to) {
+    std::vector<Eigen::Index> start{0}, columns;
+    std::vector<double> values, offset, lower;
+    for (Eigen::Index i = from; i < to; ++i) {
+      for (const auto& [j, v] : data.a[static_cast<std::size_t>(i)]) {
+        columns.push_back(j);
+        values.push_back(-v);
+      }
+      start.push_back(static_cast<Eigen::Index>(columns.size()));
+      offset.push_back(0.0);
+      lower.push_back(-data.b[i]);
+    }
+    qp.appendRows(start, columns, values, offset, lower);
+  };
+  append(0, data.m / 3);
+  const SolverResults r1 = qp.solve(QpSettings{});
+  ASSERT_EQ(r1.status, SolverStatus::Solved) << r1.message;
+  append(data.m / 3, data.m);
+  EXPECT_EQ(qp.rowCount(), data.m);
+  const SolverResults r2 = qp.solve(QpSettings{});
+  ASSERT_EQ(r2.status, SolverStatus::Solved) << r2.message;
+  EXPECT_EQ(qp.factorizations(), 1);
+  EXPECT_NEAR(r2.objective, rc.objective, 1e-12 * std::abs(rc.objective));
+  EXPECT_LT((r2.x - rc.x).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((r2.lambda + rc.lambda).cwiseAbs().maxCoeff(), 1e-8);  // g = -(a^T x): multipliers change sign
+  EXPECT_LT((r2.g + rc.g).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(r2.iterations, rc.iterations);  // the second solve continued from the first
+  EXPECT_LE(r2.max_constraint_violation, 1e-9);
 }
 
 TEST(DualActiveSet, InconsistentRowsAreInfeasible) {

@@ -44,6 +44,12 @@ class ForceExchangeSubproblem final : public sip::ExchangeSubproblem {
  public:
   explicit ForceExchangeSubproblem(std::shared_ptr<const ForceProblemSetup> setup) : setup_(std::move(setup)) {}
   nlp::Problem& assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) override;
+  /// The same rows and cost without a problem (the dual active-set rounds append them to one QP):
+  /// the cost scaled as ForceCost, each row as FrictionConstraints builds it at a cut.
+  bool providesLinearRows() const override { return true; }
+  void quadraticCost(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& c, double& f0) const override;
+  void linearRow(std::size_t family, std::size_t slot, const sip::Cut& cut, std::vector<Eigen::Index>& columns,
+                 std::vector<double>& values, double& offset, double& lower) const override;
 
  private:
   std::shared_ptr<const ForceProblemSetup> setup_;

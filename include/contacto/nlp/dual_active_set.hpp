@@ -17,11 +17,14 @@
 /// solve continues where it stopped. load() takes the map from the previous rows to the new ones.
 ///
 /// The QP is read from an nlp::Problem whose objective is quadratic and whose rows are linear
-/// (checked at the first load of a cost: LogicError otherwise), with unbounded variables and no equality rows.
+/// (checked at the first load of a cost: LogicError otherwise), with unbounded variables and no
+/// equality rows; or given directly (setCost, appendRows), so that an exchange loop appends each
+/// round's new rows to the same QP without assembling a problem per round.
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -60,6 +63,22 @@ class DualActiveSetQp {
   /// z_upper = 0, max_constraint_violation and the iterations (rows added or dropped) of this solve.
   SolverResults solve(const Problem& problem, const QpSettings& settings);
 
+  /// The QP given directly: the objective 1/2 x^T H x + c^T x + f0 (`lower`: H's lower triangle,
+  /// n x n, positive definite: LogicError otherwise) and no rows yet. H is factored once here.
+  void setCost(const Eigen::SparseMatrix<double>& lower, const Eigen::VectorXd& c, double f0);
+  /// -H^-1 c, the minimizer without rows (setCost or load first).
+  const Eigen::VectorXd& unconstrainedMinimizer() const { return x_free_; }
+  /// Appends rows  g_i(x) = offset_i + sum_e values[e] x[columns[e]] >= lower_i  (CSR: row i's
+  /// entries are start[i] .. start[i+1] - 1 of columns / values, start.size() == rows + 1). The
+  /// iterate and the active set are kept: the previous optimum is the optimum of the old rows, so
+  /// the next solve continues from it (the new rows start with multiplier 0).
+  void appendRows(std::span<const Eigen::Index> start, std::span<const Eigen::Index> columns,
+                  std::span<const double> values, std::span<const double> offset, std::span<const double> lower);
+  /// Solves over the rows loaded or appended so far (same results as solve(problem, settings)).
+  SolverResults solve(const QpSettings& settings);
+  /// Rows loaded or appended so far.
+  Eigen::Index rowCount() const { return m_; }
+
   /// Active rows of the last solve (problem row indices), in the order they were added.
   std::vector<Eigen::Index> activeRows() const;
   /// Number of Cholesky factorizations of H so far.
@@ -81,14 +100,22 @@ class DualActiveSetQp {
   void appendActive(int k, double multiplier, const Eigen::VectorXd& w, const Eigen::VectorXd& s, double d);
   void dropActive(Eigen::Index position);
   void refresh();  // x and u from the active set, exactly (removes the updates' drift)
+  void factor();   // H_ -> llt_, x_free_ (LogicError if H is not positive definite)
+  void resizeScratch();
 
   Eigen::Index n_ = 0, m_ = 0;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> C_;  // Jacobian of the rows
-  Eigen::VectorXd g0_;                               // the rows at 0
+  // Jacobian of the rows, compressed by row (appendable): row i's entries are
+  // row_start_[i] .. row_start_[i + 1] - 1 of row_columns_ / row_values_.
+  std::vector<Eigen::Index> row_start_{0}, row_columns_;
+  std::vector<double> row_values_;
+  std::vector<double> g0_, gl_, gu_;  // the rows at 0, their bounds
   Eigen::SparseMatrix<double> H_;                    // lower triangle
   Eigen::VectorXd hess_values_;                      // the problem's Hessian entries, as read
   std::vector<MatrixEntry> hess_structure_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
+  // Natural ordering: the force problems' H is banded (a control point acts on neighbouring
+  // intervals only), where it makes no fill outside the band; AMD's ordering cost more than the
+  // whole factorization (measured: 27 % of the flagship's CPU time, docs/benchmarks.md).
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
   Eigen::VectorXd c_;       // gradient at 0
   double f0_ = 0.0;         // objective at 0
   Eigen::VectorXd x_free_;  // -H^-1 c

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include "contacto/nlp/problem.hpp"
 #include "contacto/nlp/progress.hpp"
@@ -74,6 +75,20 @@ class ExchangeSubproblem {
   /// any fixed rows (the same number every round), with initial point x. It stays valid until
   /// the next call.
   virtual nlp::Problem& assemble(const CutSet& cuts, const Eigen::VectorXd& x) = 0;
+
+  // Optional (RoundSolver::DualActiveSet): the rounds' QP given directly, so that each round
+  // appends its new cuts' rows to one QP instead of assembling and reading a problem. A
+  // subproblem that provides it has no fixed rows, its objective is quadratic and every row is
+  // linear in x and depends on its own cut only, exactly as assemble() would build them.
+
+  /// True when quadraticCost() and linearRow() are available.
+  virtual bool providesLinearRows() const { return false; }
+  /// The objective 1/2 x^T H x + c^T x + f0 of assemble()'s problem (`lower`: H's lower triangle).
+  virtual void quadraticCost(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& c, double& f0) const;
+  /// The row of `cut` in slot `slot` of family `family`: g(x) = offset + sum_e values[e] x[columns[e]]
+  /// >= lower, its entries APPENDED to columns / values.
+  virtual void linearRow(std::size_t family, std::size_t slot, const Cut& cut, std::vector<Eigen::Index>& columns,
+                         std::vector<double>& values, double& offset, double& lower) const;
 };
 
 /// What solves a round.
@@ -118,7 +133,9 @@ struct ExchangeResult {
 /// `iteration` counted over all rounds, `round` (1-based) and `constraints` set. With
 /// RoundSolver::DualActiveSet an iteration is one active-set change (settings.max_active_set_changes
 /// bounds them), progress is called once per round, solver.max_cpu_time is checked between
-/// rounds, and no other IPOPT setting applies (they are validated all the same).
+/// rounds, and no other IPOPT setting applies (they are validated all the same). With a subproblem
+/// that providesLinearRows(), those rounds never call assemble(): each appends its new rows to one
+/// QP (H factored once), and an empty x0 means the QP's unconstrained minimizer.
 ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> families, ExchangeSubproblem& subproblem,
                                const Eigen::VectorXd& x0, const ExchangeSettings& settings,
                                const nlp::SolverSettings& solver, const nlp::ProgressCallback& progress = {},
