@@ -1,4 +1,6 @@
 // contacto: command-line entry point. Sub-commands live in apps/cmd_*.cpp.
+#include <malloc.h>
+
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +11,13 @@
 
 int main(int argc, char** argv) {
   using namespace contacto::cli;
+  // glibc hands freed memory above 128 KB back to the kernel (and maps large blocks one by one), so
+  // each phase of a solve paid the page faults of fresh memory again: the force problem allocates
+  // and frees a few MB per phase. Keeping it in the process cut the flagship's report.json CPU
+  // time from ~20 to ~9 ms (docs/benchmarks.md, "forces"). Tuning only: a failed call changes nothing.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   CLI::App app{"contacto: humanoid contact forces that satisfy Newton-Euler and friction at every instant"};
   app.require_subcommand(1);
   std::map<const CLI::App*, std::function<int()>> actions;

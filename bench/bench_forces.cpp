@@ -158,3 +158,130 @@ void BM_DiagnoseFriction(benchmark::State& state) {
   state.counters["LPs_per_instant"] = static_cast<double>(lps) / static_cast<double>(instants);
 }
 BENCHMARK(BM_DiagnoseFriction)->Unit(benchmark::kMillisecond);
+
+// ---- Issue 13's sway cases and the sway's scaling (docs/benchmarks.md "forces") ----
+// Variants of the shipped hrp2_sway scenario (the motion generated once per variant, outside the
+// timing): its duration and motion resolution, its contact points, its friction coefficient.
+namespace {
+
+io::Scenario swayScenario(const char* name) {
+  return io::loadScenario(std::string(CONTACTO_SOURCE_DATA_DIR) + "/../examples/" + name);
+}
+
+// `spans` motion spans over `duration` seconds (degree-5 joint spline), the f~ knots on every
+// `force_every`-th motion knot, one constraint interval per motion span.
+ForceOptimizationInput swayVariant(const char* name, double duration, int spans, int force_every) {
+  io::Scenario s = swayScenario(name);
+  s.motion.generated.duration = duration;
+  s.motion.generated.control_points = spans + s.motion.generated.degree;
+  s.forces.control_points = spans / force_every + s.forces.degree;
+  s.intervals.max_length = 1.0001 * duration / spans;
+  return io::buildScenarioProblem(s).input;
+}
+
+// The sole polygons with `per_sole` points each: 3 (a triangle of corners), 4 (the corners), 6
+// (plus the midpoints of the two long edges), 8 (plus every edge midpoint).
+ForceOptimizationInput withPointsPerSole(const ForceOptimizationInput& base, int per_sole) {
+  std::vector<ContactSurface> surfaces = base.contacts.surfaces();
+  for (ContactSurface& s : surfaces) {
+    const Eigen::Matrix3Xd c = s.points;  // 4 corners, counter-clockwise
+    Eigen::Matrix3Xd p(3, per_sole);
+    if (per_sole <= 4) {
+      p = c.leftCols(per_sole);
+    } else {
+      p.leftCols(4) = c;
+      const int edges[] = {0, 2, 1, 3};  // long edges (0-1, 2-3) first, then the short ones
+      for (int e = 0; e < per_sole - 4; ++e) p.col(4 + e) = 0.5 * (c.col(edges[e]) + c.col((edges[e] + 1) % 4));
+    }
+    s.points = p;
+  }
+  ForceOptimizationInput out = base;
+  out.contacts = ContactSet(surfaces, base.contacts.root().name, "bench (points per sole)");
+  return out;
+}
+
+ForceOptimizationInput withMu(const ForceOptimizationInput& base, double mu) {
+  std::vector<ContactSurface> surfaces = base.contacts.surfaces();
+  for (ContactSurface& s : surfaces) s.mu = mu;
+  ForceOptimizationInput out = base;
+  out.contacts = ContactSet(surfaces, base.contacts.root().name, "bench (mu)");
+  return out;
+}
+
+void runSway(benchmark::State& state, const ForceOptimizationInput& in, const std::string& label) {
+  double setup = 0, solve = 0;
+  int iterations = 0, solved = 0, runs = 0, rounds = 0;
+  long variables = 0, rows = 0, intervals = 0;
+  for (auto _ : state) {
+    const ForceOptimizationResult r = optimizeForces(in);
+    setup += r.setup_time_s;
+    solve += r.solve_time_s;
+    iterations += r.solver.iterations;
+    solved += nlp::isSolved(r.solver.status) ? 1 : 0;
+    rounds += r.exchange_rounds;
+    variables = r.variables;
+    rows = r.constraints;
+    intervals = static_cast<long>(r.intervals.size());
+    ++runs;
+  }
+  state.SetLabel(label);
+  state.counters["rounds"] = static_cast<double>(rounds) / runs;
+  state.counters["iterations"] = static_cast<double>(iterations) / runs;
+  state.counters["variables"] = static_cast<double>(variables);
+  state.counters["rows"] = static_cast<double>(rows);
+  state.counters["intervals"] = static_cast<double>(intervals);
+  state.counters["setup_ms"] = 1e3 * setup / runs;
+  state.counters["solve_ms"] = 1e3 * solve / runs;
+  state.counters["solved"] = static_cast<double>(solved) / runs;
+}
+
+// hrp2_sway at 1.1 x its friction frontier: the smallest mu with a solution, found once by
+// bisection (relative precision 0.5 %) outside the timing.
+void BM_ForceSwayNearFrontier(benchmark::State& state) {
+  static const double frontier = [] {
+    const ForceOptimizationInput& base = swayInput(0);
+    double lo = 0.005, hi = 0.7;
+    while (hi / lo > 1.005) {
+      const double mid = std::sqrt(lo * hi);
+      (nlp::isSolved(optimizeForces(withMu(base, mid)).solver.status) ? hi : lo) = mid;
+    }
+    return hi;
+  }();
+  static const ForceOptimizationInput in = withMu(swayInput(0), 1.1 * frontier);
+  runSway(state, in, "hrp2_sway mu = 1.1 x frontier " + std::to_string(frontier));
+}
+BENCHMARK(BM_ForceSwayNearFrontier)->Unit(benchmark::kMillisecond);
+
+// Scaling with the number of intervals: 4 s, N motion spans (f~ on every other motion knot), N intervals.
+void BM_ForceSwayIntervals(benchmark::State& state) {
+  const int spans = static_cast<int>(state.range(0));
+  const ForceOptimizationInput in = swayVariant("hrp2_sway.yaml", 4.0, spans, 2);
+  runSway(state, in, "hrp2_sway, " + std::to_string(spans) + " intervals");
+}
+BENCHMARK(BM_ForceSwayIntervals)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
+
+// Scaling with the number of contact points: hrp2_sway with 3, 4, 6, 8 points per sole.
+void BM_ForceSwayPoints(benchmark::State& state) {
+  const int per_sole = static_cast<int>(state.range(0));
+  const ForceOptimizationInput in = withPointsPerSole(swayInput(0), per_sole);
+  runSway(state, in, "hrp2_sway, " + std::to_string(2 * per_sole) + " contact points");
+}
+BENCHMARK(BM_ForceSwayPoints)->Arg(3)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// The issue's 20 s hrp2_sway (200 intervals, f~ on every other motion knot: 103 control points).
+void BM_ForceSwayLong(benchmark::State& state) {
+  static const ForceOptimizationInput in = swayVariant("hrp2_sway.yaml", 20.0, 200, 2);
+  runSway(state, in, "hrp2_sway 20 s, 200 intervals");
+}
+BENCHMARK(BM_ForceSwayLong)->Unit(benchmark::kMillisecond);
+
+// The issue's 774-variable sway with f~ knots aligned with the motion's (43 control points, 40
+// intervals), on the shipped JVRC-1 (nq 36, 62 kg): the closest shipped model to the issue's
+// 32-DoF 90 kg humanoid, whose model is not shipped.
+void BM_ForceSwayAligned(benchmark::State& state) {
+  static const ForceOptimizationInput in = swayVariant("jvrc1_sway.yaml", 4.0, 40, 1);
+  runSway(state, in, "jvrc1_sway, f~ knots on every motion knot");
+}
+BENCHMARK(BM_ForceSwayAligned)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -3,6 +3,7 @@
 #include "contacto/forces/force_optimization.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #include "contacto/core/error.hpp"
@@ -15,6 +16,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// CPU time of the calling thread [s].
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // The force problem's initial barrier parameter (unless the caller sets one). The initial point
 // is the unconstrained optimum or a previous solution and the objective is scaled to O(1), so
@@ -42,13 +50,15 @@ ForceOptimizationResult resultShell(const ForceProblemSetup& setup, const Eigen:
 // The direct rows (sampled, hull, or the continuous formulations with strategy: direct).
 ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetup>& setup,
                                     const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
-                                    const ProgressCallback& progress, Clock::time_point t0) {
+                                    const ProgressCallback& progress, Clock::time_point t0, double cpu0) {
   ForceNlp nlp(setup);
   if (warm) nlp.problem().setInitialValues(setup->variablesOf(warm->force_spline));
   const auto t1 = Clock::now();
+  const double cpu1 = threadCpuSeconds();
   SolverResults res = nlp::solve(nlp.problem(), forceSolverSettings(input.solver), warm ? &warm->solver : nullptr,
                                  progress);
   const auto t2 = Clock::now();
+  const double cpu2 = threadCpuSeconds();
   res.objective *= nlp.cost().scale();  // report the integral itself, not IPOPT's scaled objective
   const Eigen::VectorXd x = res.x.size() == setup->numVariables() ? res.x : nlp.problem().initialValues();
   ForceOptimizationResult out = resultShell(*setup, x);
@@ -56,6 +66,8 @@ ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetu
   out.constraints = static_cast<int>(nlp.problem().numConstraints());
   out.setup_time_s = seconds(t0, t1);
   out.solve_time_s = seconds(t1, t2);
+  out.setup_cpu_time_s = cpu1 - cpu0;
+  out.solve_cpu_time_s = cpu2 - cpu1;
   out.taylor_min_margin = FrictionFamily(*setup, input.settings.exchange_tolerance).lowestMargin(x);
   return out;
 }
@@ -64,7 +76,7 @@ ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetu
 // fixed tau, linear in x, so every round is a convex QP with constant derivatives.
 ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblemSetup>& setup,
                                         const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
-                                        const ProgressCallback& progress, Clock::time_point t0) {
+                                        const ProgressCallback& progress, Clock::time_point t0, double cpu0) {
   const ForceProblemSettings& settings = input.settings;
   // Without a warm start the loop starts at the cost's unconstrained minimizer; the active-set
   // rounds take it from their own factorization of the cost's Hessian (an empty x0).
@@ -92,8 +104,11 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
     start.solver = &warm->solver;
   }
   // The setup time ends where the first round's assembly starts, as for the direct rows.
-  const double setup_time = seconds(t0, Clock::now());
+  const auto t1 = Clock::now();
+  const double cpu1 = threadCpuSeconds();
   sip::ExchangeResult run = sip::solveByExchange(families, subproblem, x0, exchange, solver, progress, start);
+  const auto t2 = Clock::now();
+  const double cpu2 = threadCpuSeconds();
   run.solver.objective *= ForceNlp::objectiveScale(*setup);
   ForceOptimizationResult out = resultShell(*setup, run.x);
   out.solver = std::move(run.solver);
@@ -102,21 +117,26 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
   out.exchange_rounds = run.rounds;
   out.exchange_cuts = std::move(run.cuts);
   out.taylor_min_margin = run.worst_margins.front();
-  out.setup_time_s = setup_time;
-  out.solve_time_s = run.solve_time_s;
+  // The whole loop (the rounds, the QP's factorization, the scans), as for the CPU time below;
+  // run.solve_time_s counts the rounds' solves only.
+  out.setup_time_s = seconds(t0, t1);
+  out.solve_time_s = seconds(t1, t2);
+  out.setup_cpu_time_s = cpu1 - cpu0;
+  out.solve_cpu_time_s = cpu2 - cpu1;  // the whole loop: rounds and scans
   return out;
 }
 
 ForceOptimizationResult run(const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
                             const ProgressCallback& progress) {
   const auto t0 = Clock::now();
+  const double cpu0 = threadCpuSeconds();
   auto setup = std::make_shared<const ForceProblemSetup>(input);
   if (warm && warm->solver.x.size() != setup->numVariables())
     throw InputError("warm start: " + std::to_string(warm->solver.x.size()) + " variables, expected " +
                      std::to_string(setup->numVariables()));
   if (isContinuous(input.settings.formulation) && input.settings.strategy == ContinuousStrategy::Exchange)
-    return solveByExchange(setup, input, warm, progress, t0);
-  return solveDirect(setup, input, warm, progress, t0);
+    return solveByExchange(setup, input, warm, progress, t0, cpu0);
+  return solveDirect(setup, input, warm, progress, t0, cpu0);
 }
 
 }  // namespace

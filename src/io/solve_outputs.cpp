@@ -229,6 +229,8 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   j["iterations"] = r.solver.iterations;
   j["solve_time_s"] = r.solve_time_s;
   j["setup_time_s"] = r.setup_time_s;
+  j["solve_cpu_time_s"] = r.solve_cpu_time_s;  // CPU time of the solving thread (the wall times above
+  j["setup_cpu_time_s"] = r.setup_cpu_time_s;  // depend on the machine's load)
   j["variables"] = r.variables;
   j["constraints"] = r.constraints;
   j["intervals"] = static_cast<int>(r.intervals.size());

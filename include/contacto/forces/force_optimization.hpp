@@ -55,7 +55,10 @@ struct ForceOptimizationResult {
   BSpline force_spline;           ///< f~(t), dimension 3k - 6, on the motion's [t0, t1]
   std::vector<std::pair<double, double>> intervals = {};  ///< [t_a, t_b], in time order
   int variables = 0, constraints = 0;
-  double setup_time_s = 0, solve_time_s = 0;
+  double setup_time_s = 0, solve_time_s = 0;  ///< wall-clock times [s]
+  /// The same phases in CPU time of the calling thread [s] (comparable with the benchmarks' CPU
+  /// figures; on a shared machine the wall times are several times larger).
+  double setup_cpu_time_s = 0, solve_cpu_time_s = 0;
   /// How the rows were built: Exchange only for a continuous formulation with that strategy.
   ContinuousStrategy strategy = ContinuousStrategy::Direct;
   /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all).
