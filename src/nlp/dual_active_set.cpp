@@ -163,6 +163,7 @@ void DualActiveSetQp::load(Problem& problem, std::span<const Eigen::Index> previ
   lower_of_ = std::move(lower_of);
   upper_of_ = std::move(upper_of);
   resizeScratch();
+  priced_rows_ = 0;  // rows are renumbered by a load: price them all first
   if (keep) {
     active_ = std::move(active);
     ++warm_loads_;
@@ -211,6 +212,7 @@ void DualActiveSetQp::setCost(const Eigen::SparseMatrix<double>& lower, const Ei
   factor();
   coldStart();
   resizeScratch();
+  priced_rows_ = 0;
 }
 
 void DualActiveSetQp::appendRows(std::span<const Eigen::Index> start, std::span<const Eigen::Index> columns,
@@ -330,30 +332,48 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
   out.status = SolverStatus::Error;
   bool refreshed = false;
   int iterations = 0;
+  // Partial pricing: each iteration prices the candidate rows only (the rows new since the last
+  // solve, then those found violated by the last full pass); a full pass over all rows runs when
+  // no candidate is violated, and only a full pass may end the solve. The dual method converges
+  // with any violated row added, so this only changes which one is added first.
+  candidates_.clear();
+  for (std::size_t k = priced_rows_; k < rows_.size(); ++k) candidates_.push_back(static_cast<int>(k));
   for (;;) {
-    // The most violated row (per unit norm of its coefficients).
-    for (Eigen::Index i = 0; i < m_; ++i) {
-      double s = 0.0;
-      for (Eigen::Index e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
-        s += row_values_[static_cast<std::size_t>(e)] * x_[row_columns_[static_cast<std::size_t>(e)]];
-      slack_[i] = s;
-    }
     int p = -1;
     double worst = -settings.feasibility_tolerance;
-    for (std::size_t k = 0; k < rows_.size(); ++k) {
-      const Row& r = rows_[k];
-      if (r.norm == 0.0) {
-        if (r.b > settings.feasibility_tolerance) {  // 0 >= b > 0: no x satisfies it
-          out.status = SolverStatus::Infeasible;
-          out.message = "dual active set: row " + std::to_string(r.row) + " has no coefficients and is violated";
-          break;
-        }
-        continue;
-      }
-      const double v = (r.sign * slack_[r.row] - r.b) / r.norm;
+    for (const int k : candidates_) {
+      const Row& r = rows_[static_cast<std::size_t>(k)];
+      if (r.norm == 0.0) continue;  // judged by the full pass
+      const double v = (normalDot(k, x_) - r.b) / r.norm;
       if (v < worst) {
         worst = v;
-        p = static_cast<int>(k);
+        p = k;
+      }
+    }
+    if (p < 0) {  // full pass: the most violated row (per unit norm of its coefficients)
+      for (Eigen::Index i = 0; i < m_; ++i) {
+        double s = 0.0;
+        for (Eigen::Index e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
+          s += row_values_[static_cast<std::size_t>(e)] * x_[row_columns_[static_cast<std::size_t>(e)]];
+        slack_[i] = s;
+      }
+      candidates_.clear();
+      for (std::size_t k = 0; k < rows_.size(); ++k) {
+        const Row& r = rows_[k];
+        if (r.norm == 0.0) {
+          if (r.b > settings.feasibility_tolerance) {  // 0 >= b > 0: no x satisfies it
+            out.status = SolverStatus::Infeasible;
+            out.message = "dual active set: row " + std::to_string(r.row) + " has no coefficients and is violated";
+            break;
+          }
+          continue;
+        }
+        const double v = (r.sign * slack_[r.row] - r.b) / r.norm;
+        if (v < -settings.feasibility_tolerance) candidates_.push_back(static_cast<int>(k));
+        if (v < worst) {
+          worst = v;
+          p = static_cast<int>(k);
+        }
       }
     }
     if (out.status == SolverStatus::Infeasible) break;
@@ -434,6 +454,7 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
     }
   }
 
+  priced_rows_ = rows_.size();  // the next solve prices the rows appended after this one first
   // The objective and rows at x from the model read at load (no evaluation of the problem).
   out.iterations = iterations;
   out.x = x_;

@@ -131,6 +131,8 @@ class DualActiveSetQp {
   Eigen::VectorXd x_;
   // Scratch (sized at load, grown with the active set).
   Eigen::VectorXd a_dense_, w_, y_, r_, z_, slack_;
+  std::vector<int> candidates_;   // internal rows priced every iteration (partial pricing)
+  std::size_t priced_rows_ = 0;   // internal rows that a previous solve has priced
 };
 
 }  // namespace contacto::nlp
