@@ -4,6 +4,7 @@
 // motion is the test motion of tests/forces/scenarios.hpp (upper body moving in double support)
 // at two friction coefficients: mu = 0.7 (constraints inactive at the optimum) and mu = 1.5x the
 // smallest feasible one (constraints near active).
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -170,9 +171,10 @@ io::Scenario swayScenario(const char* name) {
 
 // `spans` motion spans over `duration` seconds (degree-5 joint spline), the f~ knots on every
 // `force_every`-th motion knot, one constraint interval per motion span.
-ForceOptimizationInput swayVariant(const char* name, double duration, int spans, int force_every) {
+ForceOptimizationInput swayVariant(const char* name, double duration, int spans, int force_every, double ramp = 1.0) {
   io::Scenario s = swayScenario(name);
   s.motion.generated.duration = duration;
+  s.motion.generated.sway_ramp = ramp;
   s.motion.generated.control_points = spans + s.motion.generated.degree;
   s.forces.control_points = spans / force_every + s.forces.degree;
   s.intervals.max_length = 1.0001 * duration / spans;
@@ -252,11 +254,14 @@ void BM_ForceSwayNearFrontier(benchmark::State& state) {
 }
 BENCHMARK(BM_ForceSwayNearFrontier)->Unit(benchmark::kMillisecond);
 
-// Scaling with the number of intervals: 4 s, N motion spans (f~ on every other motion knot), N intervals.
+// Scaling with the number of intervals: the sway lasts N / 10 s at the shipped resolution (0.1 s
+// motion spans, f~ on every other motion knot, one interval per motion span); its on / off ramps
+// last min(1 s, T / 4).
 void BM_ForceSwayIntervals(benchmark::State& state) {
   const int spans = static_cast<int>(state.range(0));
-  const ForceOptimizationInput in = swayVariant("hrp2_sway.yaml", 4.0, spans, 2);
-  runSway(state, in, "hrp2_sway, " + std::to_string(spans) + " intervals");
+  const double duration = 0.1 * spans;
+  const ForceOptimizationInput in = swayVariant("hrp2_sway.yaml", duration, spans, 2, std::min(1.0, duration / 4));
+  runSway(state, in, "hrp2_sway " + std::to_string(duration) + " s, " + std::to_string(spans) + " intervals");
 }
 BENCHMARK(BM_ForceSwayIntervals)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 

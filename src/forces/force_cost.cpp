@@ -47,6 +47,9 @@ void ForceCost::setVariables(Eigen::Ref<const Eigen::VectorXd> all) {
 }
 
 void ForceCost::hessianStructure(const nlp::VariableLayout& /*vars*/, nlp::SparsityPattern& pattern) const {
+  std::size_t count = pattern.size();
+  for (const auto& iv : setup_.intervals()) count += static_cast<std::size_t>(iv.local_variables * (iv.local_variables + 1) / 2);
+  pattern.reserve(count);
   for (const auto& iv : setup_.intervals())
     for (Eigen::Index v = 0; v < iv.local_variables; ++v)
       for (Eigen::Index u = v; u < iv.local_variables; ++u)

@@ -111,49 +111,14 @@ double FrictionFamily::lowestMargin(const Eigen::VectorXd& x) const {
 }
 
 void ForceExchangeSubproblem::quadraticCost(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& c, double& f0) const {
-  // ForceCost: (sum_i x_i^T A_i x_i + 2 b_i^T x_i + c_i) / scale, so H = 2 A / scale, c = 2 b / scale.
-  // Every interval's block covers a contiguous range of variables, so column j of H's lower
-  // triangle is the dense run of rows j .. (last variable of the intervals containing j):
-  // assembled in place, without triplets or a sort.
+  // ForceCost: (x^T A x + 2 b^T x + c0) / scale, so H = 2 A / scale, c = 2 b / scale, f0 = c0 / scale.
   const ForceProblemSetup& s = *setup_;
   const double inv = 1.0 / ForceNlp::objectiveScale(s);
-  const Eigen::Index n = s.numVariables();
-  std::vector<Eigen::Index> last(static_cast<std::size_t>(n), -1);
-  for (const IntervalTaylorModel& iv : s.intervals())
-    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
-      Eigen::Index& l = last[static_cast<std::size_t>(iv.first_variable + v)];
-      l = std::max(l, iv.first_variable + iv.local_variables - 1);
-    }
-  lower.resize(n, n);
-  Eigen::Index nonzeros = 0;
-  for (Eigen::Index j = 0; j < n; ++j) nonzeros += std::max<Eigen::Index>(last[static_cast<std::size_t>(j)] - j + 1, 0);
-  lower.resizeNonZeros(nonzeros);
-  int* outer = lower.outerIndexPtr();
-  int* inner = lower.innerIndexPtr();
-  double* value = lower.valuePtr();
-  outer[0] = 0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    int k = outer[j];
-    for (Eigen::Index i = j; i <= last[static_cast<std::size_t>(j)]; ++i, ++k) {
-      inner[k] = static_cast<int>(i);
-      value[k] = 0.0;
-    }
-    outer[j + 1] = k;
-  }
-  c.setZero(n);
-  f0 = 0.0;
-  for (std::size_t i = 0; i < s.intervals().size(); ++i) {
-    const IntervalTaylorModel& iv = s.intervals()[i];
-    const ForceProblemSetup::IntervalCost& ic = s.intervalCosts()[i];
-    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
-      const Eigen::Index col = iv.first_variable + v;
-      c[col] += 2.0 * inv * ic.b(v);
-      double* column = value + outer[col] - col;  // column[row] for row >= col
-      for (Eigen::Index u = v; u < iv.local_variables; ++u) column[iv.first_variable + u] += 2.0 * inv * ic.A(u, v);
-    }
-    f0 += ic.c;
-  }
-  f0 *= inv;
+  double c0 = 0.0;
+  s.costQuadratic(lower, c, c0);
+  lower *= 2.0 * inv;
+  c *= 2.0 * inv;
+  f0 = c0 * inv;
 }
 
 void ForceExchangeSubproblem::linearRow(std::size_t family, std::size_t slot, const sip::Cut& cut,

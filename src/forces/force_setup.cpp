@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -416,22 +417,54 @@ double ForceProblemSetup::cost(const Eigen::VectorXd& x) const {
   return v;
 }
 
-Eigen::VectorXd ForceProblemSetup::unconstrainedMinimizer() const {
+void ForceProblemSetup::costQuadratic(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& b, double& c) const {
+  // Column j of the lower triangle is the dense run of rows j .. (last variable of the intervals
+  // containing j): assembled in place, without triplets or a sort.
   const Eigen::Index n = numVariables();
-  std::vector<Eigen::Triplet<double>> trip;
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
-  for (std::size_t i = 0; i < intervals_.size(); ++i) {
-    const auto& iv = intervals_[i];
-    const auto& ic = costs_[i];
-    for (Eigen::Index u = 0; u < iv.local_variables; ++u) {
-      b(iv.first_variable + u) += ic.b(u);
-      for (Eigen::Index v = 0; v < iv.local_variables; ++v)
-        if (ic.A(u, v) != 0.0) trip.emplace_back(iv.first_variable + u, iv.first_variable + v, ic.A(u, v));
+  std::vector<Eigen::Index> last(static_cast<std::size_t>(n), -1);
+  for (const IntervalTaylorModel& iv : intervals_)
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      Eigen::Index& l = last[static_cast<std::size_t>(iv.first_variable + v)];
+      l = std::max(l, iv.first_variable + iv.local_variables - 1);
     }
+  lower.resize(n, n);
+  Eigen::Index nonzeros = 0;
+  for (Eigen::Index j = 0; j < n; ++j) nonzeros += std::max<Eigen::Index>(last[static_cast<std::size_t>(j)] - j + 1, 0);
+  lower.resizeNonZeros(nonzeros);
+  int* outer = lower.outerIndexPtr();
+  int* inner = lower.innerIndexPtr();
+  double* value = lower.valuePtr();
+  outer[0] = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    int k = outer[j];
+    for (Eigen::Index i = j; i <= last[static_cast<std::size_t>(j)]; ++i, ++k) {
+      inner[k] = static_cast<int>(i);
+      value[k] = 0.0;
+    }
+    outer[j + 1] = k;
   }
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  b.setZero(n);
+  c = 0.0;
+  for (std::size_t i = 0; i < intervals_.size(); ++i) {
+    const IntervalTaylorModel& iv = intervals_[i];
+    const IntervalCost& ic = costs_[i];
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      const Eigen::Index col = iv.first_variable + v;
+      b[col] += ic.b(v);
+      double* column = value + outer[col] - col;  // column[row] for row >= col
+      for (Eigen::Index u = v; u < iv.local_variables; ++u) column[iv.first_variable + u] += ic.A(u, v);
+    }
+    c += ic.c;
+  }
+}
+
+Eigen::VectorXd ForceProblemSetup::unconstrainedMinimizer() const {
+  Eigen::SparseMatrix<double> A;
+  Eigen::VectorXd b;
+  double c = 0.0;
+  costQuadratic(A, b, c);
+  // Natural ordering: A is banded, so it makes no fill outside the band (AMD's ordering costs more).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(A);
   if (ldlt.info() != Eigen::Success)
     throw NumericError("force problem: the cost's Hessian is singular (a control point acts on no interval?)");
   Eigen::VectorXd x = ldlt.solve(-b);

@@ -224,6 +224,9 @@ void FrictionConstraints::jacobianValues(Eigen::Ref<Eigen::VectorXd> values) con
 void FrictionConstraints::hessianStructure(const nlp::VariableLayout& /*vars*/, nlp::SparsityPattern& pattern) const {
   // Linear rows under fixed weights (sampled, hull, the exchange's planes) have no Hessian.
   if (!needs_hessian_) return;
+  std::size_t count = pattern.size();
+  for (const auto& iv : setup_.intervals()) count += static_cast<std::size_t>(iv.local_variables * (iv.local_variables + 1) / 2);
+  pattern.reserve(count);
   for (const auto& iv : setup_.intervals()) {
     const Eigen::Index first = variables_offset_ + iv.first_variable;
     for (Eigen::Index v = 0; v < iv.local_variables; ++v)

@@ -37,14 +37,12 @@ void checkBounds(const std::string& what, const Eigen::VectorXd& lower, const Ei
 SparsityPattern::SparsityPattern(std::string owner, Eigen::Index rows, Eigen::Index cols, bool lower_triangular)
     : owner_(std::move(owner)), rows_(rows), cols_(cols), lower_triangular_(lower_triangular) {}
 
-void SparsityPattern::add(Eigen::Index row, Eigen::Index col) {
+void SparsityPattern::reject(Eigen::Index row, Eigen::Index col) const {
   if (row < 0 || row >= rows_ || col < 0 || col >= cols_)
     throw LogicError(owner_ + ": sparsity entry (" + str(row) + ", " + str(col) + ") outside the " + str(rows_) +
                      " x " + str(cols_) + " block");
-  if (lower_triangular_ && row < col)
-    throw LogicError(owner_ + ": Hessian entry (" + str(row) + ", " + str(col) +
-                     ") is above the diagonal; declare the lower triangle only (row >= col)");
-  entries_.push_back({row, col});
+  throw LogicError(owner_ + ": Hessian entry (" + str(row) + ", " + str(col) +
+                   ") is above the diagonal; declare the lower triangle only (row >= col)");
 }
 
 SparseVectorPattern::SparseVectorPattern(std::string owner, Eigen::Index size) : owner_(std::move(owner)), size_(size) {}

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include "contacto/contact/fed_parametrization.hpp"
 #include "contacto/contact/friction.hpp"
@@ -123,6 +124,9 @@ class ForceProblemSetup {
   const std::vector<IntervalCost>& intervalCosts() const { return costs_; }
   /// The unscaled cost at x.
   double cost(const Eigen::VectorXd& x) const;
+  /// The whole cost as x^T A x + 2 b^T x + c (`lower`: A's lower triangle, banded: every
+  /// interval's block covers a contiguous range of variables).
+  void costQuadratic(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& b, double& c) const;
   /// The unconstrained minimizer of the cost (the initial guess of the solver): the best
   /// Newton-Euler-consistent forces in the least-squares sense, ignoring friction.
   Eigen::VectorXd unconstrainedMinimizer() const;
