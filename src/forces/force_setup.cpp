@@ -273,6 +273,11 @@ void ForceProblemSetup::buildCosts() {
     for (const PointTaylorModel& pm : iv.points) max_columns = std::max(max_columns, static_cast<Eigen::Index>(pm.columns.size()));
   Eigen::MatrixXd G(K + 1, K + 1), GL(K + 1, max_columns), Al(max_columns, max_columns);
   Eigen::VectorXd bl(max_columns), o(K + 1);
+  // The points whose force depends on all local variables (the root surface's) share their
+  // columns: their 3 (K+1)-row blocks are stacked, so that sum L^T G L is one product with a long
+  // inner dimension (measured: the per-point rank-(K+1) products were ~15 % of the flagship).
+  const int full_points = static_cast<int>(input_.contacts.rootPointCount());
+  Eigen::MatrixXd stacked_l(3 * full_points * (K + 1), max_columns), stacked_gl(3 * full_points * (K + 1), max_columns);
   for (std::size_t i = 0; i < intervals_.size(); ++i) {
     const IntervalTaylorModel& iv = intervals_[i];
     IntervalCost& ic = costs_[i];
@@ -283,8 +288,25 @@ void ForceProblemSetup::buildCosts() {
     // G_ij = integral tau^(i+j): integral (sum_i f_i tau^i).(sum_j f_j tau^j) = sum_ij f_i.f_j G_ij.
     for (int a = 0; a <= K; ++a)
       for (int b = 0; b <= K; ++b) G(a, b) = moment(a + b, iv.h);
+    Eigen::Index stacked_rows = 0;
     for (const PointTaylorModel& pm : iv.points) {
       const Eigen::Index nc = static_cast<Eigen::Index>(pm.columns.size());
+      if (nc == nl && pm.columns.front() == 0 && pm.columns.back() == nl - 1 &&
+          stacked_rows + 3 * (K + 1) <= stacked_l.rows()) {
+        // pm.columns = 0 .. nl - 1 (pointColumns of a root point): stacked, added below.
+        for (int a = 0; a < 3; ++a) {
+          const Eigen::MatrixXd& L = pm.world_linear[static_cast<std::size_t>(a)];
+          o = pm.world_offset.row(a).transpose();
+          auto l = stacked_l.block(stacked_rows, 0, K + 1, nl);
+          auto gl = stacked_gl.block(stacked_rows, 0, K + 1, nl);
+          l = L;
+          gl.noalias() = G * L;
+          ic.b.noalias() += gl.transpose() * o;
+          ic.c += o.dot(G * o);
+          stacked_rows += K + 1;
+        }
+        continue;
+      }
       auto al = Al.topLeftCorner(nc, nc);
       auto b_local = bl.head(nc);
       auto gl = GL.leftCols(nc);
@@ -306,6 +328,9 @@ void ForceProblemSetup::buildCosts() {
         for (Eigen::Index u = v; u < nc; ++u) ic.A(pm.columns[static_cast<std::size_t>(u)], cv) += al(u, v);
       }
     }
+    if (stacked_rows > 0)  // L^T G L is symmetric: its lower triangle only
+      ic.A.triangularView<Eigen::Lower>() +=
+          stacked_l.topLeftCorner(stacked_rows, nl).transpose() * stacked_gl.topLeftCorner(stacked_rows, nl);
     for (Eigen::Index v = 0; v < nl; ++v)
       for (Eigen::Index u = v + 1; u < nl; ++u) ic.A(v, u) = ic.A(u, v);
     if (rho > 0.0 && p >= 2) {
