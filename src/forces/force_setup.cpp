@@ -1,9 +1,11 @@
 #include "contacto/forces/force_setup.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -265,6 +267,17 @@ void ForceProblemSetup::buildCosts() {
   const int D = reduced_;
   const double rho = input_.settings.regularization;
   costs_.resize(intervals_.size());
+  // Workspaces sized once: the largest point block (a root point's, all local variables).
+  Eigen::Index max_columns = 0;
+  for (const IntervalTaylorModel& iv : intervals_)
+    for (const PointTaylorModel& pm : iv.points) max_columns = std::max(max_columns, static_cast<Eigen::Index>(pm.columns.size()));
+  Eigen::MatrixXd G(K + 1, K + 1), GL(K + 1, max_columns), Al(max_columns, max_columns);
+  Eigen::VectorXd bl(max_columns), o(K + 1);
+  // The points whose force depends on all local variables (the root surface's) share their
+  // columns: their 3 (K+1)-row blocks are stacked, so that sum L^T G L is one product with a long
+  // inner dimension (measured: the per-point rank-(K+1) products were ~15 % of the flagship).
+  const int full_points = static_cast<int>(input_.contacts.rootPointCount());
+  Eigen::MatrixXd stacked_l(3 * full_points * (K + 1), max_columns), stacked_gl(3 * full_points * (K + 1), max_columns);
   for (std::size_t i = 0; i < intervals_.size(); ++i) {
     const IntervalTaylorModel& iv = intervals_[i];
     IntervalCost& ic = costs_[i];
@@ -273,27 +286,53 @@ void ForceProblemSetup::buildCosts() {
     ic.b.setZero(nl);
     ic.c = 0.0;
     // G_ij = integral tau^(i+j): integral (sum_i f_i tau^i).(sum_j f_j tau^j) = sum_ij f_i.f_j G_ij.
-    Eigen::MatrixXd G(K + 1, K + 1);
     for (int a = 0; a <= K; ++a)
       for (int b = 0; b <= K; ++b) G(a, b) = moment(a + b, iv.h);
+    Eigen::Index stacked_rows = 0;
     for (const PointTaylorModel& pm : iv.points) {
       const Eigen::Index nc = static_cast<Eigen::Index>(pm.columns.size());
-      Eigen::MatrixXd Al = Eigen::MatrixXd::Zero(nc, nc);
-      Eigen::VectorXd bl = Eigen::VectorXd::Zero(nc);
+      if (nc == nl && pm.columns.front() == 0 && pm.columns.back() == nl - 1 &&
+          stacked_rows + 3 * (K + 1) <= stacked_l.rows()) {
+        // pm.columns = 0 .. nl - 1 (pointColumns of a root point): stacked, added below.
+        for (int a = 0; a < 3; ++a) {
+          const Eigen::MatrixXd& L = pm.world_linear[static_cast<std::size_t>(a)];
+          o = pm.world_offset.row(a).transpose();
+          auto l = stacked_l.block(stacked_rows, 0, K + 1, nl);
+          auto gl = stacked_gl.block(stacked_rows, 0, K + 1, nl);
+          l = L;
+          gl.noalias() = G * L;
+          ic.b.noalias() += gl.transpose() * o;
+          ic.c += o.dot(G * o);
+          stacked_rows += K + 1;
+        }
+        continue;
+      }
+      auto al = Al.topLeftCorner(nc, nc);
+      auto b_local = bl.head(nc);
+      auto gl = GL.leftCols(nc);
+      al.setZero();
+      b_local.setZero();
       for (int a = 0; a < 3; ++a) {
         const Eigen::MatrixXd& L = pm.world_linear[static_cast<std::size_t>(a)];
-        const Eigen::VectorXd o = pm.world_offset.row(a).transpose();
-        const Eigen::MatrixXd GL = G * L;
-        Al.noalias() += L.transpose() * GL;
-        bl.noalias() += GL.transpose() * o;
+        o = pm.world_offset.row(a).transpose();
+        gl.noalias() = G * L;
+        // L^T G L is symmetric: its lower triangle only (half the products).
+        al.triangularView<Eigen::Lower>() += L.transpose() * gl;
+        b_local.noalias() += gl.transpose() * o;
         ic.c += o.dot(G * o);
       }
-      for (Eigen::Index u = 0; u < nc; ++u) {
-        ic.b(pm.columns[static_cast<std::size_t>(u)]) += bl(u);
-        for (Eigen::Index v = 0; v < nc; ++v)
-          ic.A(pm.columns[static_cast<std::size_t>(u)], pm.columns[static_cast<std::size_t>(v)]) += Al(u, v);
+      // pm.columns increases with the local index, so the lower triangle maps into ic.A's.
+      for (Eigen::Index v = 0; v < nc; ++v) {
+        const Eigen::Index cv = pm.columns[static_cast<std::size_t>(v)];
+        ic.b(cv) += b_local(v);
+        for (Eigen::Index u = v; u < nc; ++u) ic.A(pm.columns[static_cast<std::size_t>(u)], cv) += al(u, v);
       }
     }
+    if (stacked_rows > 0)  // L^T G L is symmetric: its lower triangle only
+      ic.A.triangularView<Eigen::Lower>() +=
+          stacked_l.topLeftCorner(stacked_rows, nl).transpose() * stacked_gl.topLeftCorner(stacked_rows, nl);
+    for (Eigen::Index v = 0; v < nl; ++v)
+      for (Eigen::Index u = v + 1; u < nl; ++u) ic.A(v, u) = ic.A(u, v);
     if (rho > 0.0 && p >= 2) {
       // integral |f~''|^2: f~''(tau) = sum_m (m+1)(m+2) f~_{m+2} tau^m (exact: f~ is a polynomial here).
       const Eigen::MatrixXd& M = iv.force_span_matrix;
@@ -403,22 +442,54 @@ double ForceProblemSetup::cost(const Eigen::VectorXd& x) const {
   return v;
 }
 
-Eigen::VectorXd ForceProblemSetup::unconstrainedMinimizer() const {
+void ForceProblemSetup::costQuadratic(Eigen::SparseMatrix<double>& lower, Eigen::VectorXd& b, double& c) const {
+  // Column j of the lower triangle is the dense run of rows j .. (last variable of the intervals
+  // containing j): assembled in place, without triplets or a sort.
   const Eigen::Index n = numVariables();
-  std::vector<Eigen::Triplet<double>> trip;
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
-  for (std::size_t i = 0; i < intervals_.size(); ++i) {
-    const auto& iv = intervals_[i];
-    const auto& ic = costs_[i];
-    for (Eigen::Index u = 0; u < iv.local_variables; ++u) {
-      b(iv.first_variable + u) += ic.b(u);
-      for (Eigen::Index v = 0; v < iv.local_variables; ++v)
-        if (ic.A(u, v) != 0.0) trip.emplace_back(iv.first_variable + u, iv.first_variable + v, ic.A(u, v));
+  std::vector<Eigen::Index> last(static_cast<std::size_t>(n), -1);
+  for (const IntervalTaylorModel& iv : intervals_)
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      Eigen::Index& l = last[static_cast<std::size_t>(iv.first_variable + v)];
+      l = std::max(l, iv.first_variable + iv.local_variables - 1);
     }
+  lower.resize(n, n);
+  Eigen::Index nonzeros = 0;
+  for (Eigen::Index j = 0; j < n; ++j) nonzeros += std::max<Eigen::Index>(last[static_cast<std::size_t>(j)] - j + 1, 0);
+  lower.resizeNonZeros(nonzeros);
+  int* outer = lower.outerIndexPtr();
+  int* inner = lower.innerIndexPtr();
+  double* value = lower.valuePtr();
+  outer[0] = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    int k = outer[j];
+    for (Eigen::Index i = j; i <= last[static_cast<std::size_t>(j)]; ++i, ++k) {
+      inner[k] = static_cast<int>(i);
+      value[k] = 0.0;
+    }
+    outer[j + 1] = k;
   }
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  b.setZero(n);
+  c = 0.0;
+  for (std::size_t i = 0; i < intervals_.size(); ++i) {
+    const IntervalTaylorModel& iv = intervals_[i];
+    const IntervalCost& ic = costs_[i];
+    for (Eigen::Index v = 0; v < iv.local_variables; ++v) {
+      const Eigen::Index col = iv.first_variable + v;
+      b[col] += ic.b(v);
+      double* column = value + outer[col] - col;  // column[row] for row >= col
+      for (Eigen::Index u = v; u < iv.local_variables; ++u) column[iv.first_variable + u] += ic.A(u, v);
+    }
+    c += ic.c;
+  }
+}
+
+Eigen::VectorXd ForceProblemSetup::unconstrainedMinimizer() const {
+  Eigen::SparseMatrix<double> A;
+  Eigen::VectorXd b;
+  double c = 0.0;
+  costQuadratic(A, b, c);
+  // Natural ordering: A is banded, so it makes no fill outside the band (AMD's ordering costs more).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(A);
   if (ldlt.info() != Eigen::Success)
     throw NumericError("force problem: the cost's Hessian is singular (a control point acts on no interval?)");
   Eigen::VectorXd x = ldlt.solve(-b);
