@@ -132,7 +132,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
       p.com_tolerance = goals.child("com_tolerance").positive(p.com_tolerance);
     }
     if (const YamlField l = opt.child("limits"); l.present()) {
-      l.requireMap({"positions", "velocities", "torques", "velocity_scale", "torque_scale"});
+      l.requireMap({"positions", "velocities", "torques", "velocity_scale", "torque_scale", "method"});
+      if (l.child("method").present()) p.limit_method = l.child("method").oneOf({"exact", "hull"});
       p.position_limits = l.child("positions").boolean(p.position_limits);
       p.velocity_limits = l.child("velocities").boolean(p.velocity_limits);
       p.torque_limits = l.child("torques").boolean(p.torque_limits);

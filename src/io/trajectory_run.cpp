@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 #include <cmath>
 #include <string>
 
@@ -42,6 +44,7 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.limits.torques = p.torque_limits;
   t.limits.velocity_scale = p.velocity_scale;
   t.limits.torque_scale = p.torque_scale;
+  t.limit_method = p.limit_method == "hull" ? TrajectoryLimitMethod::ConvexHull : TrajectoryLimitMethod::Exact;
   t.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
   t.weight_force = p.weight_force;
   t.weight_torque = p.weight_torque;
@@ -54,6 +57,8 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.solver.print_level = s.solver.print_level;
   t.solver.mu_strategy = nlp::MuStrategy::Adaptive;
   t.hessian = s.solver.hessian == "limited-memory" ? TrajectoryHessian::LimitedMemory : TrajectoryHessian::GaussNewton;
+  if (const char* h = std::getenv("CONTACTO_TRAJ_HESSIAN"); h && std::string_view(h) == "differences")  // EXPERIMENT
+    t.hessian = TrajectoryHessian::ExactByDifferences;
   return t;
 }
 
@@ -153,8 +158,13 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     t["families"] = run.trajectory.familyNames;
     t["exchange_rounds"] = run.trajectory.exchange.rounds;
     t["iterations"] = run.trajectory.exchange.solver.iterations;
+    t["joint_limits"] = s.settings.limit_method == TrajectoryLimitMethod::Exact
+                            ? "exact (polynomial families through the exchange)"
+                            : "convex hull (control points)";
     t["hessian"] = s.settings.hessian == TrajectoryHessian::GaussNewton
                        ? "gauss-newton (cost; exact for f~ and the jerk; constraint curvature neglected)"
+                   : s.settings.hessian == TrajectoryHessian::ExactByDifferences
+                       ? "exact by differences (joint columns: forward differences of the exact gradients of the cost and the rows)"
                        : "limited-memory (L-BFGS)";
     t["com_target"] = {s.comTarget.x(), s.comTarget.y(), s.comTarget.z()};
     t["com_end"] = {comEnd.x(), comEnd.y(), comEnd.z()};

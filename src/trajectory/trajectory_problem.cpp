@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <span>
 #include <utility>
@@ -86,6 +87,13 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   for (std::size_t h = 0; h < heldPoints.size(); ++h)
     heldStart.col(static_cast<Eigen::Index>(h)) =
         pointPosition(model, d, contacts.points[static_cast<std::size_t>(heldPoints[h])]);
+  if (s.limit_method == TrajectoryLimitMethod::Exact)
+    for (int c = 0; c < nq; ++c) {
+      if (s.limits.positions && (std::isfinite(model.lowerLimits()[c]) || std::isfinite(model.upperLimits()[c])))
+        positionJoints.push_back(c);
+      const double v = s.limits.velocity_scale * model.velocityLimits()[c];
+      if (s.limits.velocities && std::isfinite(v) && v > 0.0) velocityJoints.push_back(c);
+    }
   if (s.limits.torques)
     for (int c = 0; c < nq; ++c) {
       const double e = model.effortLimits()[c];
@@ -138,11 +146,8 @@ Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
   return x;
 }
 
-void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
-  if (lastX_.size() == x.size() && lastX_ == x) return;
+void TrajectoryEvaluation::setSplines(Eigen::Ref<const Eigen::VectorXd> x) {
   const TrajectorySetup& s = *setup_;
-  if (!x.allFinite()) throw NumericError("trajectory: non-finite variables");
-  lastX_ = x;
   const int nq = s.nq, D = s.contacts.reducedDimension;
   for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
     P_.col(cp) = x.segment(qOffset_ + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq);
@@ -150,15 +155,33 @@ void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
   for (int cp = 0; cp < s.forceControlPoints; ++cp)
     PF_.col(cp) = s.forceScale * x.segment(fOffset_ + static_cast<Eigen::Index>(cp) * D, D);
   F_.setControlPoints(PF_);
-  for (int i = 0; i < s.intervalCount(); ++i) {
-    const double sa = s.cuts[static_cast<std::size_t>(i)], sb = s.cuts[static_cast<std::size_t>(i) + 1];
-    Kin& kin = *kin_[static_cast<std::size_t>(i)];
-    Forces& f = *forces_[static_cast<std::size_t>(i)];
-    expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, s.settings.duration, kin);
-    forcesWithDerivatives<K>(s.model, s.root, s.contacts, F_, sa, sb, kin, f);
-    torquesWithDerivatives<K>(s.model, s.root, f.worldMatrix, kin);
-  }
+}
+
+void TrajectoryEvaluation::expandInterval(int i) {
+  const TrajectorySetup& s = *setup_;
+  const double sa = s.cuts[static_cast<std::size_t>(i)], sb = s.cuts[static_cast<std::size_t>(i) + 1];
+  Kin& kin = *kin_[static_cast<std::size_t>(i)];
+  Forces& f = *forces_[static_cast<std::size_t>(i)];
+  expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, s.settings.duration, kin);
+  forcesWithDerivatives<K>(s.model, s.root, s.contacts, F_, sa, sb, kin, f);
+  torquesWithDerivatives<K>(s.model, s.root, f.worldMatrix, kin);
+}
+
+void TrajectoryEvaluation::update(Eigen::Ref<const Eigen::VectorXd> x) {
+  if (lastX_.size() == x.size() && lastX_ == x) return;
+  if (!x.allFinite()) throw NumericError("trajectory: non-finite variables");
+  lastX_ = x;
+  setSplines(x);
+  for (int i = 0; i < setup_->intervalCount(); ++i) expandInterval(i);
   ++updates_;
+}
+
+void TrajectoryEvaluation::probe(Eigen::Ref<const Eigen::VectorXd> x, int interval, int cp, int joint, double delta) {
+  lastX_.resize(0);
+  setSplines(x);
+  P_(joint, cp) += delta;
+  Q_.setControlPoints(P_);
+  expandInterval(interval);
 }
 
 Eigen::Index TrajectoryEvaluation::qColumn(int interval, int local) const {
@@ -191,6 +214,15 @@ TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluati
         for (int h = 0; h < static_cast<int>(s.heldPoints.size()) * 3; ++h)
           slots_.push_back({i, h, +1}), slots_.push_back({i, h, -1});
         break;
+      case TrajectoryFamilyKind::Position:
+        for (int c : s.positionJoints) {
+          if (std::isfinite(s.model.upperLimits()[c])) slots_.push_back({i, c, +1});
+          if (std::isfinite(s.model.lowerLimits()[c])) slots_.push_back({i, c, -1});
+        }
+        break;
+      case TrajectoryFamilyKind::Velocity:
+        for (int c : s.velocityJoints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
+        break;
     }
   }
 }
@@ -200,6 +232,8 @@ std::string_view TrajectoryFamily::name() const {
     case TrajectoryFamilyKind::Friction: return "friction";
     case TrajectoryFamilyKind::Torque: return "torque";
     case TrajectoryFamilyKind::Drift: return "drift";
+    case TrajectoryFamilyKind::Position: return "joint_position";
+    case TrajectoryFamilyKind::Velocity: return "joint_velocity";
   }
   return "?";
 }
@@ -234,6 +268,16 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
       f.weights[0] = -slot.function / eps;
       break;
     }
+    case TrajectoryFamilyKind::Position:  // q_max - q or q - q_min [rad or m]
+      f.offset = slot.function > 0 ? s.model.upperLimits()[slot.item] : -s.model.lowerLimits()[slot.item];
+      f.weights[0] = -slot.function;
+      break;
+    case TrajectoryFamilyKind::Velocity: {  // 1 -+ Q_s / (v_max T)
+      const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[slot.item];
+      f.offset = 1.0;
+      f.weights[0] = -slot.function / (v * s.settings.duration);
+      break;
+    }
   }
   return f;
 }
@@ -247,6 +291,9 @@ double TrajectoryFamily::coefficient(const Slot& slot, int a, int m) const {
       const int p = evaluation_.setup().heldPoints[static_cast<std::size_t>(h)];
       return evaluation_.kin(slot.interval).points[static_cast<std::size_t>(p)][ax][m];
     }
+    // q and Q_s on the interval: exact polynomials (taylor(c, j) = sum_k B(j, k) P_{first+k, c}).
+    case TrajectoryFamilyKind::Position: return evaluation_.kin(slot.interval).taylor(slot.item, m);
+    case TrajectoryFamilyKind::Velocity: return (m + 1) * evaluation_.kin(slot.interval).taylor(slot.item, m + 1);
   }
   return 0.0;
 }
@@ -296,6 +343,14 @@ void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen:
           const int h = slot.item / 3, ax = slot.item % 3;
           const auto p = static_cast<std::size_t>(evaluation_.setup().heldPoints[static_cast<std::size_t>(h)]);
           gq += c * kin.points_x[p].row(ax * R + m).transpose();
+          break;
+        }
+        case TrajectoryFamilyKind::Position:
+        case TrajectoryFamilyKind::Velocity: {
+          const int j = kind_ == TrajectoryFamilyKind::Position ? m : m + 1;
+          const double factor = kind_ == TrajectoryFamilyKind::Position ? 1.0 : m + 1.0;
+          const int nq = st.nq;
+          for (int k = 0; k < kin.basis.coefficients.cols(); ++k) gq[k * nq + slot.item] += c * factor * kin.basis.coefficients(j, k);
           break;
         }
       }
@@ -390,6 +445,10 @@ std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(Trajectory
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Torque, evaluation));
   if (!evaluation.setup().heldPoints.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Drift, evaluation));
+  if (!evaluation.setup().positionJoints.empty())
+    f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Position, evaluation));
+  if (!evaluation.setup().velocityJoints.empty())
+    f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Velocity, evaluation));
   return f;
 }
 
@@ -397,7 +456,10 @@ std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(Trajectory
 
 namespace {
 
-bool gaussNewton(const TrajectoryEvaluation& e) { return e.setup().settings.hessian == TrajectoryHessian::GaussNewton; }
+bool gaussNewton(const TrajectoryEvaluation& e) { return e.setup().settings.hessian != TrajectoryHessian::LimitedMemory; }
+bool constraintCurvature(const TrajectoryEvaluation& e) {
+  return e.setup().settings.hessian == TrajectoryHessian::ExactByDifferences;
+}
 
 /// One row per cut of every family, in CutSet order.
 class CutRows final : public nlp::ConstraintSet {
@@ -415,8 +477,26 @@ class CutRows final : public nlp::ConstraintSet {
     const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
     gq_.resize(qc);
     gf_.resize(fc);
+    if (constraintCurvature(e)) {
+      probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
+      for (auto kind : {TrajectoryFamilyKind::Friction, TrajectoryFamilyKind::Torque, TrajectoryFamilyKind::Drift,
+                        TrajectoryFamilyKind::Position, TrajectoryFamilyKind::Velocity})
+        probeFamilies_.push_back(std::make_unique<TrajectoryFamily>(kind, *probe_));
+      rowsOf_.resize(static_cast<std::size_t>(s.intervalCount()));
+      for (std::size_t r = 0; r < rows_.size(); ++r) rowsOf_[static_cast<std::size_t>(rows_[r].slot.interval)].push_back(r);
+      g0_.resize(qc + fc);
+      g1_.resize(qc + fc);
+      M_.resize(qc + fc, qc);
+    }
   }
-  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void linkWithVariables(const nlp::VariableLayout& vars) override {
+    e_.link(vars);
+    if (probe_) probe_->link(vars);
+  }
+  bool usesColumn(const Row& row, Eigen::Index local) const {
+    return e_.qColumn(row.slot.interval, static_cast<int>(local)) >= 0 &&
+           row.family->usesJointColumn(row.slot, static_cast<int>(local));
+  }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
     for (std::size_t r = 0; r < rows_.size(); ++r) rows_[r].family->rowValue(rows_[r].slot, rows_[r].cut, g[static_cast<Eigen::Index>(r)]);
@@ -425,7 +505,7 @@ class CutRows final : public nlp::ConstraintSet {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       const int i = rows_[r].slot.interval;
       for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (e_.qColumn(i, static_cast<int>(c)) >= 0) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
+        if (usesColumn(rows_[r], c)) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
       if (rows_[r].family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
     }
@@ -434,20 +514,87 @@ class CutRows final : public nlp::ConstraintSet {
     Eigen::Index n = 0;
     for (const Row& row : rows_) {
       row.family->rowGradient(row.slot, row.cut, gq_, gf_);
-      const int i = row.slot.interval;
       for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (e_.qColumn(i, static_cast<int>(c)) >= 0) values[n++] = gq_[c];
+        if (usesColumn(row, c)) values[n++] = gq_[c];
       if (row.family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
     }
   }
-  // Gauss–Newton strategy: the rows' curvature is neglected (empty Hessian block).
+  // Gauss–Newton strategy: the rows' curvature is neglected (empty Hessian block), or (with
+  // ExactByDifferences) sum_r lambda_r d^2 g_r / dx^2 per interval by forward
+  // differences of the exact gradients in the interval's joint columns (the rows are linear in C_f:
+  // the f-f block is zero; the q-q block is symmetrized).
   bool hasHessian() const override { return gaussNewton(e_); }
+  Eigen::Index localColumn(int i, Eigen::Index l) const {
+    const Eigen::Index qc = gq_.size();
+    return l < qc ? e_.qColumn(i, static_cast<int>(l)) : e_.fColumn(i, static_cast<int>(l - qc));
+  }
+  template <class Visit>
+  void forEachHessianEntry(int i, Visit&& visit) const {
+    const Eigen::Index qc = gq_.size(), n = qc + gf_.size();
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b <= std::min(a, qc - 1); ++b) {
+        const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
+        if (ga < 0 || gb < 0) continue;
+        visit(a, b, std::max(ga, gb), std::min(ga, gb));
+      }
+  }
+  void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    if (!probe_) return;
+    for (int i = 0; i < e_.setup().intervalCount(); ++i)
+      if (!rowsOf_[static_cast<std::size_t>(i)].empty())
+        forEachHessianEntry(i, [&](Eigen::Index, Eigen::Index, Eigen::Index r, Eigen::Index c) { pattern.add(r, c); });
+  }
+  /// sum_r lambda_r * gradient of row r (local columns: joint then force) from `families`' evaluation.
+  void weightedGradient(int i, Eigen::Ref<const Eigen::VectorXd> lambda, bool fromProbe, Eigen::VectorXd& g) const {
+    g.setZero();
+    const Eigen::Index qc = gq_.size();
+    for (std::size_t r : rowsOf_[static_cast<std::size_t>(i)]) {
+      const double l = lambda[static_cast<Eigen::Index>(r)];
+      if (l == 0.0 || rows_[r].family->linear()) continue;
+      const TrajectoryFamily* fam =
+          fromProbe ? probeFamilies_[static_cast<std::size_t>(rows_[r].family->kind())].get() : rows_[r].family;
+      fam->rowGradient(rows_[r].slot, rows_[r].cut, gq_, gf_);
+      g.head(qc) += l * gq_;
+      if (rows_[r].family->dependsOnForces()) g.tail(gf_.size()) += l * gf_;
+    }
+  }
+  void hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda, Eigen::Ref<Eigen::VectorXd> values) const override {
+    if (!probe_) return;
+    const Eigen::VectorXd& x = e_.point();
+    const int nq = e_.setup().nq;
+    constexpr double kStep = 1e-6;  // rad; forward differences of exact gradients
+    Eigen::Index n = 0;
+    for (int i = 0; i < e_.setup().intervalCount(); ++i) {
+      if (rowsOf_[static_cast<std::size_t>(i)].empty()) continue;
+      weightedGradient(i, lambda, false, g0_);
+      const int first = e_.kin(i).basis.first;
+      for (Eigen::Index l = 0; l < M_.cols(); ++l) {
+        if (e_.qColumn(i, static_cast<int>(l)) < 0 || g0_.isZero(0.0)) {
+          M_.col(l).setZero();
+          continue;
+        }
+        probe_->probe(x, i, first + static_cast<int>(l) / nq, static_cast<int>(l) % nq, kStep);
+        weightedGradient(i, lambda, true, g1_);
+        M_.col(l) = (g1_ - g0_) / kStep;
+      }
+      const Eigen::Index qc = gq_.size();
+      forEachHessianEntry(i, [&](Eigen::Index a, Eigen::Index b, Eigen::Index, Eigen::Index) {
+        values[n++] = a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b);
+      });
+    }
+  }
 
  private:
   TrajectoryEvaluation& e_;
   std::vector<Row> rows_;
   mutable Eigen::VectorXd gq_, gf_;  // scratch
+  // Constraint curvature by differences (ExactByDifferences only).
+  std::unique_ptr<TrajectoryEvaluation> probe_;
+  std::vector<std::unique_ptr<TrajectoryFamily>> probeFamilies_;  // by TrajectoryFamilyKind
+  std::vector<std::vector<std::size_t>> rowsOf_;                   // rows of each interval
+  mutable Eigen::VectorXd g0_, g1_;                                 // scratch
+  mutable Eigen::MatrixXd M_;                                       // scratch
 };
 
 /// |Q_s control points| <= scale v_max T per joint with a finite velocity limit (linear, scaled to +-1).
@@ -463,7 +610,7 @@ class VelocityRows final : public nlp::ConstraintSet {
         e_(e), rows_(std::move(rows)) {}
   static std::vector<Row> build(const TrajectorySetup& s) {
     std::vector<Row> rows;
-    if (!s.settings.limits.velocities) return rows;
+    if (!s.settings.limits.velocities || s.settings.limit_method != TrajectoryLimitMethod::ConvexHull) return rows;
     const int p = s.settings.joint_degree;
     for (int i = 0; i + 1 < s.jointControlPoints; ++i) {
       if (i + 1 < TrajectorySetup::kFixedFront) continue;  // both fixed (= q0): zero
@@ -581,16 +728,31 @@ class EffortCost final : public nlp::CostTerm {
     const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
     local_.resize(qc + fc);
     H_.resize(qc + fc, qc + fc);
+    if (constraintCurvature(e)) {
+      probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
+      g0_.resize(qc + fc);
+      g1_.resize(qc + fc);
+      M_.resize(qc + fc, qc);
+    }
   }
-  void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
+  void linkWithVariables(const nlp::VariableLayout& vars) override {
+    e_.link(vars);
+    if (probe_) probe_->link(vars);
+  }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   template <class Visit>
   void forEachIntegrand(Visit&& visit) const {
-    const TrajectorySetup& s = e_.setup();
+    forEachIntegrand(e_, -1, visit);
+  }
+  /// The integrands of `ev`'s models, every interval or only interval `only` (>= 0).
+  template <class Visit>
+  void forEachIntegrand(const TrajectoryEvaluation& ev, int only, Visit&& visit) const {
+    const TrajectorySetup& s = ev.setup();
     const double T = s.settings.duration;
     for (int i = 0; i < s.intervalCount(); ++i) {
-      const auto& kin = e_.kin(i);
-      const auto& F = e_.forces(i);
+      if (only >= 0 && i != only) continue;
+      const auto& kin = ev.kin(i);
+      const auto& F = ev.forces(i);
       const double h = kin.basis.halfWidth;
       for (Eigen::Index g = 0; g < nodes_.size(); ++g) {
         const double sig = h * nodes_[g], wg = weights_[g] * h * T;
@@ -643,10 +805,41 @@ class EffortCost final : public nlp::CostTerm {
           pattern.add(std::max(ga, gb), std::min(ga, gb));
         }
   }
+  /// Gradient of interval i's part of the cost w.r.t. its local columns (joint, then force), from `ev`.
+  void localGradient(const TrajectoryEvaluation& ev, int i, Eigen::VectorXd& g) const {
+    const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    g.setZero();
+    forEachIntegrand(ev, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                                Eigen::Index row0, bool) {
+      double pw = 1.0;
+      for (int m = 0; m <= K; ++m, pw *= sig) {
+        const double c = 2.0 * w * y * pw;
+        g.head(qc) += c * Jq.row(row0 + m).transpose();
+        g.tail(Jf.cols()) += (c * e_.setup().forceScale) * Jf.row(row0 + m).transpose();
+      }
+    });
+  }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
     const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    const int nq = e_.setup().nq;
     Eigen::Index n = 0;
     for (int i = 0; i < e_.setup().intervalCount(); ++i) {
+      // With ExactByDifferences: the joint columns by forward differences of the
+      // exact gradient (the f~ block stays the exact Gauss–Newton one: the integrands are linear in C_f).
+      if (probe_) {
+        constexpr double kStep = 1e-6;
+        localGradient(e_, i, g0_);
+        const int first = e_.kin(i).basis.first;
+        for (Eigen::Index l = 0; l < qc; ++l) {
+          if (e_.qColumn(i, static_cast<int>(l)) < 0) {
+            M_.col(l).setZero();
+            continue;
+          }
+          probe_->probe(e_.point(), i, first + static_cast<int>(l) / nq, static_cast<int>(l) % nq, kStep);
+          localGradient(*probe_, i, g1_);
+          M_.col(l) = (g1_ - g0_) / kStep;
+        }
+      }
       H_.setZero();
       forEachIntegrand([&](int ii, double sig, double w, double, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
                            Eigen::Index row0, bool) {
@@ -663,13 +856,19 @@ class EffortCost final : public nlp::CostTerm {
         for (Eigen::Index b = 0; b <= a; ++b) {
           const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
           if (ga < 0 || gb < 0) continue;
-          values[n++] = H_(a, b);
+          if (probe_ && b < qc)
+            values[n++] = objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b));
+          else
+            values[n++] = H_(a, b);
         }
     }
   }
 
  private:
   TrajectoryEvaluation& e_;
+  std::unique_ptr<TrajectoryEvaluation> probe_;  // ExactByDifferences only
+  mutable Eigen::VectorXd g0_, g1_;              // scratch
+  mutable Eigen::MatrixXd M_;                    // scratch
   Eigen::VectorXd nodes_, weights_, torqueWeight_;
   double forceFactor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
@@ -739,7 +938,7 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   problem_ = std::make_unique<nlp::Problem>();
   const Eigen::Index nQ = s.jointVariables(), nF = s.forceVariables();
   Eigen::VectorXd lq = Eigen::VectorXd::Constant(nQ, -kInf), uq = Eigen::VectorXd::Constant(nQ, kInf);
-  if (s.settings.limits.positions)
+  if (s.settings.limits.positions && s.settings.limit_method == TrajectoryLimitMethod::ConvexHull)
     for (int cp = 0; cp < s.jointControlPoints - TrajectorySetup::kFixedFront; ++cp) {
       lq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.lowerLimits();
       uq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.upperLimits();
@@ -752,7 +951,8 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
     for (std::size_t slot = 0; slot < families_[f]->slotCount(); ++slot)
       for (const sip::Cut& cut : cuts.cuts(f, slot)) rows.push_back({families_[f], families_[f]->slots()[slot], cut});
   problem_->addConstraintSet(std::make_unique<CutRows>(evaluation_, std::move(rows)));
-  problem_->addConstraintSet(std::make_unique<VelocityRows>(evaluation_, VelocityRows::build(s)));
+  if (std::vector<VelocityRows::Row> v = VelocityRows::build(s); !v.empty())
+    problem_->addConstraintSet(std::make_unique<VelocityRows>(evaluation_, std::move(v)));
   problem_->addConstraintSet(std::make_unique<EndRows>(evaluation_));
   problem_->addCostTerm(std::make_unique<EffortCost>(evaluation_));
   if (s.settings.weight_jerk > 0.0) problem_->addCostTerm(std::make_unique<JerkCost>(evaluation_));
@@ -774,11 +974,19 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   }
   TrajectorySubproblem subproblem(evaluation, fam);
   nlp::SolverSettings solver = setup->settings.solver;
-  solver.hessian = setup->settings.hessian == TrajectoryHessian::GaussNewton ? nlp::HessianMode::Exact
-                                                                              : nlp::HessianMode::LimitedMemory;
+  solver.hessian = setup->settings.hessian == TrajectoryHessian::LimitedMemory ? nlp::HessianMode::LimitedMemory
+                                                                                : nlp::HessianMode::Exact;
   // MUMPS's default 1000 % workspace is a large zeroed allocation per factorization (measured:
   // a quarter of the time of an iteration in memset and page faults).
   if (!solver.mumps_mem_percent) solver.mumps_mem_percent = 10;
+  // IPOPT's constr_viol_tol (1e-4, unscaled) would accept rows violated beyond the exchange's
+  // tolerance (measured on JVRC-1: a drift row at -3.4e-6 ended the exchange with "violated at its
+  // own rows"): ask for a tenth of it.
+  if (!solver.extra_options.count("constr_viol_tol")) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", 0.1 * setup->settings.exchange_tolerance);
+    solver.extra_options["constr_viol_tol"] = buf;
+  }
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);

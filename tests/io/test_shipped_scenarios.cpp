@@ -131,13 +131,14 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     EXPECT_LE(dc.max_fed_residual, 1e-9 * weight);
     EXPECT_GE(dc.min_cone_margin, -1e-6);
     EXPECT_GE(dc.min_normal_force, -1e-6);
-    EXPECT_LE(tc.max_joint_limit_violation, 1e-9);
+    // Exact joint limits: held to the exchange's tolerance (1e-6 rad) plus IPOPT's bound relaxation.
+    EXPECT_LE(tc.max_joint_limit_violation, st.settings.exchange_tolerance + 1e-8);
     EXPECT_LE(tc.max_velocity_limit_ratio, 1.0 + 1e-6);
     EXPECT_LE(tc.max_torque_limit_ratio, 1.0 + 1e-4);
     EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance * (1.0 + 1e-3));
     ++checked;
   }
-  EXPECT_GE(checked, 1);
+  EXPECT_GE(checked, 2);  // hrp2_squat_trajopt, jvrc1_squat_trajopt
 }
 
 TEST(ShippedScenarios, TheInfeasibleExampleIsReportedInfeasible) {

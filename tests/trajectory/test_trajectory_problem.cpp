@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,7 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
   const auto setup = hrp2.setup(s);
   TrajectoryEvaluation e(setup);
   const auto families = makeTrajectoryFamilies(e);
-  ASSERT_EQ(families.size(), 3u);  // friction, torque, drift
+  ASSERT_EQ(families.size(), 5u);  // friction, torque, drift, joint position, joint velocity (exact)
   const Eigen::VectorXd x = perturbed(e);
   for (const auto& family : families) {
     // Two cuts per slot, away from the midpoint; cone cuts in an arbitrary direction.
@@ -98,6 +99,77 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
     EXPECT_LT(r.jacobian.max_rel, 1e-5) << family->name();
     EXPECT_LT(r.gradient.max_rel, 1e-5) << family->name();
   }
+}
+
+// The exact joint-limit families: their rows are the limit polynomials themselves (q is one
+// polynomial per knot span), so the scan's minimum is the true minimum of q_max - q(t), q - q_min,
+// 1 -+ q'(t) / v_max over the interval, between knots too: checked against dense sampling of the
+// spline itself (BSpline::evaluate), for a motion that crosses a limit inside an interval, where the
+// convex hull of the control points would report a different (conservative) margin.
+TEST(TrajectoryProblem, ExactJointLimitFamiliesFindTheTrueMinimumBetweenKnots) {
+  const Robot hrp2("hrp2");
+  TrajectorySettings s = squatSettings();
+  s.intervals = 5;
+  const auto setup = hrp2.setup(s);
+  TrajectoryEvaluation e(setup);
+  const auto families = makeTrajectoryFamilies(e);
+  const TrajectoryFamily* position = nullptr;
+  const TrajectoryFamily* velocity = nullptr;
+  for (const auto& f : families) {
+    if (f->kind() == TrajectoryFamilyKind::Position) position = f.get();
+    if (f->kind() == TrajectoryFamilyKind::Velocity) velocity = f.get();
+  }
+  ASSERT_NE(position, nullptr);
+  ASSERT_NE(velocity, nullptr);
+  // Joint 3 (RLEG_JOINT3, the right knee): two control points pushed 1 rad past the upper limit, so
+  // q rises over the limit inside a span and comes back (a B-spline stays below its control points).
+  const int joint = 3;
+  const double upper = hrp2.model.upperLimits()[joint];
+  ASSERT_TRUE(std::isfinite(upper));
+  Eigen::VectorXd x = e.initialPoint();
+  const int nq = setup->nq;
+  for (int cp : {5, 6})  // free control points (C_q column block cp - 3)
+    x[static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq + joint] = upper + 1.0;
+  e.update(x);
+  const BSpline& Q = e.jointSpline();
+  const double T = s.duration;
+  double worstScan = 1e300, worstSampled = 1e300, argScan = 0.0, worstVelocityScan = 1e300, worstVelocitySampled = 1e300;
+  for (const TrajectoryFamily* fam : {position, velocity}) {
+    fam->scan(x, sip::ExchangeRule::WorstPoint, [&](std::size_t slot, std::span<const sip::Candidate> cands) {
+      const TrajectoryFamily::Slot& sl = fam->slots()[slot];
+      if (sl.item != joint || sl.function != +1) return;
+      const auto& basis = e.kin(sl.interval).basis;
+      for (const sip::Candidate& c : cands) {
+        // The row at the candidate equals its margin (the row is the exact function).
+        double row = 0.0;
+        fam->rowValue(sl, c.cut, row);
+        EXPECT_NEAR(row, c.margin, 1e-12);
+        if (fam == position && c.margin < worstScan) worstScan = c.margin, argScan = basis.sMid + c.cut.tau;
+        if (fam == velocity) worstVelocityScan = std::min(worstVelocityScan, c.margin);
+      }
+      // Dense sampling of the spline on this interval.
+      for (int k = 0; k <= 20000; ++k) {
+        const double sig = -basis.halfWidth + 2.0 * basis.halfWidth * k / 20000.0;
+        const double sv = basis.sMid + sig;
+        if (fam == position) worstSampled = std::min(worstSampled, upper - Q.evaluate(sv)[joint]);
+        if (fam == velocity) {
+          const double v = s.limits.velocity_scale * hrp2.model.velocityLimits()[joint];
+          worstVelocitySampled = std::min(worstVelocitySampled, 1.0 - Q.evaluate(sv, 1)[joint] / (v * T));
+        }
+      }
+    });
+  }
+  std::printf("position: scan min %.12f at s = %.6f, sampled %.12f; velocity: scan %.12f sampled %.12f\n", worstScan,
+              argScan, worstSampled, worstVelocityScan, worstVelocitySampled);
+  EXPECT_LT(worstScan, 0.0);                      // the limit is crossed
+  EXPECT_LE(worstScan, worstSampled + 1e-12);      // exact: never above a sample
+  EXPECT_NEAR(worstScan, worstSampled, 1e-8);      // and the samples reach it (spacing 5e-6 in s)
+  EXPECT_NEAR(worstVelocityScan, worstVelocitySampled, 1e-8);
+  // Between knots: the minimum is strictly inside a knot span.
+  const std::vector<double>& knots = setup->knotsQ;
+  for (double k : knots) EXPECT_GT(std::abs(argScan - k), 1e-3) << k;
+  // The convex hull (control points) reports a lower margin than the true one: conservative.
+  EXPECT_LT(upper - (upper + 1.0), worstScan - 0.05);
 }
 
 TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
@@ -151,7 +223,8 @@ TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
   std::printf("dense: joint limit violation %.3g, velocity ratio %.6f (%s), torque ratio %.6f (%s at %.3f s), drift %.3g m\n",
               c.max_joint_limit_violation, c.max_velocity_limit_ratio, c.velocity_joint.c_str(), c.max_torque_limit_ratio,
               c.torque_joint.c_str(), c.torque_time, c.max_contact_drift_m);
-  EXPECT_LE(c.max_joint_limit_violation, 1e-9);
+  // Exact joint-limit families: held to the exchange's tolerance (1e-6 rad) plus IPOPT's bound relaxation.
+  EXPECT_LE(c.max_joint_limit_violation, s.exchange_tolerance + 1e-8);
   EXPECT_LE(c.max_velocity_limit_ratio, 1.0 + 1e-6);
   EXPECT_LE(c.max_torque_limit_ratio, 1.0 + 1e-4);
   EXPECT_LE(c.max_contact_drift_m, s.drift_tolerance * (1.0 + 1e-3));

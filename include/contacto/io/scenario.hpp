@@ -76,6 +76,7 @@ struct OptimizedMotionParams {
   double contact_drift = 1e-4;    ///< [m] non-root surfaces held within this, per axis
   bool position_limits = true, velocity_limits = true, torque_limits = true;
   double velocity_scale = 1.0, torque_scale = 1.0;  ///< limit = scale * URDF limit
+  std::string limit_method = "exact";  ///< joint position / velocity limits: exact (families) or hull
   double weight_force = 1.0, weight_torque = 0.1, weight_jerk = 1e-4;
   int max_rounds = 30;            ///< exchange rounds
 };

@@ -59,11 +59,27 @@ namespace contacto {
 /// Taylor order of the trajectory problem's interval models.
 inline constexpr int kTrajectoryOrder = 5;
 
+/// How the joint position and velocity limits are held.
+enum class TrajectoryLimitMethod {
+  /// Semi-infinite families through the exchange: q - q_min, q_max - q and 1 -+ Q_s / (v_max T)
+  /// are exact polynomials on each interval (degree p, p - 1 <= K: the row IS the function, no
+  /// Taylor error), the scan finds their exact interval minimum. A motion may touch a limit between knots.
+  Exact,
+  /// The B-spline convex hull: bounds on the control points of Q and rows on those of Q_s
+  /// (sufficient at every instant, conservative).
+  ConvexHull,
+};
+
 /// The Hessian given to IPOPT.
 enum class TrajectoryHessian {
   LimitedMemory,  ///< IPOPT's L-BFGS for every block
   GaussNewton,    ///< the cost's Gauss–Newton Hessian (exact for the jerk and the f~ block; the
                   ///< q-block without second derivatives of f and tau), constraint curvature neglected
+  /// The Lagrangian's Hessian: exact where the problem is quadratic (the jerk, the f~-f~ block of
+  /// the effort cost; the rows are linear in C_f), the joint columns (q-q and f~-q blocks of the
+  /// effort cost and of every cut row) by forward differences of the exact gradients, per interval
+  /// (one re-expansion of the interval per local joint column). The CoM goal's curvature is neglected.
+  ExactByDifferences,
 };
 
 struct TrajectorySettings {
@@ -75,6 +91,7 @@ struct TrajectorySettings {
   double com_tolerance = 1e-3;                           ///< per axis [m]
   double drift_tolerance = 1e-4;                         ///< eps [m] of the non-root surfaces
   TrajectoryLimitSettings limits;                        ///< which limits, and their scales
+  TrajectoryLimitMethod limit_method = TrajectoryLimitMethod::Exact;
   FrictionModel friction = FrictionModel::ExactCone;
   double weight_force = 1.0, weight_torque = 0.0, weight_jerk = 1e-4;
   /// Margin tolerance of every family, in its scaled units (friction: fraction of W; torque: of the
@@ -106,6 +123,9 @@ struct TrajectorySetup {
   Eigen::Matrix3Xd heldStart;
   Eigen::Vector3d comTarget;
   std::vector<int> torqueJoints;  ///< joints with a finite, positive effort limit (when enforced)
+  /// Joints whose position (a finite bound) / velocity (finite, positive limit) is held by the exact
+  /// families (limit_method Exact and the limit enforced).
+  std::vector<int> positionJoints, velocityJoints;
   /// Initial f~ (a static, Newton–Euler-consistent minimum-norm distribution at q0), D values.
   Eigen::VectorXd initialForce;
 
@@ -132,6 +152,12 @@ class TrajectoryEvaluation {
   Eigen::Index qColumn(int interval, int local) const;
   Eigen::Index fColumn(int interval, int local) const;
   Eigen::Index qOffset() const { return qOffset_; }
+  /// The x of the current models (empty before the first update).
+  const Eigen::VectorXd& point() const { return lastX_; }
+  std::shared_ptr<const TrajectorySetup> setupPointer() const { return setup_; }
+  /// Finite-difference probe: the splines at x with P(joint, cp) += delta and ONLY interval i
+  /// re-expanded (the other intervals are stale; the next update() recomputes everything).
+  void probe(Eigen::Ref<const Eigen::VectorXd> x, int interval, int cp, int joint, double delta);
   Eigen::Index fOffset() const { return fOffset_; }
 
   const Kin& kin(int i) const { return *kin_[static_cast<std::size_t>(i)]; }
@@ -151,10 +177,12 @@ class TrajectoryEvaluation {
   std::vector<std::unique_ptr<Forces>> forces_;
   Eigen::VectorXd lastX_;
   int updates_ = 0;
+  void setSplines(Eigen::Ref<const Eigen::VectorXd> x);
+  void expandInterval(int i);
 };
 
 /// Which semi-infinite constraint a family's slots hold.
-enum class TrajectoryFamilyKind { Friction, Torque, Drift };
+enum class TrajectoryFamilyKind { Friction, Torque, Drift, Position, Velocity };
 
 /// One family (friction, torque or drift) for the exchange driver: slots in (interval, item,
 /// function) order; margins in the family's scaled units.
@@ -162,7 +190,7 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
  public:
   struct Slot {
     int interval = 0;
-    int item = 0;      ///< friction: point; torque: joint; drift: held point * 3 + axis
+    int item = 0;      ///< friction: point; torque, position, velocity: joint; drift: held point * 3 + axis
     int function = 0;  ///< friction: FrictionFunction; torque / drift: +1 (upper) or -1 (lower)
   };
   TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluation& evaluation);
@@ -183,7 +211,14 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   void rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                    Eigen::Ref<Eigen::VectorXd> gf) const;
   /// Whether the rows depend on C_f.
-  bool dependsOnForces() const { return kind_ != TrajectoryFamilyKind::Drift; }
+  bool dependsOnForces() const { return kind_ == TrajectoryFamilyKind::Friction || kind_ == TrajectoryFamilyKind::Torque; }
+  /// Whether the rows are linear in x (the joint limits: zero curvature).
+  bool linear() const { return kind_ == TrajectoryFamilyKind::Position || kind_ == TrajectoryFamilyKind::Velocity; }
+  /// Whether a row of `slot` depends on the interval's local joint column `local` (the joint
+  /// limits: only the p + 1 control points of their joint).
+  bool usesJointColumn(const Slot& slot, int local) const {
+    return !linear() || local % evaluation_.setup().nq == slot.item;
+  }
 
  private:
   struct Form {
