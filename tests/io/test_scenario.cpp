@@ -86,6 +86,10 @@ TEST(Scenario, OptimizedMotionValuesAndErrors) {
   expectError(in("initial_guess: posture", "initial_guess: csv"), {"motion.optimized.initial_guess"});
   expectError(in("com_offset: [0.0, 0.0, -0.10]", "com_offset: [0.0, -0.10]"), {"motion.optimized.goals.com_offset"});
   expectError(in("  optimized:", "  csv: {file: x.csv}\n  optimized:"), {"exactly one of"});
+  EXPECT_EQ(p.limit_method, "exact");  // default
+  expectError(in("torques: true}", "torques: true, method: taylor}"), {"motion.optimized.limits.method", "exact", "hull"});
+  const Scenario hull = parseScenario(in("torques: true}", "torques: true, method: hull}"), "examples/hull.yaml", examplesDir());
+  EXPECT_EQ(hull.motion.optimized.limit_method, "hull");
 }
 
 TEST(Scenario, FlagshipValuesAndDefaults) {

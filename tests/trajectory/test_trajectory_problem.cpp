@@ -274,3 +274,39 @@ TEST(TrajectoryProblem, Hrp2SquatSolvesAndHoldsEveryConstraintDensely) {
   EXPECT_LT(maxMomentumGap, 1e-4 * W);  // central differences: error ~ h^2 M |fourth derivative of c| / 12
 }
 
+
+// An ACTIVE exact limit in a solve: the HRP-2 squat uses 19 % of the knee's URDF velocity limit
+// (previous test); with the limits scaled to 15 % the velocity family must hold |q'| <= v_max at
+// every instant and the optimum should press against it. The peak is checked exactly per
+// polynomial piece (checkTrajectory), and it lies between knots: at every knot the ratio is lower.
+TEST(TrajectoryProblem, Hrp2SquatHoldsAnActiveVelocityLimitBetweenKnots) {
+  const Robot hrp2("hrp2");
+  TrajectorySettings s = squatSettings();
+  s.limits.velocity_scale = 0.15;
+  s.solver.tolerance = 1e-6;
+  s.solver.acceptable_tolerance = 1e-4;
+  s.solver.mu_strategy = nlp::MuStrategy::Adaptive;
+  const auto setup = hrp2.setup(s);
+  const TrajectoryResult r = optimizeTrajectory(setup);
+  std::printf("status %s iterations %d rounds %d rows %ld objective %.6g\n",
+              std::string(toString(r.exchange.solver.status)).c_str(), r.exchange.solver.iterations, r.exchange.rounds,
+              static_cast<long>(r.exchange.constraints), r.exchange.solver.objective);
+  ASSERT_EQ(r.exchange.solver.status, nlp::SolverStatus::Solved) << r.exchange.solver.message;
+  const BSpline& Q = *r.q;
+  const double T = r.duration;
+  std::vector<double> times;
+  for (int i = 0; i <= 2200; ++i) times.push_back(std::min(T, i * 1e-3));
+  const TrajectoryCheck c =
+      checkTrajectory(hrp2.model, setup->root, setup->contactSet, setup->contacts, Q, *r.ftilde, T, times, s.limits);
+  double atKnots = 0.0;
+  for (double k : setup->knotsQ) {
+    const Eigen::VectorXd v = Q.evaluate(k, 1) / T;
+    for (Eigen::Index j = 0; j < v.size(); ++j)
+      atKnots = std::max(atKnots, std::abs(v[j]) / (s.limits.velocity_scale * hrp2.model.velocityLimits()[j]));
+  }
+  std::printf("max velocity ratio %.9f (%s), at the knots %.6f\n", c.max_velocity_limit_ratio, c.velocity_joint.c_str(),
+              atKnots);
+  EXPECT_LE(c.max_velocity_limit_ratio, 1.0 + s.exchange_tolerance + 1e-8);  // held (exchange tolerance)
+  EXPECT_GE(c.max_velocity_limit_ratio, 1.0 - 1e-4);                         // active: the limit is real
+  EXPECT_LT(atKnots, c.max_velocity_limit_ratio - 1e-4);                     // the peak is between knots (measured 1.0e-3 above)
+}
