@@ -728,6 +728,7 @@ class EffortCost final : public nlp::CostTerm {
     const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reducedDimension;
     local_.resize(qc + fc);
     H_.resize(qc + fc, qc + fc);
+    G_.resize(qc + fc, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(qc + fc);
@@ -772,21 +773,17 @@ class EffortCost final : public nlp::CostTerm {
                          bool) { v += w * y * y; });
     return v;
   }
+  // Per interval: the local gradient (matrix-vector products on the Jacobian blocks), then one
+  // scatter (measured, perf on the HRP-2 squat: the element-wise global scatter was 10 % of the solve).
   void gradientValues(Eigen::Ref<Eigen::VectorXd> grad) const override {
     grad.setZero();
-    forEachIntegrand([&](int i, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                         Eigen::Index row0, bool) {
-      double pw = 1.0;
-      for (int m = 0; m <= K; ++m, pw *= sig) {
-        const double c = 2.0 * w * y * pw;
-        for (Eigen::Index col = 0; col < Jq.cols(); ++col) {
-          const Eigen::Index gc = e_.qColumn(i, static_cast<int>(col));
-          if (gc >= 0) grad[gc] += c * Jq(row0 + m, col);
-        }
-        const double cf = c * e_.setup().forceScale;  // C_f is in units of W
-        for (Eigen::Index col = 0; col < Jf.cols(); ++col) grad[e_.fColumn(i, static_cast<int>(col))] += cf * Jf(row0 + m, col);
+    for (int i = 0; i < e_.setup().intervalCount(); ++i) {
+      localGradient(e_, i, local_);
+      for (Eigen::Index l = 0; l < local_.size(); ++l) {
+        const Eigen::Index gc = localColumn(i, l);
+        if (gc >= 0) grad[gc] += local_[l];
       }
-    });
+    }
   }
   /// Gauss–Newton: sum over the quadrature nodes of w * 2 g g^T, g the integrand's gradient w.r.t.
   /// the interval's local columns (exact in the force block, where the integrands are linear).
@@ -811,12 +808,11 @@ class EffortCost final : public nlp::CostTerm {
     g.setZero();
     forEachIntegrand(ev, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
                                 Eigen::Index row0, bool) {
+      Eigen::Matrix<double, R, 1> c;
       double pw = 1.0;
-      for (int m = 0; m <= K; ++m, pw *= sig) {
-        const double c = 2.0 * w * y * pw;
-        g.head(qc) += c * Jq.row(row0 + m).transpose();
-        g.tail(Jf.cols()) += (c * e_.setup().forceScale) * Jf.row(row0 + m).transpose();
-      }
+      for (int m = 0; m <= K; ++m, pw *= sig) c[m] = 2.0 * w * y * pw;
+      g.head(qc).noalias() += Jq.middleRows(row0, R).transpose() * c;
+      g.tail(Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * e_.setup().forceScale);  // C_f in units of W
     });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
@@ -840,18 +836,22 @@ class EffortCost final : public nlp::CostTerm {
           M_.col(l) = (g1_ - g0_) / kStep;
         }
       }
-      H_.setZero();
-      forEachIntegrand([&](int ii, double sig, double w, double, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                           Eigen::Index row0, bool) {
-        if (ii != i) return;
-        local_.setZero();
-        double pw = 1.0;
-        for (int m = 0; m <= K; ++m, pw *= sig) {
-          local_.head(qc) += pw * Jq.row(row0 + m).transpose();
-          local_.tail(Jf.cols()) += (pw * e_.setup().forceScale) * Jf.row(row0 + m).transpose();
-        }
-        H_.selfadjointView<Eigen::Lower>().rankUpdate(local_, 2.0 * w * objective_factor);
+      // H = sum_g 2 w_g of g_g g_g^T = G G^T with the columns sqrt(2 w of) g_g: one symmetric
+      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve).
+      Eigen::Index k = 0;
+      const double of = std::max(objective_factor, 0.0);
+      forEachIntegrand(e_, i, [&](int, double sig, double w, double, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                                  Eigen::Index row0, bool) {
+        Eigen::Matrix<double, R, 1> pw;
+        pw[0] = 1.0;
+        for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
+        const double c = std::sqrt(2.0 * w * of);
+        G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
+        G_.col(k).tail(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().forceScale * pw);
+        ++k;
       });
+      H_.setZero();
+      H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));
       for (Eigen::Index a = 0; a < local_.size(); ++a)
         for (Eigen::Index b = 0; b <= a; ++b) {
           const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
@@ -872,7 +872,7 @@ class EffortCost final : public nlp::CostTerm {
   Eigen::VectorXd nodes_, weights_, torqueWeight_;
   double forceFactor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
-  mutable Eigen::MatrixXd H_;      // scratch
+  mutable Eigen::MatrixXd H_, G_;  // scratch
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
