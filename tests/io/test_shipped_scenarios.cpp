@@ -15,6 +15,8 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/trajectory_run.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/kinematics.hpp"
 #include "io_test_paths.hpp"
 
 namespace contacto::testing {
@@ -136,6 +138,18 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     EXPECT_LE(tc.max_velocity_limit_ratio, 1.0 + 1e-6);
     EXPECT_LE(tc.max_torque_limit_ratio, 1.0 + 1e-4);
     EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance * (1.0 + 1e-3));
+    // Rest at both ends, the start posture, and the CoM goal by forward kinematics of the end posture.
+    const BSpline& Q = *run.trajectory.q;
+    for (double sEnd : {0.0, 1.0})
+      for (int order : {1, 2}) EXPECT_LT(Q.evaluate(sEnd, order).cwiseAbs().maxCoeff(), 1e-9) << sEnd << " " << order;
+    EXPECT_LT((Q.evaluate(0.0) - st.q0).cwiseAbs().maxCoeff(), 1e-12);
+    Data<double> d(st.model);
+    forwardKinematics(st.model, st.root, d, st.q0);
+    const Eigen::Vector3d com0 = centerOfMass(st.model, d);
+    forwardKinematics(st.model, st.root, d, Q.evaluate(1.0));
+    const Eigen::Vector3d com1 = centerOfMass(st.model, d);
+    // IPOPT relaxes bounds by 1e-8 relative (bound_relax_factor): the goal box holds to that.
+    EXPECT_LE((com1 - com0 - st.settings.com_offset).cwiseAbs().maxCoeff(), st.settings.com_tolerance + 1e-7);
     ++checked;
   }
   EXPECT_GE(checked, 2);  // hrp2_squat_trajopt, jvrc1_squat_trajopt

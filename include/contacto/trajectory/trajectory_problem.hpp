@@ -17,12 +17,13 @@
 ///             the cut's direction (mu u_n - cos th u_1 - sin th u_2) / W >= 0 (ExactCone), or the
 ///             4 faces of the inscribed pyramid (Pyramid); W = weight / k;
 ///   torque    per actuated joint with a finite effort limit: 1 -+ tau_j / (scale tau_max,j) >= 0;
-///   drift     per non-root surface, 3 points x 3 axes: 1 -+ (p_a(t) - p_a(0)) / eps >= 0.
-/// Fixed rows (every round): joint velocity limits on the control points of Q_s (linear; by the
-/// convex-hull property of B-splines a sufficient condition for |q'| <= scale v_max at every
-/// instant), rest at the end (P_{n-1} = P_{n-2} = P_{n-3}, exact: Q_s(1) = Q_ss(1) = 0) and the CoM
-/// goal |CoM(Q(1)) - CoM(q0) - offset|_inf <= tol. Joint position limits are the bounds of C_q
-/// (convex hull again: sufficient at every instant).
+///   drift     per non-root surface, 3 points x 3 axes: 1 -+ (p_a(t) - p_a(0)) / eps >= 0;
+///   joint_position / joint_velocity (TrajectoryLimitMethod::Exact): q_max - q, q - q_min and
+///             1 -+ Q_s / (scale v_max T), exact polynomials on the interval (no Taylor error).
+/// Fixed rows (every round): rest at the end (P_{n-1} = P_{n-2} = P_{n-3}, exact: Q_s(1) = Q_ss(1) = 0)
+/// and the CoM goal |CoM(Q(1)) - CoM(q0) - offset|_inf <= tol. With TrajectoryLimitMethod::ConvexHull
+/// the joint limits are instead bounds of C_q and rows on the control points of Q_s (B-spline
+/// convex hull: sufficient at every instant, conservative).
 ///
 /// Cost (each term exact in C_f and C_q up to the Taylor truncation of the integrands):
 ///   w_f  int |f|^2 dt / (W^2 k)  +  w_tau int sum_j (tau_j / tau_max,j)^2 dt / nq'  +  w_jerk int |q'''|^2 dt
