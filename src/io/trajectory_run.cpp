@@ -50,6 +50,8 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.weight_torque = p.weight_torque;
   t.weight_jerk = p.weight_jerk;
   t.exchange.max_rounds = p.max_rounds;
+  // constraints.formulation continuous-critical: a cut at every critical point of each violated model.
+  if (s.constraints.formulation == "continuous-critical") t.exchange.rule = sip::ExchangeRule::EveryCriticalPoint;
   t.solver.tolerance = s.solver.tolerance;
   t.solver.acceptable_tolerance = s.solver.acceptable_tolerance;
   t.solver.max_iterations = s.solver.max_iterations;

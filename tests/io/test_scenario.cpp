@@ -10,6 +10,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/io/trajectory_run.hpp"
 #include "io_test_paths.hpp"
 
 namespace {
@@ -90,6 +91,13 @@ TEST(Scenario, OptimizedMotionValuesAndErrors) {
   expectError(in("torques: true}", "torques: true, method: taylor}"), {"motion.optimized.limits.method", "exact", "hull"});
   const Scenario hull = parseScenario(in("torques: true}", "torques: true, method: hull}"), "examples/hull.yaml", examplesDir());
   EXPECT_EQ(hull.motion.optimized.limit_method, "hull");
+  EXPECT_EQ(contacto::io::trajectorySettings(hull).limit_method, contacto::TrajectoryLimitMethod::ConvexHull);
+  EXPECT_EQ(contacto::io::trajectorySettings(s).limit_method, contacto::TrajectoryLimitMethod::Exact);
+  // constraints.formulation continuous-critical: the exchange adds every violated critical point.
+  EXPECT_EQ(contacto::io::trajectorySettings(s).exchange.rule, contacto::sip::ExchangeRule::WorstPoint);
+  const Scenario critical =
+      parseScenario(in("friction: cone", "friction: cone\n  formulation: continuous-critical"), "examples/c.yaml", examplesDir());
+  EXPECT_EQ(contacto::io::trajectorySettings(critical).exchange.rule, contacto::sip::ExchangeRule::EveryCriticalPoint);
 }
 
 TEST(Scenario, FlagshipValuesAndDefaults) {
