@@ -23,6 +23,7 @@
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
 #include "diagnosis_report.hpp"
+#include "contacto/io/trajectory_figures.hpp"
 #include "contacto/io/trajectory_run.hpp"
 #include "contacto/viewer/html_page.hpp"
 #include "contacto/viewer/view_data.hpp"
@@ -169,10 +170,15 @@ int runSolve(const SolveOptions& o) {
       }
     };
   io::ExtraOutputs extra = view_output;
+  const auto trajectory_figure_result = std::make_shared<io::FigureResult>();
   if (optimized) {
     const io::ExtraOutputs trajectory_output = io::trajectoryOutputs(*trajectory, run.times);
-    extra = [trajectory_output, view_output](const std::filesystem::path& tmp, nlohmann::json& report) {
+    const io::ExtraOutputs trajectory_figures = io::trajectoryFigureOutputs(
+        *trajectory, run.times, plotScript().parent_path() / "plot_trajectory.py", scenario.output.figures,
+        trajectory_figure_result);
+    extra = [trajectory_output, trajectory_figures, view_output](const std::filesystem::path& tmp, nlohmann::json& report) {
       trajectory_output(tmp, report);  // first: the page then sees torques.csv and the full report
+      trajectory_figures(tmp, report);  // com.csv, the torque limits, torque_ratio.png, com_drift.png
       if (view_output) view_output(tmp, report);
     };
   }
@@ -214,9 +220,12 @@ int runSolve(const SolveOptions& o) {
     std::printf("trajectory    %s\n", t.c_str());
   }
   std::printf("outputs       %s/{report.json, trajectory.csv, forces.csv, surface_forces.csv, solution.json%s}\n",
-              o.out.c_str(), optimized ? ", torques.csv" : "");
+              o.out.c_str(), optimized ? ", torques.csv, com.csv" : "");
   if (figures.made) {
     for (const auto& f : figures.files) std::printf("figure        %s/%s\n", o.out.c_str(), f.c_str());
+    for (const auto& f : trajectory_figure_result->files) std::printf("figure        %s/%s\n", o.out.c_str(), f.c_str());
+    if (optimized && scenario.output.figures && !trajectory_figure_result->made)
+      std::fprintf(stderr, "contacto solve: warning: trajectory figures: %s\n", trajectory_figure_result->note.c_str());
   } else {
     std::printf("figures       not made: %s\n", figures.note.c_str());
     if (scenario.output.figures) std::fprintf(stderr, "contacto solve: warning: %s\n", figures.note.c_str());

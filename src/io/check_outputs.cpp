@@ -11,6 +11,7 @@
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
+#include "contacto/io/check_trajectory.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/io/scenario.hpp"
@@ -202,6 +203,14 @@ RebuiltRun rebuildRunFromFiles(const OutputFiles& f) {
       throw InputError(sp + ": intervals: [" + std::to_string(a) + ", " + std::to_string(b) +
                        "] is not an interval of the motion's time range");
     intervals.emplace_back(a, b);
+  }
+  if (scenario.motion.source == MotionSource::Optimized && !intervals.empty()) {
+    // The optimized forces' spline has one knot span per interval (io/trajectory_run.cpp), not
+    // forces.control_points; the intervals are the trajectory problem's.
+    input.settings.force_control_points = force_spline.numControlPoints();
+    input.settings.interval_boundaries.clear();
+    for (const auto& iv : intervals) input.settings.interval_boundaries.push_back(iv.first);
+    input.settings.interval_boundaries.push_back(intervals.back().second);
   }
   return RebuiltRun{std::move(scenario), std::move(input), std::move(force_spline), std::move(intervals)};
 }
@@ -457,6 +466,10 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
   const DenseCheck dc = denseCheck(evaluator, run.input, result, times);
   out.dense_samples = dc.samples;
   compareDenseCheck(files, dc, csv, weight, check);
+  if (run.scenario.motion.source == MotionSource::Optimized)  // the motion's own check (io/check_trajectory.hpp)
+    checkTrajectoryOutputs({&run.scenario, &run.input, &evaluator, run.intervals, times, &files.report, files.report_file,
+                            &files.forces, dir},
+                           [&](CheckRow row, bool agreement) { check.add(std::move(row), agreement); });
 
   const bool solved = nlp::isSolved(status);
   check.add(CheckRow{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, solved ? out.status : "not solved: " + out.status,

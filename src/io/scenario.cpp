@@ -6,6 +6,7 @@
 #include "contacto/core/input_file.hpp"
 #include "contacto/core/output_folder.hpp"
 #include "contacto/io/input_limits.hpp"
+#include "contacto/io/scenario_tracking.hpp"
 #include "contacto/io/yaml_field.hpp"
 
 namespace contacto::io {
@@ -121,13 +122,14 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     m.source = MotionSource::Optimized;
     OptimizedMotionParams& p = m.optimized;
     opt.requireMap({"duration", "intervals", "degree", "initial_guess", "goals", "limits", "contact_drift", "weights",
-                    "max_rounds"});
+                    "max_rounds", "reference"});
     p.duration = opt.required("duration").positive();
     p.intervals = opt.child("intervals").integer(1, 200, p.intervals);
     p.degree = opt.child("degree").integer(3, 7, p.degree);
     if (opt.child("initial_guess").present()) opt.child("initial_guess").oneOf({"posture"});
     if (const YamlField goals = opt.child("goals"); goals.present()) {
-      goals.requireMap({"com_offset", "com_tolerance"});
+      goals.requireMap({"com_offset", "com_tolerance", "poses"});
+      if (goals.child("poses").present()) p.pose_goals = readPoseGoals(goals.child("poses"), p.duration);
       if (goals.child("com_offset").present()) p.com_offset = Eigen::Vector3d(goals.child("com_offset").vector(3));
       p.com_tolerance = goals.child("com_tolerance").positive(p.com_tolerance);
     }
@@ -141,12 +143,25 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     }
     p.contact_drift = opt.child("contact_drift").positive(p.contact_drift);
     if (const YamlField w = opt.child("weights"); w.present()) {
-      w.requireMap({"force", "torque", "jerk"});
+      w.requireMap({"force", "torque", "jerk", "reference"});
+      p.weight_reference = w.child("reference").nonNegative(p.weight_reference);
       p.weight_force = w.child("force").nonNegative(p.weight_force);
       p.weight_torque = w.child("torque").nonNegative(p.weight_torque);
       p.weight_jerk = w.child("jerk").nonNegative(p.weight_jerk);
     }
     p.max_rounds = opt.child("max_rounds").integer(1, 1000, p.max_rounds);
+    if (const YamlField r = opt.child("reference"); r.present()) {  // io/scenario_tracking.hpp
+      if (r.node().IsScalar()) {
+        p.reference = r.oneOf({"posture"});
+      } else {
+        auto motion = std::make_shared<ScenarioMotion>();
+        readMotion(r, base, *motion);
+        if (motion->source == MotionSource::Optimized) r.fail("expected generated or csv (a given motion), not optimized");
+        p.reference = "motion";
+        p.reference_motion = std::move(motion);
+      }
+    }
+    checkReferenceWeight(opt, p);
   } else if (g.present()) {
     m.source = MotionSource::Generated;
     GeneratedMotionParams& p = m.generated;

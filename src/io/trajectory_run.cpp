@@ -9,6 +9,7 @@
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/csv.hpp"
+#include "contacto/io/scenario_tracking.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/joint_motion.hpp"
@@ -65,7 +66,8 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   const Eigen::Isometry3d rootPose =
       linkPoseFromUrdfRoot(model, rootSurface.link, base.reference_posture, s.robot.base_pose);
   TrajectoryRun run;
-  const TrajectorySettings settings = trajectorySettings(s);
+  TrajectorySettings settings = trajectorySettings(s);
+  settings.tracking = trackingSettings(s, model, FixedRoot(model, rootSurface.link, rootPose), base.reference_posture);
   try {
     run.setup = std::make_shared<TrajectorySetup>(model, FixedRoot(model, rootSurface.link, rootPose), base.contacts,
                                                   base.reference_posture, settings);

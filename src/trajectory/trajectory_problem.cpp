@@ -100,6 +100,7 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   Eigen::VectorXd y(3 * k);
   contacts.fed.particularForces(df, y);
   initialForce = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
+  validateTracking(*this);  // reference cost and pose goals (tracking.hpp)
 }
 
 // ---- evaluation ---------------------------------------------------------------------------------
@@ -756,6 +757,7 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   problem_->addConstraintSet(std::make_unique<EndRows>(evaluation_));
   problem_->addCostTerm(std::make_unique<EffortCost>(evaluation_));
   if (s.settings.weight_jerk > 0.0) problem_->addCostTerm(std::make_unique<JerkCost>(evaluation_));
+  addTrackingComponents(*problem_, evaluation_);  // reference cost, pose goals (tracking.hpp)
   problem_->finalize();
   return *problem_;
 }

@@ -6,6 +6,7 @@
 // (scenario_problem.hpp), with messages naming the same field paths.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,20 @@ struct CsvMotionParams {
   int max_control_points = 2000;  ///< fit: cap of the automatic knot refinement
 };
 
+struct ScenarioMotion;
+
+/// motion.optimized.goals.poses[i]: a link point's pose at a time (io/scenario_tracking.hpp).
+struct PoseGoalParams {
+  std::string link;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< in the link frame [m]
+  double time = 0.0;                                ///< [s], in [0, duration]
+  std::optional<Eigen::Vector3d> position;          ///< world target [m] ...
+  std::optional<Eigen::Vector3d> offset;            ///< ... or the point's start position + offset
+  std::optional<Eigen::Quaterniond> orientation;    ///< world target of the link frame (w, x, y, z)
+  double position_tolerance = 1e-3;                 ///< [m] per axis
+  double orientation_tolerance = 1e-2;              ///< [rad] per rotation-vector component
+};
+
 /// motion.optimized: the motion is a variable of the trajectory optimization (docs/scenarios.md,
 /// trajectory_problem.hpp); the initial guess is the reference posture held still.
 struct OptimizedMotionParams {
@@ -78,6 +93,12 @@ struct OptimizedMotionParams {
   double velocity_scale = 1.0, torque_scale = 1.0;  ///< limit = scale * URDF limit
   double weight_force = 1.0, weight_torque = 0.1, weight_jerk = 1e-4;
   int max_rounds = 30;            ///< exchange rounds
+  /// The reference of the cost w_ref int |q - q_ref|^2 (weights.reference > 0): "none", "posture"
+  /// (the robot's posture held still) or "motion" (reference: {generated: ...} or {csv: ...}).
+  std::string reference = "none";
+  std::shared_ptr<const ScenarioMotion> reference_motion;
+  double weight_reference = 0.0;
+  std::vector<PoseGoalParams> pose_goals;
 };
 
 struct ScenarioMotion {

@@ -53,6 +53,7 @@
 #include "contacto/trajectory/interval_derivatives.hpp"
 #include "contacto/trajectory/interval_forces.hpp"
 #include "contacto/trajectory/trajectory_check.hpp"
+#include "contacto/trajectory/tracking.hpp"
 
 namespace contacto {
 
@@ -83,6 +84,7 @@ struct TrajectorySettings {
   TrajectoryHessian hessian = TrajectoryHessian::GaussNewton;
   sip::ExchangeSettings exchange;
   nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
+  TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
 };
 
 /// Everything that does not change during the solve (built once; shared by the components).

@@ -1,0 +1,63 @@
+#include "contacto/io/trajectory_figures.hpp"
+
+#include <cmath>
+
+#include "contacto/core/atomic_file.hpp"
+#include "contacto/io/csv.hpp"
+#include "contacto/io/json_file.hpp"
+#include "contacto/model/data.hpp"
+#include "contacto/model/kinematics.hpp"
+
+namespace contacto::io {
+
+const std::vector<std::string>& trajectoryFigureFiles() {
+  static const std::vector<std::string> files{"torque_ratio.png", "com_drift.png"};
+  return files;
+}
+
+ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector<double>& times,
+                                     const std::filesystem::path& plot_script, bool draw,
+                                     std::shared_ptr<FigureResult> figures) {
+  return [&run, times, plot_script, draw, figures](const std::filesystem::path& tmp, nlohmann::json& report) {
+    const TrajectorySetup& s = *run.setup;
+    const double T = run.trajectory.duration;
+    CsvTable com;
+    com.columns = {"t", "com.x", "com.y", "com.z"};
+    com.values.resize(static_cast<Eigen::Index>(times.size()), 4);
+    Data<double> d(s.model);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(std::min(1.0, times[i] / T)));
+      com.values(static_cast<Eigen::Index>(i), 0) = times[i];
+      com.values.row(static_cast<Eigen::Index>(i)).tail<3>() = centerOfMass(s.model, d).transpose();
+    }
+    writeFileAtomically(tmp / "com.csv", [&](std::ostream& out) { writeCsv(out, com); });
+    nlohmann::json limits = nlohmann::json::object();
+    if (s.settings.limits.torques)
+      for (int c = 0; c < s.nq; ++c) {
+        const double lim = s.settings.limits.torque_scale * s.model.effortLimits()[c];
+        if (std::isfinite(lim) && lim > 0.0) limits[s.model.jointNames()[static_cast<std::size_t>(c)]] = lim;
+      }
+    report["trajectory"]["torque_limits_nm"] = limits;
+    // The points of each non-root surface the drift rows hold (the others follow rigidly).
+    nlohmann::json held = nlohmann::json::object();
+    for (Eigen::Index i = 0; i < s.contactSet.surfaceCount(); ++i)
+      if (i != s.contactSet.rootIndex()) held[s.contactSet.surface(i).name] = driftCheckPoints(s.contactSet.surface(i));
+    report["trajectory"]["held_points"] = held;
+    FigureResult r;
+    if (draw) {
+      // The script needs report.json's trajectory entries: write the report as it is now.
+      writeJson(tmp / "report.json", report);
+      r = makeFigures(plot_script, tmp, {}, trajectoryFigureFiles());
+      nlohmann::json& f = report["figures"];
+      const bool before = f.contains("made") && f["made"].is_boolean() && f["made"].get<bool>();
+      for (const std::string& file : r.files) f["files"].push_back(file);
+      f["made"] = before && r.made;
+      if (!r.made) f["note"] = f.value("note", std::string()).empty() ? r.note : f["note"].get<std::string>() + "; " + r.note;
+    } else {
+      r.note = "figures disabled (output.figures: false)";
+    }
+    if (figures) *figures = r;
+  };
+}
+
+}  // namespace contacto::io
