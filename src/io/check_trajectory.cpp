@@ -8,6 +8,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/io/json_file.hpp"
+#include "contacto/io/scenario_tracking.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/fixed_root.hpp"
 #include "contacto/model/kinematics.hpp"
@@ -218,7 +219,8 @@ void checkTrajectoryOutputs(const TrajectoryCheckInput& in, const std::function<
 
   // ---- torques.csv against the inverse dynamics, from forces.csv's points and forces ----
   const fs::path torquesFile = in.dir / "torques.csv";
-  const CsvTable torques = readCsv(torquesFile);
+  if (!in.torques) throw InputError(torquesFile.string() + ": missing (an optimized motion's output has its joint torques)");
+  const CsvTable& torques = *in.torques;
   std::vector<std::string> columns{"t"};
   for (const std::string& j : model.jointNames()) columns.push_back(j);
   if (torques.columns != columns)
@@ -386,6 +388,41 @@ void checkTrajectoryOutputs(const TrajectoryCheckInput& in, const std::function<
     throw InputError(rp + ": trajectory.torque_limits_nm: " + std::to_string(listed.size()) + " joints, expected " +
                      std::to_string(finite) + " (the joints with an enforced torque limit)");
   agreement("report.json torque_limits_nm [N m]", limitDiff, 1e-12 * largest);
+
+  // Pose goals (motion.optimized.goals.poses): the errors at their times from the motion.
+  const std::vector<PoseGoal> goals = poseGoals(sc, model, root, motion.evaluate(motion.t0()));
+  const nlohmann::json& reportedGoals = requireField(rt, "pose_goals", rp, "trajectory");
+  if (!reportedGoals.is_array() || reportedGoals.size() != goals.size())
+    throw InputError(rp + ": trajectory.pose_goals: expected a list of " + std::to_string(goals.size()) +
+                     " goals (motion.optimized.goals.poses)");
+  bool goalsPassed = true;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    PoseGoal g = goals[i];
+    g.s = motion.t0() + g.s * T;  // the real-time motion's parameter
+    const PoseGoalError e = poseGoalErrorAt(model, root, motion, g);
+    const std::string path = "trajectory.pose_goals[" + std::to_string(i) + "]";
+    const std::string name = "pose goal " + std::to_string(i) + " (" + g.link + ")";
+    const auto row = [&](const std::string& what, const char* key, double recomputed, double limit) {
+      CheckRow r{name + " " + what, reportNumber(reportedGoals[i], key, rp, path), recomputed, kNaN, limit, "ok", true};
+      const bool same = std::abs(r.reported - recomputed) <= tol.length;
+      const bool within = recomputed <= limit;
+      goalsPassed = goalsPassed && within;
+      if (!same || !within) {
+        r.ok = false;
+        r.verdict = !within ? format("violates the tolerance (%.6g vs %.6g)", recomputed, limit)
+                            : "report.json disagrees with the recomputation";
+      }
+      add(r, !same);
+    };
+    row("position error [m]", "position_error_m", e.position, g.position_tolerance * (1.0 + 1e-6));
+    if (g.orientation) row("orientation error [rad]", "orientation_error_rad", e.orientation, g.orientation_tolerance * (1.0 + 1e-6));
+  }
+  const nlohmann::json& rgoals = requireField(rdc, "pose_goals_passed", rp, "dense_check");
+  if (!rgoals.is_boolean()) throw InputError(rp + ": dense_check.pose_goals_passed: expected true or false");
+  add(CheckRow{"report.json dense_check.pose_goals_passed", rgoals.get<bool>() ? 1.0 : 0.0, goalsPassed ? 1.0 : 0.0, kNaN,
+               kNaN, rgoals.get<bool>() == goalsPassed ? "ok" : "report.json disagrees with the recomputation",
+               rgoals.get<bool>() == goalsPassed},
+      true);
 
   const bool passed = violation <= tol.joint_limit && lim.velocity_ratio <= tol.ratio_limit &&
                       (!p.torque_limits || denseRatio <= tol.ratio_limit) &&

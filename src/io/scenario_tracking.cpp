@@ -83,6 +83,13 @@ TrackingSettings trackingSettings(const Scenario& s, const Model& model, const F
     for (double& u : knots) u = u == m.t1() ? 1.0 : (u - m.t0()) / T;  // the clamped end exactly 1
     t.reference = BSpline(m.degree(), std::move(knots), m.controlPoints());
   }
+  t.poses = poseGoals(s, model, root, q0);
+  return t;
+}
+
+std::vector<PoseGoal> poseGoals(const Scenario& s, const Model& model, const FixedRoot& root, const Eigen::VectorXd& q0) {
+  const OptimizedMotionParams& p = s.motion.optimized;
+  std::vector<PoseGoal> out;
   Data<double> d(model);
   forwardKinematics(model, root, d, q0);
   for (std::size_t i = 0; i < p.pose_goals.size(); ++i) {
@@ -97,9 +104,9 @@ TrackingSettings trackingSettings(const Scenario& s, const Model& model, const F
     goal.orientation = g.orientation;
     goal.position_tolerance = g.position_tolerance;
     goal.orientation_tolerance = g.orientation_tolerance;
-    t.poses.push_back(std::move(goal));
+    out.push_back(std::move(goal));
   }
-  return t;
+  return out;
 }
 
 }  // namespace contacto::io

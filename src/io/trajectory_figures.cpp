@@ -7,6 +7,8 @@
 #include "contacto/io/json_file.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/kinematics.hpp"
+#include "contacto/trajectory/spline_costs.hpp"
+#include "contacto/trajectory/tracking.hpp"
 
 namespace contacto::io {
 
@@ -43,6 +45,37 @@ ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector
     for (Eigen::Index i = 0; i < s.contactSet.surfaceCount(); ++i)
       if (i != s.contactSet.rootIndex()) held[s.contactSet.surface(i).name] = driftCheckPoints(s.contactSet.surface(i));
     report["trajectory"]["held_points"] = held;
+    // Tracking (trajectory/tracking.hpp): each pose goal's error at the solution, the reference cost.
+    const TrackingSettings& tracking = s.settings.tracking;
+    nlohmann::json goals = nlohmann::json::array();
+    bool goalsPassed = true;
+    for (const PoseGoal& g : tracking.poses) {
+      const PoseGoalError e = poseGoalErrorAt(s.model, s.root, *run.trajectory.q, g);
+      const bool ok = e.position <= g.position_tolerance * (1.0 + 1e-6) &&
+                      (!g.orientation || e.orientation <= g.orientation_tolerance * (1.0 + 1e-6));
+      goalsPassed = goalsPassed && ok;
+      nlohmann::json j = {{"link", g.link},
+                          {"point", {g.point.x(), g.point.y(), g.point.z()}},
+                          {"time_s", g.s * T},
+                          {"target_position", {g.position.x(), g.position.y(), g.position.z()}},
+                          {"position_error_m", e.position},
+                          {"position_tolerance_m", g.position_tolerance},
+                          {"passed", ok}};
+      if (g.orientation) {
+        j["target_orientation_wxyz"] = {g.orientation->w(), g.orientation->x(), g.orientation->y(), g.orientation->z()};
+        j["orientation_error_rad"] = e.orientation;
+        j["orientation_tolerance_rad"] = g.orientation_tolerance;
+      }
+      goals.push_back(j);
+    }
+    report["trajectory"]["pose_goals"] = goals;
+    if (tracking.weight_reference > 0.0)
+      report["trajectory"]["reference_cost"] = tracking.weight_reference *
+          SplineQuadraticCost::reference(*run.trajectory.q, trackingReference(s), Eigen::VectorXd::Ones(s.nq))
+              .value(run.trajectory.q->controlPoints(), T);
+    nlohmann::json& dc = report["dense_check"];
+    dc["pose_goals_passed"] = goalsPassed;
+    dc["passed"] = dc.value("passed", false) && goalsPassed;
     FigureResult r;
     if (draw) {
       // The script needs report.json's trajectory entries: write the report as it is now.

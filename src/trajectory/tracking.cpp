@@ -213,6 +213,17 @@ void addTrackingComponents(nlp::Problem& problem, TrajectoryEvaluation& evaluati
   if (!t.poses.empty()) problem.addConstraintSet(std::make_unique<PoseGoalRows>(evaluation));
 }
 
+PoseGoalError poseGoalErrorAt(const Model& model, const FixedRoot& root, const BSpline& q, const PoseGoal& goal) {
+  Data<double> d(model);
+  forwardKinematics(model, root, d, q.evaluate(goal.s));
+  const Pose<double> pose = framePose(model, d, model.linkIndex(goal.link));
+  PoseGoalError e;
+  e.position = (pose.translation + pose.rotation * goal.point - goal.position).cwiseAbs().maxCoeff();
+  if (goal.orientation)
+    e.orientation = rotationLog(pose.rotation * goal.orientation->toRotationMatrix().transpose()).cwiseAbs().maxCoeff();
+  return e;
+}
+
 Eigen::VectorXd poseGoalError(const TrajectoryEvaluation& evaluation, const PoseGoal& goal) {
   const TrajectorySetup& s = evaluation.setup();
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();

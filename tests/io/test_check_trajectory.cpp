@@ -3,8 +3,9 @@
 //  - the URDF-tree inverse dynamics the check uses agrees with the solver's re-rooted backward pass
 //    (model/joint_torques.hpp), two independent routes, on HRP-2 and JVRC-1 (mimic fingers) at
 //    random states with Newton–Euler-consistent forces, and its root rows vanish;
-//  - one real `contacto solve examples/hrp2_squat_trajopt.yaml` (shared by the tests below): check
-//    passes with every trajectory row; a tampered torques.csv and a motion whose held foot moves
+//  - one real `contacto solve examples/hrp2_squat_reach_trajopt.yaml` (the squat with a pose goal
+//    and a reference cost; shared by the tests below): check passes with every trajectory row; a
+//    tampered torques.csv, a motion whose held foot moves and a pose goal the motion does not reach
 //    are reported with a clear failure line (exit 6); a missing torques.csv is bad input (exit 2);
 //  - the figures exist, are PNGs, and have the expected panels; the script on a synthetic folder.
 #include <gtest/gtest.h>
@@ -121,7 +122,7 @@ class TrajectoryOutputs : public ::testing::Test {
     contacto::testing::CliOptions o;
     o.unprivileged_in = dir_;
     solve_ = new contacto::testing::CliResult(contacto::testing::runCli(
-        "solve " + quote((contacto::testing::examplesDir() / "hrp2_squat_trajopt.yaml").string()) + " --out " +
+        "solve " + quote((contacto::testing::examplesDir() / "hrp2_squat_reach_trajopt.yaml").string()) + " --out " +
             quote((dir_->path / "out").string()) + " --quiet",
         o));
   }
@@ -175,10 +176,11 @@ TEST_F(TrajectoryOutputs, CheckRecomputesEveryTrajectoryQuantityAndPasses) {
                           "max torque ratio |tau| / limit", "max joint limit violation [rad]",
                           "max velocity ratio |q'| / limit", "max contact drift [m]", "CoM goal error [m]",
                           "com.csv vs forward kinematics [m]", "report.json dense_check.trajectory_passed",
-                          "duration vs the scenario's (fixed) [s]"}) {
+                          "duration vs the scenario's (fixed) [s]", "pose goal 0 (LARM_LINK6) position error [m]",
+                          "report.json dense_check.pose_goals_passed", "drift of every surface point (CSV) [m]"}) {
     const std::string line = verdictOf(c.out, row);
     EXPECT_FALSE(line.empty()) << "no row '" << row << "'";
-    EXPECT_NE(line.find(" ok"), std::string::npos) << line;
+    EXPECT_TRUE(line.find(" ok") != std::string::npos || line.find(" info:") != std::string::npos) << line;
   }
 }
 
@@ -212,6 +214,22 @@ TEST_F(TrajectoryOutputs, AHeldFootThatMovesIsReported) {
   EXPECT_EQ(c.code, 6) << c.all();
   const std::string line = verdictOf(c.out, "max contact drift [m]");
   EXPECT_NE(line.find("violates the limit"), std::string::npos) << c.out;
+}
+
+TEST_F(TrajectoryOutputs, APoseGoalTheMotionMissesIsReported) {
+  // The goal moved by 1 cm in the scenario solution.json embeds (what check rebuilds from).
+  const fs::path d = copy("moved_goal");
+  nlohmann::json sol = io::readJson(d / "solution.json");
+  std::string yaml = sol["scenario_yaml"].get<std::string>();
+  const std::string from = "offset: [0.10, 0.0, 0.05]";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "offset: [0.11, 0.0, 0.05]");
+  sol["scenario_yaml"] = yaml;
+  io::writeJson(d / "solution.json", sol);
+  const auto c = check(d);
+  EXPECT_EQ(c.code, 6) << c.all();
+  const std::string line = verdictOf(c.out, "pose goal 0 (LARM_LINK6) position error [m]");
+  EXPECT_NE(line.find("violates the tolerance"), std::string::npos) << c.out;
 }
 
 TEST_F(TrajectoryOutputs, MissingTorquesFileIsBadInput) {

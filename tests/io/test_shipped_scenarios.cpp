@@ -135,6 +135,13 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     EXPECT_LE(tc.max_velocity_limit_ratio, 1.0 + 1e-6);
     EXPECT_LE(tc.max_torque_limit_ratio, 1.0 + 1e-4);
     EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance * (1.0 + 1e-3));
+    for (const PoseGoal& g : st.settings.tracking.poses) {  // goals.poses, by forward kinematics
+      const PoseGoalError e = poseGoalErrorAt(st.model, st.root, *run.trajectory.q, g);
+      std::cout << "  pose goal " << g.link << ": position error " << e.position << " m (tolerance "
+                << g.position_tolerance << "), orientation error " << e.orientation << " rad\n";
+      EXPECT_LE(e.position, g.position_tolerance * (1.0 + 1e-6)) << g.link;
+      if (g.orientation) EXPECT_LE(e.orientation, g.orientation_tolerance * (1.0 + 1e-6)) << g.link;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 1);

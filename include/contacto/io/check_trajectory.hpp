@@ -44,8 +44,9 @@ struct TrajectoryCheckInput {
   std::vector<double> times;  ///< output times (the rows of the CSV files)
   const nlohmann::json* report = nullptr;
   std::string report_file;
-  const CsvTable* forces = nullptr;  ///< forces.csv (its shape already checked)
-  std::filesystem::path dir;         ///< torques.csv and com.csv are read from here
+  const CsvTable* forces = nullptr;   ///< forces.csv (its shape already checked)
+  const CsvTable* torques = nullptr;  ///< torques.csv as loadSolutionFolder read it (null: absent)
+  std::filesystem::path dir;          ///< com.csv is read from here
 };
 
 /// Tolerances of the trajectory comparisons (stated in docs/scenarios.md, "contacto check").

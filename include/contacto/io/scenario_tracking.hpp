@@ -31,4 +31,8 @@ void checkReferenceWeight(const YamlField& optimized, const OptimizedMotionParam
 TrackingSettings trackingSettings(const Scenario& scenario, const Model& model, const FixedRoot& root,
                                   const Eigen::VectorXd& q0);
 
+/// The pose goals alone (trackingSettings' part; `contacto check` recomputes them).
+std::vector<PoseGoal> poseGoals(const Scenario& scenario, const Model& model, const FixedRoot& root,
+                                const Eigen::VectorXd& q0);
+
 }  // namespace contacto::io

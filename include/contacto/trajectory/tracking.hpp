@@ -21,6 +21,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "contacto/model/fixed_root.hpp"
+#include "contacto/model/model.hpp"
 #include "contacto/spline/bspline.hpp"
 
 namespace contacto {
@@ -59,6 +61,13 @@ BSpline trackingReference(const TrajectorySetup& setup);
 /// Adds the reference cost (when weight_reference > 0) and the pose-goal rows (when any) to a
 /// round's problem. The components read the joint spline from `evaluation`.
 void addTrackingComponents(nlp::Problem& problem, TrajectoryEvaluation& evaluation);
+
+/// Max-norm errors of a pose goal on a joint spline in normalized time (exact forward kinematics):
+/// position max_axis |p - p*| [m], orientation max_component |log(R R*^T)| [rad] (0 without a target).
+struct PoseGoalError {
+  double position = 0.0, orientation = 0.0;
+};
+PoseGoalError poseGoalErrorAt(const Model& model, const FixedRoot& root, const BSpline& q, const PoseGoal& goal);
 
 /// The pose error of goal g at the current joint spline of `evaluation`: [p - p*; log(R R*^T)]
 /// (3 or 6 values), as the rows hold it.
