@@ -8,7 +8,7 @@
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
 #   ONLY=certify ./scripts/results.sh     only the listed stages (comma-separated: sec2, compare,
 #                                         frontier_mu, frontier_scale, frontier_mu_rerun, scaling,
-#                                         certify), then the figures and docs/results.md from all
+#                                         certify, trajectory), then the figures and docs/results.md from all
 #                                         the raw tables present; run.json keeps the other stages'
 #                                         entries and records which stages this run redid
 #
@@ -132,6 +132,23 @@ if want certify; then
 echo "== certificate (contacto certify): every shipped scenario, K = 3 / 5 / 7, pieces, tightness, the mu frontier"
 "$PY" "$ROOT/scripts/certify_study.py" "$CLI" "$ROOT/examples" "$OUT/certify" "$OUT/frontier_mu/frontier_mu.csv" > /dev/null
 stage certify
+fi
+
+if want trajectory; then
+echo "== trajectory optimization (motion.optimized): solve, then contacto check, per shipped example"
+mkdir -p "$OUT/trajectory"
+for f in "$ROOT"/examples/*_trajopt.yaml; do
+  name=$(basename "$f" .yaml)
+  start=$(date +%s.%N)
+  set +e
+  /usr/bin/time -f "%U %S %e" -o "$OUT/trajectory/$name.time" "$CLI" solve "$f" --out "$OUT/trajectory/$name" --quiet \
+    > "$OUT/trajectory/$name.solve.txt" 2>&1
+  echo "exit $?" >> "$OUT/trajectory/$name.solve.txt"
+  "$CLI" check "$OUT/trajectory/$name" > "$OUT/trajectory/$name.check.txt" 2>&1
+  echo "exit $?" >> "$OUT/trajectory/$name.check.txt"
+  set -e
+done
+stage trajectory
 fi
 
 IFS=,

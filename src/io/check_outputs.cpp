@@ -10,6 +10,7 @@
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
+#include "contacto/io/check_trajectory.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/io/scenario.hpp"
@@ -299,6 +300,10 @@ OutputCheck checkOutputDirectory(const fs::path& dir) {
   const DenseCheck dc = denseCheck(evaluator, f.input, result, times);
   out.dense_samples = dc.samples;
   compareDenseCheck(f, dc, csv, weight, check);
+  if (f.scenario.motion.source == MotionSource::Optimized)  // the motion's own check (io/check_trajectory.hpp)
+    checkTrajectoryOutputs({&f.scenario, &f.input, &evaluator, f.intervals, times, &f.report, f.report_file, &f.forces,
+                            f.torques ? &*f.torques : nullptr, dir},
+                           [&](CheckRow row, bool agreement) { check.add(std::move(row), agreement); });
 
   const bool solved = nlp::isSolved(status);
   check.add(CheckRow{"status (must be solved)", kNaN, kNaN, kNaN, kNaN, solved ? out.status : "not solved: " + out.status,

@@ -115,6 +115,14 @@ RebuiltRun rebuildRunFromFiles(const OutputFiles& f) {
                        "] is not an interval of the motion's time range");
     intervals.emplace_back(a, b);
   }
+  if (scenario.motion.source == MotionSource::Optimized && !intervals.empty()) {
+    // The optimized forces' spline has one knot span per interval (io/trajectory_run.cpp), not
+    // forces.control_points; the intervals are the trajectory problem's.
+    input.settings.force_control_points = force_spline.numControlPoints();
+    input.settings.interval_boundaries.clear();
+    for (const auto& iv : intervals) input.settings.interval_boundaries.push_back(iv.first);
+    input.settings.interval_boundaries.push_back(intervals.back().second);
+  }
   return RebuiltRun{std::move(scenario), std::move(input), std::move(force_spline), std::move(intervals)};
 }
 

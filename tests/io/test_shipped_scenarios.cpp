@@ -150,6 +150,13 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     const Eigen::Vector3d com1 = centerOfMass(st.model, d);
     // IPOPT relaxes bounds by 1e-8 relative (bound_relax_factor): the goal box holds to that.
     EXPECT_LE((com1 - com0 - st.settings.com_offset).cwiseAbs().maxCoeff(), st.settings.com_tolerance + 1e-7);
+    for (const PoseGoal& g : st.settings.tracking.poses) {  // goals.poses, by forward kinematics
+      const PoseGoalError e = poseGoalErrorAt(st.model, st.root, *run.trajectory.q, g);
+      std::cout << "  pose goal " << g.link << ": position error " << e.position << " m (tolerance "
+                << g.position_tolerance << "), orientation error " << e.orientation << " rad\n";
+      EXPECT_LE(e.position, g.position_tolerance * (1.0 + 1e-6)) << g.link;
+      if (g.orientation) EXPECT_LE(e.orientation, g.orientation_tolerance * (1.0 + 1e-6)) << g.link;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 2);  // hrp2_squat_trajopt, jvrc1_squat_trajopt
