@@ -35,20 +35,20 @@ struct Robot {
   explicit Robot(const std::string& name)
       : model(Model::fromUrdfFile(dataFile(name, name + ".urdf"))),
         q0(loadPosture(model, dataFile(name, "halfsitting.yaml"))),
-        rootLink(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
+        root_link(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
     ContactSetOptions o;
     o.mu = 0.7;
     o.root = "RightFoot";
     contacts = std::make_unique<ContactSet>(loadContactSet(dataFile(name, "contacts.yaml"), o));
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation().z() = name == "hrp2" ? 0.648702 : 0.8275;
-    rootPose = linkPoseFromBase(model, model.linkIndex(rootLink), base, q0);
+    root_pose = linkPoseFromBase(model, model.linkIndex(root_link), base, q0);
   }
   Model model;
   Eigen::VectorXd q0;
-  std::string rootLink;
+  std::string root_link;
   std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d rootPose;
+  Eigen::Isometry3d root_pose;
 };
 
 const Robot& robot(int which) {
@@ -63,7 +63,7 @@ std::shared_ptr<TrajectorySetup> squat(const Robot& r, int intervals, int degree
   s.duration = 2.2;
   s.com_offset = Eigen::Vector3d(0, 0, -0.10);
   s.weight_torque = 0.1;
-  return std::make_shared<TrajectorySetup>(r.model, FixedRoot(r.model, r.rootLink, r.rootPose), *r.contacts, r.q0, s);
+  return std::make_shared<TrajectorySetup>(r.model, FixedRoot(r.model, r.root_link, r.root_pose), *r.contacts, r.q0, s);
 }
 
 /// Two points near the start with every variable moved differently.

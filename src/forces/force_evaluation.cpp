@@ -26,7 +26,7 @@ struct ForceEvaluator::Impl {
   Data<double> data;
   std::vector<LinkPoint> links;          // parametrization order
   std::vector<Eigen::Vector3d> inward;   // link frame
-  std::vector<int> outputToParam;        // output (set) order -> parametrization index
+  std::vector<int> output_to_param;        // output (set) order -> parametrization index
   std::vector<std::string> names;        // per output point
   std::vector<int> indices;
   std::vector<double> mus;
@@ -61,7 +61,7 @@ struct ForceEvaluator::Impl {
     for (Eigen::Index s = 0; s < cs.surfaceCount(); ++s) {
       const ContactSurface& surf = cs.surface(s);
       for (Eigen::Index i = 0; i < surf.pointCount(); ++i) {
-        outputToParam.push_back(static_cast<int>(cs.pointOffset(s) + i));
+        output_to_param.push_back(static_cast<int>(cs.pointOffset(s) + i));
         names.push_back(surf.name);
         indices.push_back(static_cast<int>(i));
         mus.push_back(surf.mu);
@@ -97,9 +97,9 @@ struct ForceEvaluator::Impl {
     out.urdf_root_pose = toIsometry(urdfRootPose(m, data));
     out.wrench_df = d;
     out.fed_residual = wrenchResidual(all, f, d);
-    out.points.resize(outputToParam.size());
-    for (std::size_t o = 0; o < outputToParam.size(); ++o) {
-      const auto p = static_cast<std::size_t>(outputToParam[o]);
+    out.points.resize(output_to_param.size());
+    for (std::size_t o = 0; o < output_to_param.size(); ++o) {
+      const auto p = static_cast<std::size_t>(output_to_param[o]);
       PointSample& ps = out.points[o];
       ps.contact = names[o];
       ps.index = indices[o];

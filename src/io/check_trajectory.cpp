@@ -123,12 +123,12 @@ void urdfInverseDynamics(const Model& model, const FixedRoot& root, const Eigen:
   std::vector<Eigen::Vector3d> F(nb, Eigen::Vector3d::Zero()), M(nb, Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < nb; ++b) {
     const Body& body = model.bodies()[b];
-    const Eigen::Vector3d& w = d.angularVelocity[b];
-    const Eigen::Vector3d& wd = d.angularAcceleration[b];
+    const Eigen::Vector3d& w = d.angular_velocity[b];
+    const Eigen::Vector3d& wd = d.angular_acceleration[b];
     const Eigen::Vector3d c = d.com[b];
     // Classical acceleration of the body point at c from the spatial quantities at the origin.
-    const Eigen::Vector3d vc = d.linearVelocity[b] + w.cross(c);
-    const Eigen::Vector3d ac = d.linearAcceleration[b] + wd.cross(c) + w.cross(vc);
+    const Eigen::Vector3d vc = d.linear_velocity[b] + w.cross(c);
+    const Eigen::Vector3d ac = d.linear_acceleration[b] + wd.cross(c) + w.cross(vc);
     const Eigen::Matrix3d Iw = d.rotation[b] * body.inertia * d.rotation[b].transpose();
     F[b] = body.mass * (ac - g);
     M[b] = c.cross(F[b]) + Iw * wd + w.cross(Iw * w);
@@ -140,14 +140,14 @@ void urdfInverseDynamics(const Model& model, const FixedRoot& root, const Eigen:
   }
   // URDF subtrees: children before parents (depth order from body 0, the URDF root).
   std::vector<int> parentEdge(nb, -1);
-  for (std::size_t e = 0; e < model.edges().size(); ++e) parentEdge[model.edges()[e].childBody] = static_cast<int>(e);
+  for (std::size_t e = 0; e < model.edges().size(); ++e) parentEdge[model.edges()[e].child_body] = static_cast<int>(e);
   std::vector<int> depth(nb, -1);
   depth[0] = 0;
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t b = 0; b < nb; ++b)
       if (depth[b] < 0 && parentEdge[b] >= 0) {
-        const int p = depth[model.edges()[static_cast<std::size_t>(parentEdge[b])].parentBody];
+        const int p = depth[model.edges()[static_cast<std::size_t>(parentEdge[b])].parent_body];
         if (p >= 0) depth[b] = p + 1, changed = true;
       }
   }
@@ -164,8 +164,8 @@ void urdfInverseDynamics(const Model& model, const FixedRoot& root, const Eigen:
     const Eigen::Vector3d o = d.translation[b];
     const double t = e.prismatic ? a.dot(F[b]) : a.dot(M[b] - o.cross(F[b]));
     tau[e.coordinate] += e.scale * t;  // a mimic joint's torque acts on its master coordinate
-    F[e.parentBody] += F[b];
-    M[e.parentBody] += M[b];
+    F[e.parent_body] += F[b];
+    M[e.parent_body] += M[b];
   }
   if (root_residual) {
     root_residual->head<3>() = F[0];

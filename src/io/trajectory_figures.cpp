@@ -42,8 +42,8 @@ ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector
     report["trajectory"]["torque_limits_nm"] = limits;
     // The points of each non-root surface the drift rows hold (the others follow rigidly).
     nlohmann::json held = nlohmann::json::object();
-    for (Eigen::Index i = 0; i < s.contactSet.surfaceCount(); ++i)
-      if (i != s.contactSet.rootIndex()) held[s.contactSet.surface(i).name] = driftCheckPoints(s.contactSet.surface(i));
+    for (Eigen::Index i = 0; i < s.contact_set.surfaceCount(); ++i)
+      if (i != s.contact_set.rootIndex()) held[s.contact_set.surface(i).name] = driftCheckPoints(s.contact_set.surface(i));
     report["trajectory"]["held_points"] = held;
     // Tracking (trajectory/tracking.hpp): each pose goal's error at the solution, the reference cost.
     const TrackingSettings& tracking = s.settings.tracking;

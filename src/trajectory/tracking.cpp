@@ -35,7 +35,7 @@ class ReferenceCost final : public nlp::CostTerm {
       : nlp::CostTerm("reference"), e_(e),
         cost_(SplineQuadraticCost::reference(e.jointSpline(), trackingReference(e.setup()),
                                              Eigen::VectorXd::Ones(e.setup().nq))),
-        dP_(e.setup().nq, e.setup().jointControlPoints) {}
+        d_p_(e.setup().nq, e.setup().joint_control_points) {}
   void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   double weight() const { return e_.setup().settings.tracking.weight_reference; }
@@ -46,9 +46,9 @@ class ReferenceCost final : public nlp::CostTerm {
     const TrajectorySetup& s = e_.setup();
     grad.setZero();
     double dT = 0.0;
-    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, dP_, dT);
-    for (int cp = TrajectorySetup::kFixedFront; cp < s.jointControlPoints; ++cp)
-      grad.segment(jointColumn(e_, cp, 0), s.nq) = weight() * dP_.col(cp);
+    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, d_p_, dT);
+    for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
+      grad.segment(jointColumn(e_, cp, 0), s.nq) = weight() * d_p_.col(cp);
   }
   /// Exact and constant: d^2 / dP_{i,c} dP_{j,c} = 2 w T G_0(i, j).
   bool hasHessian() const override { return gaussNewtonHessian(e_); }
@@ -65,7 +65,7 @@ class ReferenceCost final : public nlp::CostTerm {
   void forEachEntry(Visit&& visit) const {
     const TrajectorySetup& s = e_.setup();
     const double factor = 2.0 * weight() * std::pow(s.settings.duration, cost_.exponent());
-    for (int i = TrajectorySetup::kFixedFront; i < s.jointControlPoints; ++i)
+    for (int i = TrajectorySetup::kFixedFront; i < s.joint_control_points; ++i)
       for (int j = TrajectorySetup::kFixedFront; j <= i; ++j) {
         const double g = cost_.gram()(i, j);
         if (g == 0.0) continue;
@@ -75,7 +75,7 @@ class ReferenceCost final : public nlp::CostTerm {
 
   TrajectoryEvaluation& e_;
   SplineQuadraticCost cost_;
-  mutable Eigen::MatrixXd dP_;  // scratch
+  mutable Eigen::MatrixXd d_p_;  // scratch
 };
 
 /// The pose goals' rows: per goal 3 position rows (and 3 orientation rows), bounds +- tolerance.
@@ -90,15 +90,15 @@ class PoseGoalRows final : public nlp::ConstraintSet {
       Goal info;
       info.link = e.setup().model.linkIndex(g.link);
       info.rows = g.orientation ? 6 : 3;
-      info.row0 = rowCount_;
+      info.row0 = row_count_;
       int first = 0;
       e.jointSpline().basisFunctions(g.s, 0, first, basis_);
       info.first = first;
-      rowCount_ += info.rows;
+      row_count_ += info.rows;
       goals_.push_back(info);
     }
-    value_.resize(rowCount_);
-    jacobian_.resize(rowCount_, (e.setup().settings.joint_degree + 1) * e.setup().nq);
+    value_.resize(row_count_);
+    jacobian_.resize(row_count_, (e.setup().settings.joint_degree + 1) * e.setup().nq);
   }
   static Eigen::VectorXd bounds(const TrajectorySetup& s, double sign) {
     std::vector<double> b;
@@ -169,7 +169,7 @@ class PoseGoalRows final : public nlp::ConstraintSet {
   Eigen::VectorXd q_, basis_;
   Eigen::MatrixXd frame_, rows_;
   std::vector<Goal> goals_;
-  Eigen::Index rowCount_ = 0;
+  Eigen::Index row_count_ = 0;
   Eigen::VectorXd value_;
   Eigen::MatrixXd jacobian_;
 };

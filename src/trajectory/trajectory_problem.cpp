@@ -41,8 +41,8 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
                                  const TrajectorySettings& settings_)
     : model(model_),
       root(std::move(root_)),
-      contactSet(std::move(contacts_)),
-      contacts(model_, contactSet, root.rootLinkPose()),
+      contact_set(std::move(contacts_)),
+      contacts(model_, contact_set, root.rootLinkPose()),
       q0(std::move(q0_)),
       settings(settings_),
       nq(model_.nq()) {
@@ -54,23 +54,23 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
   if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
-  jointControlPoints = s.intervals + s.joint_degree;
-  forceControlPoints = s.intervals + s.force_degree;
-  if (jointControlPoints < kFixedFront + 3) throw InputError("trajectory: too few joint control points");
-  knotsQ = BSpline::clampedUniformKnots(s.joint_degree, jointControlPoints, 0.0, 1.0);
-  knotsF = BSpline::clampedUniformKnots(s.force_degree, forceControlPoints, 0.0, 1.0);
+  joint_control_points = s.intervals + s.joint_degree;
+  force_control_points = s.intervals + s.force_degree;
+  if (joint_control_points < kFixedFront + 3) throw InputError("trajectory: too few joint control points");
+  knots_q = BSpline::clampedUniformKnots(s.joint_degree, joint_control_points, 0.0, 1.0);
+  knots_f = BSpline::clampedUniformKnots(s.force_degree, force_control_points, 0.0, 1.0);
   for (int i = 0; i <= s.intervals; ++i) cuts.push_back(static_cast<double>(i) / s.intervals);
   const int k = static_cast<int>(contacts.points.size());
-  forceScale = model.totalMass() * model.gravity().norm() / k;
+  force_scale = model.totalMass() * model.gravity().norm() / k;
 
   Data<double> d(model);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nq);
   const Vector6<double> df = newtonEulerWrench(model, root, d, q0, zero, zero);
-  comTarget = centerOfMass(model, d) + s.com_offset;
+  com_target = centerOfMass(model, d) + s.com_offset;
   // Held points: three per non-root surface (the drift check's points).
-  for (Eigen::Index sfc = 0; sfc < contactSet.surfaceCount(); ++sfc) {
-    if (sfc == contactSet.rootIndex()) continue;
-    const std::vector<int> idx = driftCheckPoints(contactSet.surface(sfc));
+  for (Eigen::Index sfc = 0; sfc < contact_set.surfaceCount(); ++sfc) {
+    if (sfc == contact_set.rootIndex()) continue;
+    const std::vector<int> idx = driftCheckPoints(contact_set.surface(sfc));
     for (int j : idx) {
       // contacts.points is in parametrization order: find the point of surface sfc, index j.
       int found = -1, count = 0;
@@ -80,24 +80,24 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
           ++count;
         }
       if (found < 0) throw LogicError("trajectory: held point not found");
-      heldPoints.push_back(found);
+      held_points.push_back(found);
     }
   }
-  heldStart.resize(3, static_cast<Eigen::Index>(heldPoints.size()));
-  for (std::size_t h = 0; h < heldPoints.size(); ++h)
-    heldStart.col(static_cast<Eigen::Index>(h)) =
-        pointPosition(model, d, contacts.points[static_cast<std::size_t>(heldPoints[h])]);
+  held_start.resize(3, static_cast<Eigen::Index>(held_points.size()));
+  for (std::size_t h = 0; h < held_points.size(); ++h)
+    held_start.col(static_cast<Eigen::Index>(h)) =
+        pointPosition(model, d, contacts.points[static_cast<std::size_t>(held_points[h])]);
   if (s.limit_method == TrajectoryLimitMethod::Exact)
     for (int c = 0; c < nq; ++c) {
       if (s.limits.positions && (std::isfinite(model.lowerLimits()[c]) || std::isfinite(model.upperLimits()[c])))
-        positionJoints.push_back(c);
+        position_joints.push_back(c);
       const double v = s.limits.velocity_scale * model.velocityLimits()[c];
-      if (s.limits.velocities && std::isfinite(v) && v > 0.0) velocityJoints.push_back(c);
+      if (s.limits.velocities && std::isfinite(v) && v > 0.0) velocity_joints.push_back(c);
     }
   if (s.limits.torques)
     for (int c = 0; c < nq; ++c) {
       const double e = model.effortLimits()[c];
-      if (std::isfinite(e) && e > 0.0) torqueJoints.push_back(c);
+      if (std::isfinite(e) && e > 0.0) torque_joints.push_back(c);
     }
   // Static minimum-norm forces consistent with Newton–Euler at q0: f~ = argmin |Y d_f + Z f~|.
   const int kf = contacts.root_points;
@@ -107,7 +107,7 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   contacts.fed.nullSpaceMatrix(moving, Z);
   Eigen::VectorXd y(3 * k);
   contacts.fed.particularForces(df, y);
-  initialForce = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
+  initial_force = -(Z.transpose() * Z).ldlt().solve(Z.transpose() * y);
   validateTracking(*this);  // reference cost and pose goals (tracking.hpp)
 }
 
@@ -216,13 +216,13 @@ TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluati
           slots_.push_back({i, h, +1}), slots_.push_back({i, h, -1});
         break;
       case TrajectoryFamilyKind::Position:
-        for (int c : s.positionJoints) {
+        for (int c : s.position_joints) {
           if (std::isfinite(s.model.upperLimits()[c])) slots_.push_back({i, c, +1});
           if (std::isfinite(s.model.lowerLimits()[c])) slots_.push_back({i, c, -1});
         }
         break;
       case TrajectoryFamilyKind::Velocity:
-        for (int c : s.velocityJoints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
+        for (int c : s.velocity_joints) slots_.push_back({i, c, +1}), slots_.push_back({i, c, -1});
         break;
     }
   }
@@ -265,7 +265,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
     case TrajectoryFamilyKind::Drift: {
       const int h = slot.item / 3, a = slot.item % 3;
       const double eps = s.settings.drift_tolerance;
-      f.offset = 1.0 + slot.function * s.heldStart(a, h) / eps;
+      f.offset = 1.0 + slot.function * s.held_start(a, h) / eps;
       f.weights[0] = -slot.function / eps;
       break;
     }
@@ -446,9 +446,9 @@ std::vector<std::unique_ptr<TrajectoryFamily>> makeTrajectoryFamilies(Trajectory
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Torque, evaluation));
   if (!evaluation.setup().held_points.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Drift, evaluation));
-  if (!evaluation.setup().positionJoints.empty())
+  if (!evaluation.setup().position_joints.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Position, evaluation));
-  if (!evaluation.setup().velocityJoints.empty())
+  if (!evaluation.setup().velocity_joints.empty())
     f.push_back(std::make_unique<TrajectoryFamily>(TrajectoryFamilyKind::Velocity, evaluation));
   return f;
 }
@@ -482,9 +482,9 @@ class CutRows final : public nlp::ConstraintSet {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       for (auto kind : {TrajectoryFamilyKind::Friction, TrajectoryFamilyKind::Torque, TrajectoryFamilyKind::Drift,
                         TrajectoryFamilyKind::Position, TrajectoryFamilyKind::Velocity})
-        probeFamilies_.push_back(std::make_unique<TrajectoryFamily>(kind, *probe_));
-      rowsOf_.resize(static_cast<std::size_t>(s.intervalCount()));
-      for (std::size_t r = 0; r < rows_.size(); ++r) rowsOf_[static_cast<std::size_t>(rows_[r].slot.interval)].push_back(r);
+        probe_families_.push_back(std::make_unique<TrajectoryFamily>(kind, *probe_));
+      rows_of_.resize(static_cast<std::size_t>(s.intervalCount()));
+      for (std::size_t r = 0; r < rows_.size(); ++r) rows_of_[static_cast<std::size_t>(rows_[r].slot.interval)].push_back(r);
       g0_.resize(qc + fc);
       g1_.resize(qc + fc);
       M_.resize(qc + fc, qc);
@@ -543,18 +543,18 @@ class CutRows final : public nlp::ConstraintSet {
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     if (!probe_) return;
     for (int i = 0; i < e_.setup().intervalCount(); ++i)
-      if (!rowsOf_[static_cast<std::size_t>(i)].empty())
+      if (!rows_of_[static_cast<std::size_t>(i)].empty())
         forEachHessianEntry(i, [&](Eigen::Index, Eigen::Index, Eigen::Index r, Eigen::Index c) { pattern.add(r, c); });
   }
   /// sum_r lambda_r * gradient of row r (local columns: joint then force) from `families`' evaluation.
   void weightedGradient(int i, Eigen::Ref<const Eigen::VectorXd> lambda, bool fromProbe, Eigen::VectorXd& g) const {
     g.setZero();
     const Eigen::Index qc = gq_.size();
-    for (std::size_t r : rowsOf_[static_cast<std::size_t>(i)]) {
+    for (std::size_t r : rows_of_[static_cast<std::size_t>(i)]) {
       const double l = lambda[static_cast<Eigen::Index>(r)];
       if (l == 0.0 || rows_[r].family->linear()) continue;
       const TrajectoryFamily* fam =
-          fromProbe ? probeFamilies_[static_cast<std::size_t>(rows_[r].family->kind())].get() : rows_[r].family;
+          fromProbe ? probe_families_[static_cast<std::size_t>(rows_[r].family->kind())].get() : rows_[r].family;
       fam->rowGradient(rows_[r].slot, rows_[r].cut, gq_, gf_);
       g.head(qc) += l * gq_;
       if (rows_[r].family->dependsOnForces()) g.tail(gf_.size()) += l * gf_;
@@ -567,7 +567,7 @@ class CutRows final : public nlp::ConstraintSet {
     constexpr double kStep = 1e-6;  // rad; forward differences of exact gradients
     Eigen::Index n = 0;
     for (int i = 0; i < e_.setup().intervalCount(); ++i) {
-      if (rowsOf_[static_cast<std::size_t>(i)].empty()) continue;
+      if (rows_of_[static_cast<std::size_t>(i)].empty()) continue;
       weightedGradient(i, lambda, false, g0_);
       const int first = e_.kin(i).basis.first;
       for (Eigen::Index l = 0; l < M_.cols(); ++l) {
@@ -592,8 +592,8 @@ class CutRows final : public nlp::ConstraintSet {
   mutable Eigen::VectorXd gq_, gf_;  // scratch
   // Constraint curvature by differences (ExactByDifferences only).
   std::unique_ptr<TrajectoryEvaluation> probe_;
-  std::vector<std::unique_ptr<TrajectoryFamily>> probeFamilies_;  // by TrajectoryFamilyKind
-  std::vector<std::vector<std::size_t>> rowsOf_;                   // rows of each interval
+  std::vector<std::unique_ptr<TrajectoryFamily>> probe_families_;  // by TrajectoryFamilyKind
+  std::vector<std::vector<std::size_t>> rows_of_;                   // rows of each interval
   mutable Eigen::VectorXd g0_, g1_;                                 // scratch
   mutable Eigen::MatrixXd M_;                                       // scratch
 };

@@ -38,15 +38,15 @@ struct Hrp2 {
     contacts = std::make_unique<ContactSet>(loadContactSet(robotFile("hrp2", "contacts.yaml"), o));
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation().z() = 0.648702;
-    rootPose = linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
+    root_pose = linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
   }
   std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
-    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, "RLEG_LINK5", rootPose), *contacts, q0, s);
+    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, "RLEG_LINK5", root_pose), *contacts, q0, s);
   }
   Model model;
   Eigen::VectorXd q0;
   std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d rootPose;
+  Eigen::Isometry3d root_pose;
 };
 
 /// A reference on its own knots (degree 3, 7 control points), away from q0.

@@ -144,13 +144,13 @@ TEST(TrajectoryProblem, ExactJointLimitFamiliesFindTheTrueMinimumBetweenKnots) {
         double row = 0.0;
         fam->rowValue(sl, c.cut, row);
         EXPECT_NEAR(row, c.margin, 1e-12);
-        if (fam == position && c.margin < worstScan) worstScan = c.margin, argScan = basis.sMid + c.cut.tau;
+        if (fam == position && c.margin < worstScan) worstScan = c.margin, argScan = basis.s_mid + c.cut.tau;
         if (fam == velocity) worstVelocityScan = std::min(worstVelocityScan, c.margin);
       }
       // Dense sampling of the spline on this interval.
       for (int k = 0; k <= 20000; ++k) {
-        const double sig = -basis.halfWidth + 2.0 * basis.halfWidth * k / 20000.0;
-        const double sv = basis.sMid + sig;
+        const double sig = -basis.half_width + 2.0 * basis.half_width * k / 20000.0;
+        const double sv = basis.s_mid + sig;
         if (fam == position) worstSampled = std::min(worstSampled, upper - Q.evaluate(sv)[joint]);
         if (fam == velocity) {
           const double v = s.limits.velocity_scale * hrp2.model.velocityLimits()[joint];
@@ -166,7 +166,7 @@ TEST(TrajectoryProblem, ExactJointLimitFamiliesFindTheTrueMinimumBetweenKnots) {
   EXPECT_NEAR(worstScan, worstSampled, 1e-8);      // and the samples reach it (spacing 5e-6 in s)
   EXPECT_NEAR(worstVelocityScan, worstVelocitySampled, 1e-8);
   // Between knots: the minimum is strictly inside a knot span.
-  const std::vector<double>& knots = setup->knotsQ;
+  const std::vector<double>& knots = setup->knots_q;
   for (double k : knots) EXPECT_GT(std::abs(argScan - k), 1e-3) << k;
   // The convex hull (control points) reports a lower margin than the true one: conservative.
   EXPECT_LT(upper - (upper + 1.0), worstScan - 0.05);
@@ -297,9 +297,9 @@ TEST(TrajectoryProblem, Hrp2SquatHoldsAnActiveVelocityLimitBetweenKnots) {
   std::vector<double> times;
   for (int i = 0; i <= 2200; ++i) times.push_back(std::min(T, i * 1e-3));
   const TrajectoryCheck c =
-      checkTrajectory(hrp2.model, setup->root, setup->contactSet, setup->contacts, Q, *r.ftilde, T, times, s.limits);
+      checkTrajectory(hrp2.model, setup->root, setup->contact_set, setup->contacts, Q, *r.ftilde, T, times, s.limits);
   double atKnots = 0.0;
-  for (double k : setup->knotsQ) {
+  for (double k : setup->knots_q) {
     const Eigen::VectorXd v = Q.evaluate(k, 1) / T;
     for (Eigen::Index j = 0; j < v.size(); ++j)
       atKnots = std::max(atKnots, std::abs(v[j]) / (s.limits.velocity_scale * hrp2.model.velocityLimits()[j]));

@@ -128,7 +128,7 @@ struct TrajectorySetup {
   std::vector<int> torque_joints;  ///< joints with a finite, positive effort limit (when enforced)
   /// Joints whose position (a finite bound) / velocity (finite, positive limit) is held by the exact
   /// families (limit_method Exact and the limit enforced).
-  std::vector<int> positionJoints, velocityJoints;
+  std::vector<int> position_joints, velocity_joints;
   /// Initial f~ (a static, Newton–Euler-consistent minimum-norm distribution at q0), D values.
   Eigen::VectorXd initial_force;
 
