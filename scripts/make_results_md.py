@@ -200,13 +200,21 @@ def trajectory_section(res):
     L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     L.extend(rows)
     L.append("")
+    for name in ("hrp2_squat_trajopt", "hrp2_squat_reach_trajopt"):
+        for fig in ("torque_ratio", "com_drift"):
+            if os.path.exists(os.path.join(tdir, name, fig + ".png")):
+                L.append("![%s %s](results/trajectory/%s/%s.png)\n" % (name, fig, name, fig))
+    L.append("The drift column is the held points' (three per non-root surface, the largest triangle); the "
+             "figures also draw the other corners, which follow rigidly and may move up to three times eps "
+             "(`contacto check` prints them as an information row).\n")
     L.append("Formulations: the trajectory problem holds its semi-infinite families (friction, torque, drift) "
              "only through the exchange on continuous-min Taylor models (include/contacto/trajectory/"
              "trajectory_problem.hpp); sampled and hull are not formulations of the trajectory problem yet, so "
              "the issue's continuous-min vs sampled vs hull comparison for the squat (and how much a sampled "
              "trajectory violates cones, torque or joint limits between samples) is not measured here. "
-             "Joint position and velocity limits are exact in every case (convex-hull bounds on the control "
-             "points).\n")
+             "Joint position and velocity limits are sufficient at every instant (convex-hull bounds on the control "
+             "points in this build; the traj branch adds exact limit families through the exchange and keeps the hull "
+             "as `limits.method: hull`, a comparison still to run here).\n")
     return L
 
 
