@@ -63,7 +63,7 @@ std::shared_ptr<TrajectorySetup> squat(const Robot& r, int intervals, int degree
   s.duration = 2.2;
   s.com_offset = Eigen::Vector3d(0, 0, -0.10);
   s.weight_torque = 0.1;
-  return std::make_shared<TrajectorySetup>(r.model, FixedRoot(r.model, r.rootLink, r.rootPose), *r.contacts, r.q0, s);
+  return std::make_shared<TrajectorySetup>(r.model, FixedRoot(r.model, r.root_link, r.root_pose), *r.contacts, r.q0, s);
 }
 
 /// Two points near the start with every variable moved differently.
