@@ -414,8 +414,8 @@ void checkTrajectoryOutputs(const TrajectoryCheckInput& in, const std::function<
       }
       add(r, !same);
     };
-    row("position error [m]", "position_error_m", e.position, g.position_tolerance * (1.0 + 1e-6));
-    if (g.orientation) row("orientation error [rad]", "orientation_error_rad", e.orientation, g.orientation_tolerance * (1.0 + 1e-6));
+    row("position error [m]", "position_error_m", e.position, g.position_tolerance + tol.goal_relaxation);
+    if (g.orientation) row("orientation error [rad]", "orientation_error_rad", e.orientation, g.orientation_tolerance + tol.goal_relaxation);
   }
   const nlohmann::json& rgoals = requireField(rdc, "pose_goals_passed", rp, "dense_check");
   if (!rgoals.is_boolean()) throw InputError(rp + ": dense_check.pose_goals_passed: expected true or false");

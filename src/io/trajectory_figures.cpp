@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "contacto/core/atomic_file.hpp"
+#include "contacto/io/check_trajectory.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/model/data.hpp"
@@ -51,8 +52,8 @@ ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector
     bool goalsPassed = true;
     for (const PoseGoal& g : tracking.poses) {
       const PoseGoalError e = poseGoalErrorAt(s.model, s.root, *run.trajectory.q, g);
-      const bool ok = e.position <= g.position_tolerance * (1.0 + 1e-6) &&
-                      (!g.orientation || e.orientation <= g.orientation_tolerance * (1.0 + 1e-6));
+      const bool ok = e.position <= g.position_tolerance + TrajectoryCheckTolerances{}.goal_relaxation &&
+                      (!g.orientation || e.orientation <= g.orientation_tolerance + TrajectoryCheckTolerances{}.goal_relaxation);
       goalsPassed = goalsPassed && ok;
       nlohmann::json j = {{"link", g.link},
                           {"point", {g.point.x(), g.point.y(), g.point.z()}},

@@ -10,6 +10,7 @@
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
+#include "contacto/io/check_trajectory.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/scenario_tracking.hpp"
 #include "contacto/model/data.hpp"
@@ -132,7 +133,7 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     comEnd = centerOfMass(s.model, d);
     const double comError = (comEnd - s.com_target).cwiseAbs().maxCoeff();
     const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
-    const bool passed = c.max_joint_limit_violation <= 1e-9 && c.max_velocity_limit_ratio <= ratioLimit &&
+    const bool passed = c.max_joint_limit_violation <= TrajectoryCheckTolerances{}.joint_limit && c.max_velocity_limit_ratio <= ratioLimit &&
                         c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
                         comError <= s.settings.com_tolerance + relax;
     run.check = c;

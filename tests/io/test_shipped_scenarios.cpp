@@ -154,8 +154,8 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
       const PoseGoalError e = poseGoalErrorAt(st.model, st.root, *run.trajectory.q, g);
       std::cout << "  pose goal " << g.link << ": position error " << e.position << " m (tolerance "
                 << g.position_tolerance << "), orientation error " << e.orientation << " rad\n";
-      EXPECT_LE(e.position, g.position_tolerance * (1.0 + 1e-6)) << g.link;
-      if (g.orientation) EXPECT_LE(e.orientation, g.orientation_tolerance * (1.0 + 1e-6)) << g.link;
+      EXPECT_LE(e.position, g.position_tolerance + 1e-7) << g.link;
+      if (g.orientation) EXPECT_LE(e.orientation, g.orientation_tolerance + 1e-7) << g.link;
     }
     ++checked;
   }

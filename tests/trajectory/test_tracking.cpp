@@ -170,12 +170,20 @@ TEST(Tracking, TheRoundsProblemHoldsTheTrackingTerms) {
   const Eigen::VectorXd x = perturbed(ea);
   // The same rows in both (the drift family, one initial cut per slot), the tracking terms in one.
   const auto fa = makeTrajectoryFamilies(ea), fb = makeTrajectoryFamilies(eb);
-  ASSERT_EQ(fa.back()->kind(), TrajectoryFamilyKind::Drift);
-  TrajectorySubproblem sa(ea, {fa.back().get()}), sb(eb, {fb.back().get()});
-  sip::CutSet cuts({fa.back()->slotCount()});
+  auto drift = [](const auto& families) {  // the exact limit families follow it: find it by kind
+    for (const auto& f : families)
+      if (f->kind() == TrajectoryFamilyKind::Drift) return f.get();
+    return static_cast<decltype(families.front().get())>(nullptr);
+  };
+  const auto* da = drift(fa);
+  const auto* db = drift(fb);
+  ASSERT_NE(da, nullptr);
+  ASSERT_NE(db, nullptr);
+  TrajectorySubproblem sa(ea, {da}), sb(eb, {db});
+  sip::CutSet cuts({da->slotCount()});
   std::vector<sip::Cut> initial;
-  fa.back()->initialCuts(x, initial);
-  for (std::size_t slot = 0; slot < initial.size(); ++slot) cuts.add(0, slot, initial[slot], fa.back()->halfWidth(slot));
+  da->initialCuts(x, initial);
+  for (std::size_t slot = 0; slot < initial.size(); ++slot) cuts.add(0, slot, initial[slot], da->halfWidth(slot));
   nlp::Problem& pa = sa.assemble(cuts, x);
   nlp::Problem& pb = sb.assemble(cuts, x);
   EXPECT_EQ(pa.numConstraints(), pb.numConstraints() + 9);
