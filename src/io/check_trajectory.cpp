@@ -369,8 +369,14 @@ void checkTrajectoryOutputs(const TrajectoryCheckInput& in, const std::function<
   agreement("report.json optimized_duration_s [s]", std::abs(duration - T), 1e-12 * std::max(1.0, T));
   const nlohmann::json& free = requireField(rm, "duration_free", rp, "motion");
   if (!free.is_boolean()) throw InputError(rp + ": motion.duration_free: expected true or false");
+  if (free.get<bool>() != p.duration_free)
+    throw InputError(rp + ": motion.duration_free: " + (free.get<bool>() ? "true" : "false") +
+                     ", but the scenario's motion.optimized.duration is " + (p.duration_free ? "free" : "fixed"));
   if (!free.get<bool>())
     agreement("duration vs the scenario's (fixed) [s]", std::abs(T - p.duration), 1e-12 * std::max(1.0, T));
+  else  // IPOPT keeps T within its bounds up to the bound relaxation (1e-8 relative)
+    agreement("duration outside the scenario's [min, max] [s]",
+              std::max({0.0, p.duration_min - T, T - p.duration_max}), 1e-8 * std::max(1.0, T));
 
   // The torque limits the figure draws (report.json trajectory.torque_limits_nm) are the model's.
   const nlohmann::json& rt = reportMap(report, "trajectory", rp, "");

@@ -113,6 +113,26 @@ void readContacts(const YamlField& f, const fs::path& base, ScenarioContacts& c)
   c.scale = f.child("scale").present() ? f.child("scale").numberIn(kMinScale, kMaxScale) : 1.0;
 }
 
+/// motion.optimized.duration: a number (fixed T) or {initial, min, max} (T free in [min, max]).
+void readOptimizedDuration(const YamlField& f, OptimizedMotionParams& p) {
+  if (!f.node().IsMap()) {
+    p.duration = f.positive();
+    if (!(p.duration <= kMaxMotionDuration)) f.expected("a duration <= " + std::to_string(kMaxMotionDuration) + " s");
+    return;
+  }
+  f.requireMap({"initial", "min", "max"});
+  p.duration_free = true;
+  p.duration_min = f.required("min").positive();
+  p.duration_max = f.required("max").positive();
+  p.duration = f.required("initial").positive();
+  if (!(p.duration_max <= kMaxMotionDuration))
+    f.child("max").expected("a duration <= " + std::to_string(kMaxMotionDuration) + " s");
+  if (!(p.duration_min < p.duration_max)) f.child("max").expected("max > min (" + std::to_string(p.duration_min) + " s)");
+  if (!(p.duration >= p.duration_min && p.duration <= p.duration_max))
+    f.child("initial").expected("an initial duration in [min, max] = [" + std::to_string(p.duration_min) + ", " +
+                                std::to_string(p.duration_max) + "] s");
+}
+
 void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
   f.requireMap({"generated", "csv", "optimized"});
   const YamlField g = f.child("generated"), csv = f.child("csv"), opt = f.child("optimized");
@@ -123,13 +143,17 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     OptimizedMotionParams& p = m.optimized;
     opt.requireMap({"duration", "intervals", "degree", "initial_guess", "goals", "limits", "contact_drift", "weights",
                     "max_rounds", "reference"});
-    p.duration = opt.required("duration").positive();
+    readOptimizedDuration(opt.required("duration"), p);
     p.intervals = opt.child("intervals").integer(1, 200, p.intervals);
     p.degree = opt.child("degree").integer(3, 7, p.degree);
     if (opt.child("initial_guess").present()) opt.child("initial_guess").oneOf({"posture"});
     if (const YamlField goals = opt.child("goals"); goals.present()) {
       goals.requireMap({"com_offset", "com_tolerance", "poses"});
-      if (goals.child("poses").present()) p.pose_goals = readPoseGoals(goals.child("poses"), p.duration);
+      if (goals.child("poses").present()) {
+        if (p.duration_free)
+          goals.child("poses").fail("pose goals need a fixed motion.optimized.duration (their times are in seconds)");
+        p.pose_goals = readPoseGoals(goals.child("poses"), p.duration);
+      }
       if (goals.child("com_offset").present()) p.com_offset = Eigen::Vector3d(goals.child("com_offset").vector(3));
       p.com_tolerance = goals.child("com_tolerance").positive(p.com_tolerance);
     }
@@ -144,7 +168,13 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     }
     p.contact_drift = opt.child("contact_drift").positive(p.contact_drift);
     if (const YamlField w = opt.child("weights"); w.present()) {
-      w.requireMap({"force", "torque", "jerk", "reference"});
+      w.requireMap({"force", "torque", "jerk", "reference", "duration"});
+      if (w.child("duration").present()) {
+        p.weight_duration = w.child("duration").nonNegative(0.0);
+        if (!p.duration_free)
+          w.child("duration").fail("a duration weight needs a free duration: give motion.optimized.duration as "
+                                   "{initial: T0, min: T_min, max: T_max}");
+      }
       p.weight_reference = w.child("reference").nonNegative(p.weight_reference);
       p.weight_force = w.child("force").nonNegative(p.weight_force);
       p.weight_torque = w.child("torque").nonNegative(p.weight_torque);

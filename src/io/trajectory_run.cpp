@@ -38,6 +38,10 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.joint_degree = p.degree;
   t.force_degree = s.forces.degree;
   t.duration = p.duration;
+  t.duration_free = p.duration_free;
+  t.duration_min = p.duration_min;
+  t.duration_max = p.duration_max;
+  t.weight_duration = p.weight_duration;
   t.com_offset = p.com_offset;
   t.com_tolerance = p.com_tolerance;
   t.drift_tolerance = p.contact_drift;
@@ -157,7 +161,11 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     m["source"] = "optimized";
     m.erase("file");
     m["optimized_duration_s"] = T;
-    m["duration_free"] = false;
+    m["duration_free"] = s.settings.duration_free;
+    if (s.settings.duration_free) {
+      m["duration_bounds_s"] = {s.settings.duration_min, s.settings.duration_max};
+      m["initial_duration_s"] = s.settings.duration;
+    }
     m["intervals"] = s.intervalCount();
     nlohmann::json t;
     t["families"] = run.trajectory.family_names;

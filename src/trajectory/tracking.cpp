@@ -8,6 +8,7 @@
 #include "contacto/model/kinematics.hpp"
 #include "contacto/motion/whole_body_ik.hpp"
 #include "contacto/nlp/problem.hpp"
+#include "contacto/trajectory/free_duration.hpp"
 #include "contacto/trajectory/goals.hpp"
 #include "contacto/trajectory/spline_costs.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
@@ -40,31 +41,37 @@ class ReferenceCost final : public nlp::CostTerm {
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   double weight() const { return e_.setup().settings.tracking.weight_reference; }
   double value() const override {
-    return weight() * cost_.value(e_.jointSpline().controlPoints(), e_.setup().settings.duration);
+    return weight() * cost_.value(e_.jointSpline().controlPoints(), e_.duration());
   }
   void gradientValues(Eigen::Ref<Eigen::VectorXd> grad) const override {
     const TrajectorySetup& s = e_.setup();
     grad.setZero();
     double dT = 0.0;
-    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, d_p_, dT);
+    cost_.gradient(e_.jointSpline().controlPoints(), e_.duration(), d_p_, dT);
     for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
       grad.segment(jointColumn(e_, cp, 0), s.nq) = weight() * d_p_.col(cp);
+    if (e_.tColumn() >= 0) grad[e_.tColumn()] = weight() * dT;  // the reference in normalized time: c = T (...)
   }
   /// Exact and constant: d^2 / dP_{i,c} dP_{j,c} = 2 w T G_0(i, j).
   bool hasHessian() const override { return gaussNewtonHessian(e_); }
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     forEachEntry([&](Eigen::Index r, Eigen::Index c, double) { pattern.add(r, c); });
+    if (e_.tColumn() >= 0)
+      forEachDurationEntry(e_, cost_, 0.0, d_p_, [&](Eigen::Index r, Eigen::Index c, double) { pattern.add(r, c); });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
     Eigen::Index n = 0;
     forEachEntry([&](Eigen::Index, Eigen::Index, double v) { values[n++] = objective_factor * v; });
+    if (e_.tColumn() >= 0)  // Gauss–Newton in T (free_duration.hpp)
+      forEachDurationEntry(e_, cost_, objective_factor * weight(), d_p_,
+                           [&](Eigen::Index, Eigen::Index, double v) { values[n++] = v; });
   }
 
  private:
   template <class Visit>
   void forEachEntry(Visit&& visit) const {
     const TrajectorySetup& s = e_.setup();
-    const double factor = 2.0 * weight() * std::pow(s.settings.duration, cost_.exponent());
+    const double factor = 2.0 * weight() * std::pow(e_.duration(), cost_.exponent());
     for (int i = TrajectorySetup::kFixedFront; i < s.joint_control_points; ++i)
       for (int j = TrajectorySetup::kFixedFront; j <= i; ++j) {
         const double g = cost_.gram()(i, j);

@@ -19,6 +19,7 @@
 #include "contacto/poly/interval_minimum.hpp"
 #include "contacto/poly/polynomial.hpp"
 #include "contacto/spline/gauss_legendre.hpp"
+#include "contacto/trajectory/free_duration.hpp"
 #include "contacto/trajectory/spline_costs.hpp"
 
 namespace contacto {
@@ -51,6 +52,7 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (s.joint_degree < 3 || s.joint_degree > 7) throw InputError("trajectory: joint degree must be in 3..7");
   if (s.force_degree < 1 || s.force_degree > 7) throw InputError("trajectory: force degree must be in 1..7");
   if (!(s.duration > 0.0) || !std::isfinite(s.duration)) throw InputError("trajectory: duration must be > 0");
+  validateFreeDuration(s);  // free_duration.hpp
   if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
   if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
@@ -127,23 +129,27 @@ TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup
   }
   q_offset_ = 0;
   f_offset_ = s.jointVariables();
+  t_offset_ = s.settings.duration_free ? s.jointVariables() + s.forceVariables() : -1;
+  duration_ = s.settings.duration;
   update(initialPoint());
 }
 
 void TrajectoryEvaluation::link(const nlp::VariableLayout& vars) {
   q_offset_ = vars.block("C_q").offset;
   f_offset_ = vars.block("C_f").offset;
+  t_offset_ = setup_->settings.duration_free ? vars.block("T").offset : -1;
   last_x_.resize(0);  // the next update recomputes (offsets may have moved)
 }
 
 Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
   const TrajectorySetup& s = *setup_;
-  Eigen::VectorXd x(s.jointVariables() + s.forceVariables());
+  Eigen::VectorXd x(s.jointVariables() + s.forceVariables() + s.durationVariables());
   const int nq = s.nq, D = s.contacts.reduced_dimension;
   for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
     x.segment(static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * nq, nq) = P_.col(cp);
   for (int cp = 0; cp < s.force_control_points; ++cp)
     x.segment(s.jointVariables() + static_cast<Eigen::Index>(cp) * D, D) = PF_.col(cp) / s.force_scale;
+  if (s.settings.duration_free) x[x.size() - 1] = s.settings.duration;
   return x;
 }
 
@@ -156,6 +162,7 @@ void TrajectoryEvaluation::setSplines(Eigen::Ref<const Eigen::VectorXd> x) {
   for (int cp = 0; cp < s.force_control_points; ++cp)
     PF_.col(cp) = s.force_scale * x.segment(f_offset_ + static_cast<Eigen::Index>(cp) * D, D);
   F_.setControlPoints(PF_);
+  duration_ = t_offset_ >= 0 ? x[t_offset_] : s.settings.duration;
 }
 
 void TrajectoryEvaluation::expandInterval(int i) {
@@ -163,7 +170,7 @@ void TrajectoryEvaluation::expandInterval(int i) {
   const double sa = s.cuts[static_cast<std::size_t>(i)], sb = s.cuts[static_cast<std::size_t>(i) + 1];
   Kin& kin = *kin_[static_cast<std::size_t>(i)];
   Forces& f = *forces_[static_cast<std::size_t>(i)];
-  expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, s.settings.duration, kin);
+  expandWithDerivatives<K>(s.model, s.root, Q_, sa, sb, duration_, kin);
   forcesWithDerivatives<K>(s.model, s.root, s.contacts, F_, sa, sb, kin, f);
   torquesWithDerivatives<K>(s.model, s.root, f.world_matrix, kin);
 }
@@ -265,7 +272,8 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
     case TrajectoryFamilyKind::Drift: {
       const int h = slot.item / 3, a = slot.item % 3;
       const double eps = s.settings.drift_tolerance;
-      f.offset = 1.0 + slot.function * s.held_start(a, h) / eps;
+      // (1 - margin): the row is the Taylor model of the drift; the margin covers its remainder.
+      f.offset = 1.0 - s.settings.drift_margin + slot.function * s.held_start(a, h) / eps;
       f.weights[0] = -slot.function / eps;
       break;
     }
@@ -276,7 +284,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
     case TrajectoryFamilyKind::Velocity: {  // 1 -+ Q_s / (v_max T)
       const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[slot.item];
       f.offset = 1.0;
-      f.weights[0] = -slot.function / (v * s.settings.duration);
+      f.weights[0] = -slot.function / (v * evaluation_.duration());
       break;
     }
   }
@@ -509,6 +517,7 @@ class CutRows final : public nlp::ConstraintSet {
         if (usesColumn(rows_[r], c)) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
       if (rows_[r].family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
+      if (rows_[r].family->dependsOnDuration()) pattern.add(static_cast<Eigen::Index>(r), e_.tColumn());
     }
   }
   void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
@@ -519,6 +528,7 @@ class CutRows final : public nlp::ConstraintSet {
         if (usesColumn(row, c)) values[n++] = gq_[c];
       if (row.family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
+      if (row.family->dependsOnDuration()) values[n++] = row.family->rowDurationDerivative(row.slot, row.cut);
     }
   }
   // Gauss–Newton strategy: the rows' curvature is neglected (empty Hessian block), or (with
@@ -603,7 +613,7 @@ class VelocityRows final : public nlp::ConstraintSet {
  public:
   struct Row {
     int cp, joint;  // derivative control point i: p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})
-    double factor;  // p / (knot difference) / (v_max T)
+    double factor;  // p / (knot difference) / v_max (the row divides by the current T)
   };
   VelocityRows(TrajectoryEvaluation& e, std::vector<Row> rows)
       : nlp::ConstraintSet("velocity_limits", Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), -1.0),
@@ -619,7 +629,7 @@ class VelocityRows final : public nlp::ConstraintSet {
       for (int c = 0; c < s.nq; ++c) {
         const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[c];
         if (!std::isfinite(v) || !(v > 0.0)) continue;
-        rows.push_back({i, c, p / dk / (v * s.settings.duration)});
+        rows.push_back({i, c, p / dk / v});
       }
     }
     return rows;
@@ -628,9 +638,10 @@ class VelocityRows final : public nlp::ConstraintSet {
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
     const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
+    const double T = e_.duration();
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       const Row& w = rows_[r];
-      g[static_cast<Eigen::Index>(r)] = w.factor * (P(w.joint, w.cp + 1) - P(w.joint, w.cp));
+      g[static_cast<Eigen::Index>(r)] = w.factor / T * (P(w.joint, w.cp + 1) - P(w.joint, w.cp));
     }
   }
   Eigen::Index column(int cp, int joint) const {
@@ -643,13 +654,18 @@ class VelocityRows final : public nlp::ConstraintSet {
       const Row& w = rows_[r];
       if (column(w.cp, w.joint) >= 0) pattern.add(static_cast<Eigen::Index>(r), column(w.cp, w.joint));
       pattern.add(static_cast<Eigen::Index>(r), column(w.cp + 1, w.joint));
+      if (e_.tColumn() >= 0) pattern.add(static_cast<Eigen::Index>(r), e_.tColumn());
     }
   }
   void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
     Eigen::Index n = 0;
+    const double T = e_.duration();
+    const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
     for (const Row& w : rows_) {
-      if (column(w.cp, w.joint) >= 0) values[n++] = -w.factor;
-      values[n++] = w.factor;
+      if (column(w.cp, w.joint) >= 0) values[n++] = -w.factor / T;
+      values[n++] = w.factor / T;
+      // d/dT of factor (P_{i+1} - P_i) / T = -row / T
+      if (e_.tColumn() >= 0) values[n++] = -w.factor / (T * T) * (P(w.joint, w.cp + 1) - P(w.joint, w.cp));
     }
   }
 
@@ -727,14 +743,15 @@ class EffortCost final : public nlp::CostTerm {
         torque_weight_[c] = s.settings.weight_torque / (lim * lim * static_cast<double>(s.torque_joints.size()));
       }
     const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reduced_dimension;
-    local_.resize(qc + fc);
-    H_.resize(qc + fc, qc + fc);
-    G_.resize(qc + fc, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
+    const Eigen::Index n = qc + fc + s.durationVariables();  // local columns: joint, force (, T)
+    local_.resize(n);
+    H_.resize(n, n);
+    G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
-      g0_.resize(qc + fc);
-      g1_.resize(qc + fc);
-      M_.resize(qc + fc, qc);
+      g0_.resize(n);
+      g1_.resize(n);
+      M_.resize(n, qc);
     }
   }
   void linkWithVariables(const nlp::VariableLayout& vars) override {
@@ -750,7 +767,7 @@ class EffortCost final : public nlp::CostTerm {
   template <class Visit>
   void forEachIntegrand(const TrajectoryEvaluation& ev, int only, Visit&& visit) const {
     const TrajectorySetup& s = ev.setup();
-    const double T = s.settings.duration;
+    const double T = ev.duration();
     for (int i = 0; i < s.intervalCount(); ++i) {
       if (only >= 0 && i != only) continue;
       const auto& kin = ev.kin(i);
@@ -761,17 +778,17 @@ class EffortCost final : public nlp::CostTerm {
         if (force_factor_ > 0.0)
           for (std::size_t p = 0; p < F.world.size(); ++p)
             for (int a = 0; a < 3; ++a)
-              visit(i, sig, wg * force_factor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], a * R, true);
+              visit(i, sig, wg * force_factor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], F.world_T[p], a * R);
         for (int c = 0; c < s.nq; ++c)
           if (torque_weight_[c] > 0.0)
-            visit(i, sig, wg * torque_weight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, c * R, true);
+            visit(i, sig, wg * torque_weight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, kin.torque_T, c * R);
       }
     }
   }
   double value() const override {
     double v = 0.0;
-    forEachIntegrand([&](int, double, double w, double y, const Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::Index,
-                         bool) { v += w * y * y; });
+    forEachIntegrand([&](int, double, double w, double y, const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                         const Eigen::VectorXd&, Eigen::Index) { v += w * y * y; });
     return v;
   }
   // Per interval: the local gradient (matrix-vector products on the Jacobian blocks), then one
@@ -789,9 +806,10 @@ class EffortCost final : public nlp::CostTerm {
   /// Gauss–Newton: sum over the quadrature nodes of w * 2 g g^T, g the integrand's gradient w.r.t.
   /// the interval's local columns (exact in the force block, where the integrands are linear).
   bool hasHessian() const override { return gaussNewton(e_); }
-  /// Global column of local column l of interval i (joint columns first, then force columns).
+  /// Global column of local column l of interval i (joint columns first, then force columns, then T).
   Eigen::Index localColumn(int i, Eigen::Index l) const {
     const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    if (l >= qc + e_.forces(i).f_columns) return e_.tColumn();
     return l < qc ? e_.qColumn(i, static_cast<int>(l)) : e_.fColumn(i, static_cast<int>(l - qc));
   }
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
@@ -806,14 +824,18 @@ class EffortCost final : public nlp::CostTerm {
   /// Gradient of interval i's part of the cost w.r.t. its local columns (joint, then force), from `ev`.
   void localGradient(const TrajectoryEvaluation& ev, int i, Eigen::VectorXd& g) const {
     const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
+    const bool freeT = e_.tColumn() >= 0;
+    const double T = ev.duration();
     g.setZero();
     forEachIntegrand(ev, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                Eigen::Index row0, bool) {
+                                const Eigen::VectorXd& JT, Eigen::Index row0) {
       Eigen::Matrix<double, R, 1> c;
       double pw = 1.0;
       for (int m = 0; m <= K; ++m, pw *= sig) c[m] = 2.0 * w * y * pw;
       g.head(qc).noalias() += Jq.middleRows(row0, R).transpose() * c;
-      g.tail(Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale);  // C_f in units of W
+      g.segment(qc, Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale);  // C_f in units of W
+      // d (w y^2) / dT with w proportional to T (dt = T ds): 2 w y y_T + w y^2 / T.
+      if (freeT) g[g.size() - 1] += c.dot(JT.segment(row0, R)) + w * y * y / T;
     });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
@@ -841,18 +863,22 @@ class EffortCost final : public nlp::CostTerm {
       // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve).
       Eigen::Index k = 0;
       const double of = std::max(objective_factor, 0.0);
-      forEachIntegrand(e_, i, [&](int, double sig, double w, double, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                  Eigen::Index row0, bool) {
+      const bool freeT = e_.tColumn() >= 0;
+      const double T = e_.duration();
+      forEachIntegrand(e_, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                                  const Eigen::VectorXd& JT, Eigen::Index row0) {
         Eigen::Matrix<double, R, 1> pw;
         pw[0] = 1.0;
         for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
         const double c = std::sqrt(2.0 * w * of);
         G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
-        G_.col(k).tail(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
+        G_.col(k).segment(qc, Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
+        // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
+        if (freeT) G_(G_.rows() - 1, k) = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
         ++k;
       });
       H_.setZero();
-      H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));
+      if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
       for (Eigen::Index a = 0; a < local_.size(); ++a)
         for (Eigen::Index b = 0; b <= a; ++b) {
           const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
@@ -886,31 +912,37 @@ class JerkCost final : public nlp::CostTerm {
   void linkWithVariables(const nlp::VariableLayout& vars) override { e_.link(vars); }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   double value() const override {
-    return e_.setup().settings.weight_jerk * cost_.value(e_.jointSpline().controlPoints(), e_.setup().settings.duration);
+    return e_.setup().settings.weight_jerk * cost_.value(e_.jointSpline().controlPoints(), e_.duration());
   }
   void gradientValues(Eigen::Ref<Eigen::VectorXd> grad) const override {
     const TrajectorySetup& s = e_.setup();
     grad.setZero();
     double dT = 0.0;
-    cost_.gradient(e_.jointSpline().controlPoints(), s.settings.duration, d_p_, dT);
+    cost_.gradient(e_.jointSpline().controlPoints(), e_.duration(), d_p_, dT);
     for (int cp = TrajectorySetup::kFixedFront; cp < s.joint_control_points; ++cp)
       grad.segment(e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * s.nq, s.nq) =
           s.settings.weight_jerk * d_p_.col(cp);
+    if (e_.tColumn() >= 0) grad[e_.tColumn()] = s.settings.weight_jerk * dT;
   }
   /// Exact and constant: 2 w T^-5 G(i, j) per joint (the Gram matrix of the third derivatives).
   bool hasHessian() const override { return gaussNewton(e_); }
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     forEachEntry([&](Eigen::Index r, Eigen::Index c, double) { pattern.add(r, c); });
+    if (e_.tColumn() >= 0)
+      forEachDurationEntry(e_, cost_, 0.0, d_p_, [&](Eigen::Index r, Eigen::Index c, double) { pattern.add(r, c); });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
     Eigen::Index n = 0;
     forEachEntry([&](Eigen::Index, Eigen::Index, double v) { values[n++] = objective_factor * v; });
+    if (e_.tColumn() >= 0)
+      forEachDurationEntry(e_, cost_, objective_factor * e_.setup().settings.weight_jerk, d_p_,
+                           [&](Eigen::Index, Eigen::Index, double v) { values[n++] = v; });
   }
   template <class Visit>
   void forEachEntry(Visit&& visit) const {
     const TrajectorySetup& s = e_.setup();
     const int F = TrajectorySetup::kFixedFront;
-    const double factor = 2.0 * s.settings.weight_jerk * std::pow(s.settings.duration, cost_.exponent());
+    const double factor = 2.0 * s.settings.weight_jerk * std::pow(e_.duration(), cost_.exponent());
     for (int i = F; i < s.joint_control_points; ++i)
       for (int j = F; j <= i; ++j) {
         const double g = cost_.gram()(i, j);
@@ -947,6 +979,9 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   problem_->addVariableSet(nlp::VariableSet("C_q", lq, uq, x.head(nQ)));
   problem_->addVariableSet(nlp::VariableSet("C_f", Eigen::VectorXd::Constant(nF, -kInf),
                                             Eigen::VectorXd::Constant(nF, kInf), x.segment(nQ, nF)));
+  if (s.settings.duration_free)
+    problem_->addVariableSet(nlp::VariableSet("T", Eigen::VectorXd::Constant(1, s.settings.duration_min),
+                                              Eigen::VectorXd::Constant(1, s.settings.duration_max), x.segment(nQ + nF, 1)));
   std::vector<CutRows::Row> rows;
   for (std::size_t f = 0; f < families_.size(); ++f)
     for (std::size_t slot = 0; slot < families_[f]->slotCount(); ++slot)
@@ -956,6 +991,7 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
     problem_->addConstraintSet(std::make_unique<VelocityRows>(evaluation_, std::move(v)));
   problem_->addConstraintSet(std::make_unique<EndRows>(evaluation_));
   problem_->addCostTerm(std::make_unique<EffortCost>(evaluation_));
+  if (s.settings.duration_free && s.settings.weight_duration > 0.0) problem_->addCostTerm(makeDurationCost(evaluation_));
   if (s.settings.weight_jerk > 0.0) problem_->addCostTerm(std::make_unique<JerkCost>(evaluation_));
   addTrackingComponents(*problem_, evaluation_);  // reference cost, pose goals (tracking.hpp)
   problem_->finalize();
@@ -995,7 +1031,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   evaluation.update(result.exchange.x);
   result.q = evaluation.jointSpline();
   result.ftilde = evaluation.forceSpline();
-  result.duration = setup->settings.duration;
+  result.duration = evaluation.duration();
   return result;
 }
 

@@ -83,7 +83,11 @@ struct PoseGoalParams {
 /// motion.optimized: the motion is a variable of the trajectory optimization (docs/scenarios.md,
 /// trajectory_problem.hpp); the initial guess is the reference posture held still.
 struct OptimizedMotionParams {
-  double duration = 2.2;          ///< T [s] (fixed)
+  double duration = 2.2;          ///< T [s]: fixed, or the initial value of a free duration
+  /// duration: {initial, min, max}: T is a variable in [duration_min, duration_max].
+  bool duration_free = false;
+  double duration_min = 0.0, duration_max = 0.0;
+  double weight_duration = 0.0;   ///< weights.duration: w_T of the cost w_T T [1/s] (free duration)
   int intervals = 11;             ///< knot spans of the joint and force splines (= intervals)
   int degree = 5;                 ///< joint spline degree
   Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  ///< goal: CoM(T) - CoM(0) [m]

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The trajectory optimization problem (issue 12, TRAJECTORY.md): the joint motion, the contact
-/// forces and (later) the duration as variables of one NLP, every semi-infinite constraint held on
+/// forces and (optionally) the duration as variables of one NLP, every semi-infinite constraint held on
 /// every interval through the exchange driver (sip::solveByExchange).
 ///
 /// Variables (nlp::VariableLayout):
@@ -9,7 +9,9 @@
 ///          which is "start at rest from q0" exactly (Q_s(0) = Q_ss(0) = 0 on a clamped spline);
 ///   "C_f"  the f~ control points (D = 3k - 6 each) in units of W = weight / k (so that both
 ///          blocks are O(1) for the L-BFGS Hessian), f = Y d_f(q, q', q'') + Z(q) W C_f (eq. 11).
-/// The duration T is fixed (settings.duration).
+///   "T"    the duration [s], one column, only when settings.duration_free (else T = settings.duration).
+///          Interval boundaries are fixed fractions of T, so the structure does not change with T;
+///          every time-dependent row and cost term has its exact derivative in T (free_duration.hpp).
 ///
 /// Semi-infinite families (one slot per interval and function; rows at the exchange's cuts, each
 /// the truncated order-K Taylor model of the function at the cut's tau, scaled to O(1)):
@@ -88,7 +90,10 @@ struct TrajectorySettings {
   int intervals = 11;      ///< intervals = knot spans of both splines (uniform in normalized time)
   int joint_degree = 5;    ///< degree of Q (>= 3: q''' is integrated)
   int force_degree = 3;    ///< degree of f~
-  double duration = 2.2;   ///< T [s] (fixed)
+  double duration = 2.2;   ///< T [s]: the fixed duration, or the initial value when free
+  /// Duration as a variable (TRAJECTORY.md): T in [duration_min, duration_max] when duration_free.
+  bool duration_free = false;
+  double duration_min = 0.0, duration_max = 0.0;
   Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  ///< CoM(T) - CoM(0) [m]
   double com_tolerance = 1e-3;                           ///< per axis [m]
   double drift_tolerance = 1e-4;                         ///< eps [m] of the non-root surfaces
@@ -96,6 +101,10 @@ struct TrajectorySettings {
   TrajectoryLimitMethod limit_method = TrajectoryLimitMethod::Exact;
   FrictionModel friction = FrictionModel::ExactCone;
   double weight_force = 1.0, weight_torque = 0.0, weight_jerk = 1e-4;
+  double weight_duration = 0.0;  ///< w_T of the cost term w_T T [1/s] (free duration only)
+  /// Drift rows hold (1 - drift_margin) eps on their order-K Taylor model (the exact drift differs
+  /// from the model by the truncation remainder, measured 6.7e-5 eps on the HRP-2 squat).
+  double drift_margin = 1e-3;
   /// Margin tolerance of every family, in its scaled units (friction: fraction of W; torque: of the
   /// limit; drift: of eps).
   double exchange_tolerance = 1e-6;
@@ -133,6 +142,7 @@ struct TrajectorySetup {
   Eigen::VectorXd initial_force;
 
   int intervalCount() const { return static_cast<int>(cuts.size()) - 1; }
+  Eigen::Index durationVariables() const { return settings.duration_free ? 1 : 0; }
   Eigen::Index jointVariables() const { return static_cast<Eigen::Index>(joint_control_points - kFixedFront) * nq; }
   Eigen::Index forceVariables() const {
     return static_cast<Eigen::Index>(force_control_points) * contacts.reduced_dimension;
@@ -147,8 +157,12 @@ class TrajectoryEvaluation {
   explicit TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup> setup);
 
   const TrajectorySetup& setup() const { return *setup_; }
-  /// Offsets of C_q and C_f in x (from the layout: the components call it in linkWithVariables).
+  /// Offsets of C_q, C_f (and T) in x (from the layout: the components call it in linkWithVariables).
   void link(const nlp::VariableLayout& vars);
+  /// T of the current models (x's T column when free, else settings.duration).
+  double duration() const { return duration_; }
+  /// Global column of T, or -1 when the duration is fixed.
+  Eigen::Index tColumn() const { return t_offset_; }
   /// Recomputes every interval at x unless x is the last one. No allocation.
   void update(Eigen::Ref<const Eigen::VectorXd> x);
   /// Global column of local joint column `local` of interval i, or -1 for a fixed control point.
@@ -173,7 +187,8 @@ class TrajectoryEvaluation {
 
  private:
   std::shared_ptr<const TrajectorySetup> setup_;
-  Eigen::Index q_offset_ = 0, f_offset_ = 0;
+  Eigen::Index q_offset_ = 0, f_offset_ = 0, t_offset_ = -1;
+  double duration_ = 1.0;
   BSpline Q_, F_;
   Eigen::MatrixXd P_, PF_;
   std::vector<std::unique_ptr<Kin>> kin_;
@@ -213,6 +228,11 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// Value and gradient w.r.t. the interval's local columns (joint: q_columns, force: f_columns).
   void rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                    Eigen::Ref<Eigen::VectorXd> gf) const;
+  /// d row / d T at fixed C_q, C_f (free_duration.cpp): friction and torque through the inertial
+  /// terms (homogeneous of degree -2 in T), the velocity limits through 1 / T; 0 for the others.
+  double rowDurationDerivative(const Slot& slot, const sip::Cut& cut) const;
+  /// Whether the rows depend on T (always false with a fixed duration).
+  bool dependsOnDuration() const;
   /// Whether the rows depend on C_f.
   bool dependsOnForces() const { return kind_ == TrajectoryFamilyKind::Friction || kind_ == TrajectoryFamilyKind::Torque; }
   /// Whether the rows are linear in x (the joint limits: zero curvature).
