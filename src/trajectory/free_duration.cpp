@@ -42,6 +42,10 @@ void validateFreeDuration(const TrajectorySettings& s) {
     throw InputError("trajectory: the duration weight must be a finite number >= 0");
   if (!(s.drift_margin >= 0.0 && s.drift_margin < 0.5))
     throw InputError("trajectory: the drift margin must be in [0, 0.5)");
+  if (!(s.torque_margin >= 0.0 && s.torque_margin < 0.5))
+    throw InputError("trajectory: the torque margin must be in [0, 0.5)");
+  if (!(s.limit_margin >= 0.0 && s.limit_margin < 1e-2))
+    throw InputError("trajectory: the joint limit margin must be in [0, 0.01)");
   if (!s.duration_free) {
     if (s.weight_duration > 0.0)
       throw InputError("trajectory: a duration weight needs a free duration (bounds min < max)");
@@ -69,10 +73,10 @@ bool TrajectoryFamily::dependsOnDuration() const {
 
 double TrajectoryFamily::rowDurationDerivative(const Slot& slot, const sip::Cut& cut) const {
   if (!dependsOnDuration()) return 0.0;
-  if (kind_ == TrajectoryFamilyKind::Velocity) {  // 1 + (row - 1) with row - 1 proportional to 1 / T
+  if (kind_ == TrajectoryFamilyKind::Velocity) {  // offset + (row - offset), the second term proportional to 1 / T
     double row = 0.0;
     rowValue(slot, cut, row);
-    return (1.0 - row) / evaluation_.duration();
+    return (form(slot, cut).offset - row) / evaluation_.duration();
   }
   // Friction and torque: the linear form of the jets' T-derivatives (at fixed C_q, C_f), at tau.
   const Form f = form(slot, cut);

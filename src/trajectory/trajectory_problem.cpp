@@ -265,7 +265,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
     }
     case TrajectoryFamilyKind::Torque: {
       const double limit = s.settings.limits.torque_scale * s.model.effortLimits()[slot.item];
-      f.offset = 1.0;
+      f.offset = 1.0 - s.settings.torque_margin;  // the Taylor model's remainder, as for the drift
       f.weights[0] = -slot.function / limit;
       break;
     }
@@ -278,12 +278,13 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
       break;
     }
     case TrajectoryFamilyKind::Position:  // q_max - q or q - q_min [rad or m]
-      f.offset = slot.function > 0 ? s.model.upperLimits()[slot.item] : -s.model.lowerLimits()[slot.item];
+      f.offset = (slot.function > 0 ? s.model.upperLimits()[slot.item] : -s.model.lowerLimits()[slot.item]) -
+                 s.settings.limit_margin;
       f.weights[0] = -slot.function;
       break;
     case TrajectoryFamilyKind::Velocity: {  // 1 -+ Q_s / (v_max T)
       const double v = s.settings.limits.velocity_scale * s.model.velocityLimits()[slot.item];
-      f.offset = 1.0;
+      f.offset = 1.0 - s.settings.limit_margin;
       f.weights[0] = -slot.function / (v * evaluation_.duration());
       break;
     }

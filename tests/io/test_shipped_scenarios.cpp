@@ -3,6 +3,7 @@
 // formulations, dense cone margin and normal force >= -1e-6 N (exact functions at 1 kHz plus
 // every interval's critical points). The infeasible example is reported infeasible, with its
 // own formulation and with continuous-min.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -137,7 +138,16 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     EXPECT_LE(tc.max_joint_limit_violation, st.settings.exchange_tolerance + 1e-8);
     EXPECT_LE(tc.max_velocity_limit_ratio, 1.0 + 1e-6);
     EXPECT_LE(tc.max_torque_limit_ratio, 1.0 + 1e-4);
-    EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance * (1.0 + 1e-3));
+    // The drift rows hold (1 - drift_margin) eps on their Taylor model: the exact drift stays within eps.
+    EXPECT_LE(tc.max_contact_drift_m, st.settings.drift_tolerance);
+    if (st.settings.duration_free) {  // hrp2_fast_squat_trajopt: shortened until a limit binds
+      std::cout << "  duration " << run.trajectory.duration << " s in [" << st.settings.duration_min << ", "
+                << st.settings.duration_max << "] from " << st.settings.duration << " s\n";
+      EXPECT_GE(run.trajectory.duration, st.settings.duration_min * (1.0 - 1e-8));
+      EXPECT_LE(run.trajectory.duration, st.settings.duration_max * (1.0 + 1e-8));
+      EXPECT_LT(run.trajectory.duration, st.settings.duration);
+      EXPECT_GE(std::max(tc.max_torque_limit_ratio, tc.max_velocity_limit_ratio), 0.99);  // a limit is active
+    }
     // Rest at both ends, the start posture, and the CoM goal by forward kinematics of the end posture.
     const BSpline& Q = *run.trajectory.q;
     for (double sEnd : {0.0, 1.0})
@@ -159,7 +169,7 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 2);  // hrp2_squat_trajopt, jvrc1_squat_trajopt
+  EXPECT_GE(checked, 4);  // hrp2_squat_trajopt, hrp2_squat_reach_trajopt, jvrc1_squat_trajopt, hrp2_fast_squat_trajopt
 }
 
 TEST(ShippedScenarios, TheInfeasibleExampleIsReportedInfeasible) {

@@ -6,7 +6,7 @@
 //    w_j T^-5 q(P) and the optimal shape P* does not depend on T, so J(T) = w_j q* T^-5 + w_T T is
 //    minimized at T* = (5 w_j q* / w_T)^(1/6); q* from a separate fixed-duration solve;
 //  - the drift rows hold (1 - drift_margin) eps on the Taylor model: at q0 held still each row is
-//    exactly 1 - drift_margin;
+//    exactly 1 - drift_margin; the torque rows (1 - torque_margin) of the limit;
 //  - bad duration settings are InputErrors.
 #include <cmath>
 #include <cstdio>
@@ -213,7 +213,7 @@ TEST(FreeDuration, MinimumJerkPlusDurationMatchesTheClosedFormScaling) {
   EXPECT_LT(shape, 1e-3);
 }
 
-TEST(FreeDuration, DriftRowsHoldTheMarginOnTheTaylorModel) {
+TEST(FreeDuration, DriftAndTorqueRowsHoldTheMarginOnTheTaylorModel) {
   const Hrp2 robot;
   TrajectorySettings s = freeSquat();
   s.duration_free = false;
@@ -235,6 +235,23 @@ TEST(FreeDuration, DriftRowsHoldTheMarginOnTheTaylorModel) {
       }
   }
   EXPECT_GT(rows, 0);
+  // Torque rows: (1 - margin) -+ tau / limit, so the two signs of a slot sum to 2 (1 - margin) for
+  // any tau, and each is within the margin of the exact static torque's ratio.
+  int torqueRows = 0;
+  for (const auto& f : families) {
+    if (f->kind() != TrajectoryFamilyKind::Torque) continue;
+    for (std::size_t k = 0; k + 1 < f->slots().size(); k += 2) {
+      const auto& up = f->slots()[k];
+      const auto& down = f->slots()[k + 1];
+      ASSERT_EQ(up.item, down.item);
+      double a = 0.0, b = 0.0;
+      f->rowValue(up, sip::Cut{0.05}, a);
+      f->rowValue(down, sip::Cut{0.05}, b);
+      EXPECT_NEAR(a + b, 2.0 * (1.0 - s.torque_margin), 1e-12);
+      ++torqueRows;
+    }
+  }
+  EXPECT_GT(torqueRows, 0);
 }
 
 TEST(FreeDuration, BadDurationSettingsAreInputErrors) {

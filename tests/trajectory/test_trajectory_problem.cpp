@@ -163,8 +163,9 @@ TEST(TrajectoryProblem, ExactJointLimitFamiliesFindTheTrueMinimumBetweenKnots) {
               argScan, worstSampled, worstVelocityScan, worstVelocitySampled);
   EXPECT_LT(worstScan, 0.0);                      // the limit is crossed
   EXPECT_LE(worstScan, worstSampled + 1e-12);      // exact: never above a sample
-  EXPECT_NEAR(worstScan, worstSampled, 1e-8);      // and the samples reach it (spacing 5e-6 in s)
-  EXPECT_NEAR(worstVelocityScan, worstVelocitySampled, 1e-8);
+  // and the samples reach it (spacing 5e-6 in s); the rows hold the limit less limit_margin
+  EXPECT_NEAR(worstScan + s.limit_margin, worstSampled, 1e-8);
+  EXPECT_NEAR(worstVelocityScan + s.limit_margin, worstVelocitySampled, 1e-8);
   // Between knots: the minimum is strictly inside a knot span.
   const std::vector<double>& knots = setup->knots_q;
   for (double k : knots) EXPECT_GT(std::abs(argScan - k), 1e-3) << k;

@@ -5,7 +5,7 @@
 /// normalized time, so T enters algebraically (duration.hpp, interval_derivatives.hpp):
 ///   friction, torque rows   through d_f and tau, inertial terms homogeneous of degree -2 in T
 ///                           (IntervalForces::local_T, IntervalDerivatives::torque_T);
-///   velocity rows           1 -+ Q_s / (v_max T): d/dT = (1 - row) / T;
+///   velocity rows           (1 - m) -+ Q_s / (v_max T): d/dT = ((1 - m) - row) / T;
 ///   integrals               dt = T ds: int |f|^2, int |tau|^2 gain the factor T; int |q'''|^2 = T^-5 (...);
 ///   drift, joint positions, rest, CoM goal: functions of Q(s) only, no T.
 /// The Hessian in T of a spline quadratic cost c = w T^e q(P), q a sum of squares of residuals r(P):
