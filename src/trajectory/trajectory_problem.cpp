@@ -1026,6 +1026,10 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
     std::snprintf(buf, sizeof buf, "%.17g", 0.1 * setup->settings.exchange_tolerance);
     solver.extra_options["constr_viol_tol"] = buf;
   }
+  // MUMPS's fill-reducing ordering: approximate minimum degree (ICNTL(7) = 0) instead of the
+  // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
+  // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
+  if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);

@@ -88,6 +88,30 @@ TEST(Scenario, OptimizedMotionValuesAndErrors) {
   expectError(in("com_offset: [0.0, 0.0, -0.10]", "com_offset: [0.0, -0.10]"), {"motion.optimized.goals.com_offset"});
   expectError(in("  optimized:", "  csv: {file: x.csv}\n  optimized:"), {"exactly one of"});
   EXPECT_EQ(p.limit_method, "exact");  // default
+  EXPECT_FALSE(p.duration_free);
+  // A free duration: {initial, min, max} and the weight on T; bad bounds name the field.
+  const Scenario fast = loadScenario(examplesDir() / "hrp2_fast_squat_trajopt.yaml");
+  const contacto::io::OptimizedMotionParams& f = fast.motion.optimized;
+  EXPECT_TRUE(f.duration_free);
+  EXPECT_EQ(f.duration, 2.2);
+  EXPECT_EQ(f.duration_min, 0.2);
+  EXPECT_EQ(f.duration_max, 3.0);
+  EXPECT_EQ(f.weight_duration, 100.0);
+  const contacto::TrajectorySettings fs_ = contacto::io::trajectorySettings(fast);
+  EXPECT_TRUE(fs_.duration_free);
+  EXPECT_EQ(fs_.duration_min, 0.2);
+  EXPECT_EQ(fs_.weight_duration, 100.0);
+  expectError(in("duration: 2.2", "duration: {initial: 2.2, min: 3.0, max: 4.0}"),
+              {"motion.optimized.duration.initial", "[min, max]"});
+  expectError(in("duration: 2.2", "duration: {initial: 2.2, min: 3.0, max: 1.0}"), {"motion.optimized.duration.max", "max > min"});
+  expectError(in("duration: 2.2", "duration: {initial: 2.2, min: 0.5}"), {"motion.optimized.duration.max"});
+  expectError(in("duration: 2.2", "duration: {initial: 2.2, min: -1, max: 3}"), {"motion.optimized.duration.min"});
+  expectError(in("duration: 2.2", "duration: {initial: 2.2, min: 0.5, max: 3, step: 1}"), {"motion.optimized.duration", "step"});
+  expectError(in("jerk: 1.0e-4}", "jerk: 1.0e-4, duration: 1.0}"), {"motion.optimized.weights.duration", "free duration"});
+  const Scenario freeT = parseScenario(in("duration: 2.2", "duration: {initial: 2.2, min: 0.5, max: 3.0}"),
+                                       "examples/free.yaml", examplesDir());
+  EXPECT_TRUE(freeT.motion.optimized.duration_free);
+  EXPECT_EQ(freeT.motion.optimized.weight_duration, 0.0);
   expectError(in("torques: true}", "torques: true, method: taylor}"), {"motion.optimized.limits.method", "exact", "hull"});
   const Scenario hull = parseScenario(in("torques: true}", "torques: true, method: hull}"), "examples/hull.yaml", examplesDir());
   EXPECT_EQ(hull.motion.optimized.limit_method, "hull");

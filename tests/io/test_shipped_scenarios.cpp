@@ -28,6 +28,7 @@ std::vector<double> denseTimes(const ForceOptimizationInput& in, double rate = 1
   const int n = static_cast<int>(std::ceil(T * rate));
   std::vector<double> t(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) t[static_cast<std::size_t>(i)] = in.motion.t0() + T * i / n;
+  t.back() = in.motion.t1();  // T n / n is not always T (an optimized duration: measured 1 ulp beyond)
   return t;
 }
 
