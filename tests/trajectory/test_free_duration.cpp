@@ -90,6 +90,8 @@ TEST(FreeDuration, EveryRowKindAndCostTermHasItsExactDurationDerivative) {
     ASSERT_EQ(x.size(), setup->jointVariables() + setup->forceVariables() + 1);
     const Eigen::Index t = x.size() - 1;
     for (const auto& family : families) {
+      // hull: the velocity rows are the fixed VelocityRows of every round; one family suffices there.
+      if (method == TrajectoryLimitMethod::ConvexHull && family->kind() != TrajectoryFamilyKind::Drift) continue;
       sip::CutSet cuts({family->slotCount()});
       for (std::size_t slot = 0; slot < family->slotCount(); ++slot) {
         const double h = family->halfWidth(slot);
