@@ -34,6 +34,10 @@ void bindModel(py::module_& m) {
       .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name(); })
       .def_property_readonly("nq", [](const ModelHandle& h) { return h.model->nq(); }, "number of independent joint coordinates")
       .def_property_readonly("mass", [](const ModelHandle& h) { return h.model->totalMass(); }, "total mass [kg]")
+      .def_property_readonly("gravity", [](const ModelHandle& h) { return Eigen::Vector3d(h.model->gravity()); },
+                             "gravity acceleration in the world frame [m/s^2], (0, 0, -9.81)")
+      .def_property_readonly("weight", [](const ModelHandle& h) { return h.model->weight(); },
+                             "mass * |gravity| [N] (report.json's weight_n; the dense check's scale)")
       .def_property_readonly("joint_names", [](const ModelHandle& h) { return h.model->jointNames(); },
                              "independent joints, the order of q")
       .def_property_readonly("link_names",

@@ -2,10 +2,11 @@
 // `solve` and `check`, without printing): contacto.load_scenario, contacto.solve -> SolveResult,
 // SolveResult.write, contacto.check, contacto.ForceParametrization.
 //
-// A SolveResult holds the sampled output tables (the numbers of trajectory.csv, forces.csv,
-// surface_forces.csv, computed as `contacto solve` computes them) and hands them to NumPy as
+// A SolveResult holds io::solveScenario's result (the solve sequence of `contacto solve` itself:
+// the same function) with its sampled output tables (the numbers of trajectory.csv, forces.csv,
+// surface_forces.csv, and torques.csv / com.csv for motion.optimized) and hands them to NumPy as
 // views: no copy, the result stays alive as long as an array does. Arrays are declared in one
-// table (kResultArrays): adding one (e.g. joint torques) is one line there.
+// table (kResultArrays): adding one is one line there.
 #include <pybind11/functional.h>
 
 #include <cmath>
@@ -18,11 +19,11 @@
 
 #include "common.hpp"
 #include "contacto/contact/fed_parametrization.hpp"
-#include "contacto/forces/friction_diagnosis.hpp"
 #include "contacto/io/check_outputs.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/io/solve_scenario.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/fixed_root.hpp"
 #include "contacto/model/kinematics.hpp"
@@ -70,61 +71,29 @@ ScenarioHandle loadScenario(const std::string& path, const py::kwargs& overrides
   return h;
 }
 
-/// Everything one solve produced. Never moved once built (SolveRun points into it).
+/// Everything one solve produced: io::solveScenario's result (the CLI's sequence), owned here.
 struct SolveResult {
-  io::Scenario scenario;
-  io::ScenarioOverrides overrides;
-  std::optional<io::ScenarioProblem> problem;
-  std::optional<ForceOptimizationResult> result;
-  std::optional<FrictionDiagnosis> diagnosis;  // the per-instant check, as `contacto solve` reports it
-  io::SolveRun run;
-  io::OutputTables tables;
-  nlohmann::json report;
+  std::unique_ptr<io::ScenarioSolve> solve;
 };
 
 std::shared_ptr<SolveResult> solve(const ScenarioHandle& h, const std::function<py::object(py::dict)>& progress) {
   auto r = std::make_shared<SolveResult>();
-  r->scenario = h.scenario;
-  r->overrides = h.overrides;
-  {
-    std::optional<py::gil_scoped_release> release;
-    if (!progress) release.emplace();  // no Python to call back: other threads may run meanwhile
-    try {
-      r->problem.emplace(io::buildScenarioProblem(r->scenario));
-    } catch (const NumericError& e) {  // as `contacto solve`: an impossible motion is the scenario's fault
-      throw InputError(r->scenario.path.string() + ": motion: " + e.what());
-    }
-    ProgressCallback callback;
-    if (progress)
-      callback = [&progress](const IterationInfo& it) {
-        py::dict d;
-        d["iteration"] = it.iteration;
-        d["objective"] = it.objective;
-        d["inf_pr"] = it.inf_pr;
-        d["inf_du"] = it.inf_du;
-        d["round"] = it.round;
-        d["restoration"] = it.restoration;
-        // Only an explicit False stops (a printing callback returns None).
-        return !progress(d).is(py::bool_(false));
-      };
-    const ForceOptimizationInput& input = r->problem->input;
-    r->result.emplace(optimizeForces(input, callback));
-    r->run.scenario = &r->scenario;
-    r->run.overrides = r->overrides;
-    r->run.problem = &*r->problem;
-    r->run.result = &*r->result;
-    r->run.times = io::outputTimes(input.motion.t0(), input.motion.t1(), r->scenario.output.rate);
-    {
-      ForceEvaluator evaluator(input, r->result->force_spline);
-      r->run.dense = denseCheck(evaluator, input, *r->result, r->run.times);
-    }
-    r->diagnosis.emplace(diagnoseFriction(input, r->run.times));
-    r->diagnosis->advice = diagnosisAdvice(*r->diagnosis, input, nlp::isSolved(r->result->solver.status));
-    r->run.diagnosis = &*r->diagnosis;
-    ForceEvaluator evaluator(input, r->result->force_spline);  // a fresh one, as writeSolveOutputs
-    r->tables = io::sampleOutputs(input, evaluator, r->run.times);
-    r->report = io::makeReport(r->run, r->tables);
-  }
+  io::SolveScenarioOptions options;
+  if (progress)
+    options.progress = [&progress](const IterationInfo& it) {
+      py::dict d;
+      d["iteration"] = it.iteration;
+      d["objective"] = it.objective;
+      d["inf_pr"] = it.inf_pr;
+      d["inf_du"] = it.inf_du;
+      d["round"] = it.round;
+      d["restoration"] = it.restoration;
+      // Only an explicit False stops (a printing callback returns None).
+      return !progress(d).is(py::bool_(false));
+    };
+  std::optional<py::gil_scoped_release> release;
+  if (!progress) release.emplace();  // no Python to call back: other threads may run meanwhile
+  r->solve = io::solveScenario(h.scenario, h.overrides, options);
   return r;
 }
 
@@ -150,33 +119,47 @@ py::array tableView(const py::object& owner, const io::CsvTable& table, Eigen::I
 struct ArraySpec {
   const char* name;
   const char* doc;
-  py::array (*make)(const py::object& owner, const SolveResult& r);
+  py::array (*make)(const py::object& owner, const io::ScenarioSolve& r);
+  bool (*present)(const io::ScenarioSolve& r);  ///< nullptr: every result has it
 };
 
-Eigen::Index pointCount(const SolveResult& r) { return static_cast<Eigen::Index>(r.tables.points.size()); }
-Eigen::Index jointCount(const SolveResult& r) { return r.tables.trajectory.values.cols() - 8; }
+Eigen::Index pointCount(const io::ScenarioSolve& r) { return static_cast<Eigen::Index>(r.tables.points.size()); }
+Eigen::Index jointCount(const io::ScenarioSolve& r) { return r.tables.trajectory.values.cols() - 8; }
+bool optimized(const io::ScenarioSolve& r) { return r.optimized(); }
 
 // The arrays of a SolveResult, N = number of output times (scenario output.rate), P = contact points.
 const ArraySpec kResultArrays[] = {
     {"t", "(N,) output times [s]",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.trajectory, 0, 0, 1, 0); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.trajectory, 0, 0, 1, 0); }, nullptr},
     {"base_pose", "(N, 7) world pose of the URDF root link: x, y, z [m], qw, qx, qy, qz",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.trajectory, 1, 7, 1, 0); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.trajectory, 1, 7, 1, 0); }, nullptr},
     {"q", "(N, J) every non-fixed URDF joint (mimic included) [rad or m], columns joint_names",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.trajectory, 8, jointCount(r), 1, 0); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.trajectory, 8, jointCount(r), 1, 0); },
+     nullptr},
     {"points", "(N, P, 3) world positions of the contact points [m]",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.forces, 1, pointCount(r), 9, 3); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.forces, 1, pointCount(r), 9, 3); }, nullptr},
     {"forces", "(N, P, 3) force the environment applies on the robot at each point, world [N]",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.forces, 4, pointCount(r), 9, 3); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.forces, 4, pointCount(r), 9, 3); }, nullptr},
     {"normals", "(N, P, 3) unit contact normals pointing into the robot, world",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.forces, 7, pointCount(r), 9, 3); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.forces, 7, pointCount(r), 9, 3); }, nullptr},
     {"surface_forces", "(N, P, 3) the forces in their contact surface frames: t1, t2, n [N]",
-     [](const py::object& o, const SolveResult& r) { return tableView(o, r.tables.surface_forces, 1, pointCount(r), 3, 3); }},
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, r.tables.surface_forces, 1, pointCount(r), 3, 3); },
+     nullptr},
+    {"torques",
+     "(N, nq) joint torques of an optimized motion (motion.optimized; None otherwise) [N m or N], columns\n"
+     "torque_joint_names (the independent joints), URDF sign convention: torques.csv's",
+     [](const py::object& o, const io::ScenarioSolve& r) {
+       return tableView(o, *r.torques, 1, r.torques->values.cols() - 1, 1, 0);
+     },
+     optimized},
+    {"com", "(N, 3) whole-body centre of mass of an optimized motion, world [m] (motion.optimized; None otherwise): com.csv's",
+     [](const py::object& o, const io::ScenarioSolve& r) { return tableView(o, *r.com, 1, 3, 1, 0); }, optimized},
 };
 
-fs::path plotScript() {
-  if (const char* d = std::getenv("CONTACTO_SCRIPTS_DIR"); d && *d) return fs::path(d) / "plot_forces.py";
-  return (fs::path(CONTACTO_SOURCE_DATA_DIR) / ".." / "scripts" / "plot_forces.py").lexically_normal();
+/// plot_forces.py and plot_trajectory.py (the source tree's: the module is used from the build tree).
+fs::path scriptsDir() {
+  if (const char* d = std::getenv("CONTACTO_SCRIPTS_DIR"); d && *d) return fs::path(d);
+  return (fs::path(CONTACTO_SOURCE_DATA_DIR) / ".." / "scripts").lexically_normal();
 }
 
 py::dict checkToPython(const io::OutputCheck& c) {
@@ -273,39 +256,74 @@ void bindRuns(py::module_& m) {
 
   auto result = py::class_<SolveResult, std::shared_ptr<SolveResult>>(
       m, "SolveResult", "What `contacto solve` computes, in memory: status, report, and the output tables as NumPy views.");
-  result.def_property_readonly("status", [](const SolveResult& r) { return std::string(nlp::toString(r.result->solver.status)); })
-      .def_property_readonly("solved", [](const SolveResult& r) { return nlp::isSolved(r.result->solver.status); },
+  result.def_property_readonly("status", [](const SolveResult& r) { return std::string(nlp::toString(r.solve->result->solver.status)); })
+      .def_property_readonly("solved", [](const SolveResult& r) { return r.solve->solved(); },
                              "True only for solved and solved_to_acceptable_level")
-      .def_property_readonly("message", [](const SolveResult& r) { return r.result->solver.message; })
-      .def_property_readonly("report", [](const SolveResult& r) { return toPython(r.report); },
-                             "report.json's content (without `figures`, which only a written folder has)")
-      .def_property_readonly("dense_check", [](const SolveResult& r) { return toPython(r.report.at("dense_check")); })
-      .def_property_readonly("dense_check_passed", [](const SolveResult& r) {
-        return io::denseCheckPasses(r.run.dense, r.problem->input.model->weight());
-      })
+      .def_property_readonly("message", [](const SolveResult& r) { return r.solve->result->solver.message; })
+      .def_property_readonly("report", [](const SolveResult& r) { return toPython(r.solve->report); },
+                             "report.json's content (without `figures` and `view`, which only a written folder has)")
+      .def_property_readonly("dense_check", [](const SolveResult& r) { return toPython(r.solve->report.at("dense_check")); },
+                             "report.json's dense_check (with the trajectory's entries for motion.optimized)")
+      .def_property_readonly("dense_check_passed", [](const SolveResult& r) { return r.solve->denseCheckPassed(); },
+                             "the force layer's dense check (friction, Newton-Euler) passed")
+      .def_property_readonly("optimized", [](const SolveResult& r) { return r.solve->optimized(); },
+                             "True for a motion.optimized scenario (trajectory optimization)")
+      .def_property_readonly("optimized_duration",
+                             [](const SolveResult& r) -> std::optional<double> {
+                               if (!r.solve->optimized()) return std::nullopt;
+                               return r.solve->trajectory->trajectory.duration;
+                             },
+                             "the optimized motion's duration [s] (report motion.optimized_duration_s; None for a given motion)")
+      .def_property_readonly("trajectory_check_passed",
+                             [](const SolveResult& r) -> std::optional<bool> {
+                               if (!r.solve->optimized()) return std::nullopt;
+                               return r.solve->trajectory->check_passed;
+                             },
+                             "the dense trajectory check (limits, drift, CoM goal; report dense_check.trajectory_passed)")
+      .def_property_readonly("timings",
+                             [](const SolveResult& r) {
+                               const io::SolveTimings& t = r.solve->timings;
+                               py::dict d;
+                               d["problem_s"] = t.problem_s;
+                               d["solve_s"] = t.solve_s;
+                               d["check_s"] = t.check_s;
+                               d["certify_s"] = t.certify_s;
+                               d["tables_s"] = t.tables_s;
+                               d["total_s"] = t.total_s;
+                               return d;
+                             },
+                             "wall times of the phases [s]: problem_s (given motion built), solve_s, check_s, certify_s,\n"
+                             "tables_s (output tables and report), total_s")
       .def_property_readonly("joint_names",
                              [](const SolveResult& r) {
-                               return std::vector<std::string>(r.tables.trajectory.columns.begin() + 8, r.tables.trajectory.columns.end());
-                             })
+                               const io::CsvTable& t = r.solve->tables.trajectory;
+                               return std::vector<std::string>(t.columns.begin() + 8, t.columns.end());
+                             },
+                             "columns of q: every non-fixed URDF joint (mimic included)")
+      .def_property_readonly("torque_joint_names",
+                             [](const SolveResult& r) -> std::optional<std::vector<std::string>> {
+                               if (!r.solve->torques) return std::nullopt;
+                               const io::CsvTable& t = *r.solve->torques;
+                               return std::vector<std::string>(t.columns.begin() + 1, t.columns.end());
+                             },
+                             "columns of torques (the model's independent joints; None for a given motion)")
       .def_property_readonly("point_names",
                              [](const SolveResult& r) {
                                std::vector<std::string> names;
-                               for (const auto& [c, i] : r.tables.points) names.push_back(c + "." + std::to_string(i));
+                               for (const auto& [c, i] : r.solve->tables.points) names.push_back(c + "." + std::to_string(i));
                                return names;
                              })
       .def_property_readonly("array_names",
-                             [](const SolveResult&) {
+                             [](const SolveResult& r) {
                                std::vector<std::string> names;
-                               for (const ArraySpec& a : kResultArrays) names.emplace_back(a.name);
+                               for (const ArraySpec& a : kResultArrays)
+                                 if (!a.present || a.present(*r.solve)) names.emplace_back(a.name);
                                return names;
-                             })
+                             },
+                             "the arrays this result has (torques and com only for motion.optimized)")
       .def(
           "write",
           [](const SolveResult& r, const std::string& out, std::optional<bool> figures, bool view) {
-            io::Scenario scenario = r.scenario;
-            if (figures) scenario.output.figures = *figures;
-            io::SolveRun run = r.run;
-            run.scenario = &scenario;
             io::ExtraOutputs extra;
             if (view)
               extra = [](const fs::path& tmp, nlohmann::json& report) {
@@ -313,26 +331,39 @@ void bindRuns(py::module_& m) {
                 writeFileAtomically(tmp / "view.html", [&](std::ostream& o) { o << html; });
                 report["view"] = {{"made", true}, {"file", "view.html"}, {"note", ""}};
               };
-            validateOutputFolder(out, {"out", {scenario.path.parent_path()}});
-            const io::FigureResult f = io::writeSolveOutputs(out, run, plotScript(), extra);
+            validateOutputFolder(out, {"out", {r.solve->scenario.path.parent_path()}});
+            const io::ScenarioOutputsWritten w = io::writeScenarioOutputs(out, *r.solve, scriptsDir(), figures, extra);
+            std::vector<std::string> files = w.figures.files;
+            files.insert(files.end(), w.trajectory_figures.files.begin(), w.trajectory_figures.files.end());
+            std::string note = w.figures.note;
+            if (r.solve->optimized() && !w.trajectory_figures.made && w.trajectory_figures.note != note)
+              note += (note.empty() ? "" : "; ") + w.trajectory_figures.note;
             py::dict d;
-            d["figures_made"] = f.made;
-            d["figures"] = f.files;
-            d["note"] = f.note;
+            d["figures_made"] = w.figures.made && (!r.solve->optimized() || w.trajectory_figures.made);
+            d["figures"] = files;
+            d["note"] = note;
             return d;
           },
           py::arg("out"), py::arg("figures") = py::none(), py::arg("view") = false,
           "Writes the output folder `contacto solve` writes (same rules: a new or empty folder, or one contacto\n"
-          "wrote). figures: draw the figures (default: the scenario's output.figures); view: also view.html.");
+          "wrote; torques.csv and com.csv for motion.optimized). figures: draw the figures (default: the scenario's\n"
+          "output.figures); view: also view.html.");
   for (const ArraySpec& spec : kResultArrays)
     result.def_property_readonly(
-        spec.name, [make = spec.make](const py::object& self) { return make(self, self.cast<const SolveResult&>()); }, spec.doc);
+        spec.name,
+        [spec](const py::object& self) -> py::object {
+          const io::ScenarioSolve& r = *self.cast<const SolveResult&>().solve;
+          if (spec.present && !spec.present(r)) return py::none();
+          return spec.make(self, r);
+        },
+        spec.doc);
   result.def("__repr__", [](const SolveResult& r) {
-    return "<contacto.SolveResult " + r.scenario.name + ": " + std::string(nlp::toString(r.result->solver.status)) + ">";
+    return "<contacto.SolveResult " + r.solve->scenario.name + ": " + std::string(nlp::toString(r.solve->result->solver.status)) + ">";
   });
 
   m.def("solve", &solve, py::arg("scenario"), py::arg("progress") = nullptr,
-        "Builds the scenario's motion and optimizes its contact forces (as `contacto solve`, without writing).\n"
+        "Solves the scenario as `contacto solve` does, without writing: its motion (given, or optimized with the\n"
+        "forces for motion.optimized), the contact forces, the dense check, the certificate if asked.\n"
         "progress(dict) is called once per IPOPT iteration (iteration, objective, inf_pr, inf_du, round,\n"
         "restoration); returning False stops the solve (status user_stop). An unsolved run is returned, not\n"
         "raised: look at .status.");

@@ -28,6 +28,9 @@ def test_mass_and_joints_are_the_urdfs(robot):
     assert model.joint_names == independent
     assert model.nq == len(independent)
     assert set(model.link_names) == {l.get("name") for l in root.findall("link")}
+    # Gravity as Pinocchio's model.gravity; the weight is the URDF's total mass times |g|.
+    np.testing.assert_array_equal(model.gravity, [0.0, 0.0, -G])
+    assert model.weight == pytest.approx(sum(masses) * G, rel=1e-12)
 
 
 def random_posture(model, rng):

@@ -350,7 +350,11 @@ FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const f
                                const ExtraOutputs& extra) {
   ForceEvaluator evaluator(run.problem->input, run.result->force_spline);
   const OutputTables tables = sampleOutputs(run.problem->input, evaluator, run.times);
-  nlohmann::json report = makeReport(run, tables);
+  return writeSolveOutputs(dir, run, tables, makeReport(run, tables), plot_script, extra);
+}
+
+FigureResult writeSolveOutputs(const fs::path& dir, const SolveRun& run, const OutputTables& tables, nlohmann::json report,
+                               const fs::path& plot_script, const ExtraOutputs& extra) {
   const nlohmann::json solution = makeSolution(run);
   FigureResult figures;
   OutputFolderRules rules;

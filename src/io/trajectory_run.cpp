@@ -7,7 +7,6 @@
 #include <cmath>
 #include <string>
 
-#include "contacto/core/atomic_file.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/check_trajectory.hpp"
@@ -108,76 +107,78 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   return run;
 }
 
-ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& times) {
-  return [&run, times](const std::filesystem::path& tmp, nlohmann::json& report) {
-    const TrajectorySetup& s = *run.setup;
-    const double T = run.trajectory.duration;
-    std::vector<double> dense = times;
-    for (double c : s.cuts) dense.push_back(std::min(T, c * T));
-    const TrajectoryCheck c = checkTrajectory(s.model, s.root, s.contact_set, s.contacts, *run.trajectory.q,
-                                              *run.trajectory.ftilde, T, dense, s.settings.limits);
-    CsvTable torques;
-    torques.columns.push_back("t");
-    for (const std::string& j : s.model.jointNames()) torques.columns.push_back(j);
-    torques.values.resize(static_cast<Eigen::Index>(times.size()), s.nq + 1);
-    Data<double> d(s.model);
-    Eigen::Vector3d comEnd = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      const TrajectorySample x =
-          evaluateTrajectory(s.model, s.root, s.contacts, *run.trajectory.q, *run.trajectory.ftilde, T, times[i]);
-      torques.values(static_cast<Eigen::Index>(i), 0) = times[i];
-      torques.values.row(static_cast<Eigen::Index>(i)).tail(s.nq) = x.tau.transpose();
-    }
-    writeFileAtomically(tmp / "torques.csv", [&](std::ostream& out) { writeCsv(out, torques); });
-    forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(1.0));
-    comEnd = centerOfMass(s.model, d);
-    const double comError = (comEnd - s.com_target).cwiseAbs().maxCoeff();
-    const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
-    const bool passed = c.max_joint_limit_violation <= TrajectoryCheckTolerances{}.joint_limit && c.max_velocity_limit_ratio <= ratioLimit &&
-                        c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
-                        comError <= s.settings.com_tolerance + relax;
-    run.check = c;
-    run.check_passed = passed;
-    run.com_goal_error = comError;
-    nlohmann::json& dc = report["dense_check"];
-    dc["max_joint_limit_violation"] = number(c.max_joint_limit_violation);
-    dc["joint_limit_joint"] = c.joint_limit_joint;
-    dc["max_velocity_limit_ratio"] = number(c.max_velocity_limit_ratio);
-    dc["velocity_joint"] = c.velocity_joint;
-    dc["max_torque_limit_ratio"] = number(c.max_torque_limit_ratio);
-    dc["torque_joint"] = c.torque_joint;
-    dc["torque_time_s"] = c.torque_time;
-    dc["max_contact_drift_m"] = number(c.max_contact_drift_m);
-    dc["drift_surface"] = c.drift_surface;
-    dc["contact_drift_limit_m"] = s.settings.drift_tolerance;
-    dc["com_goal_error_m"] = number(comError);
-    dc["trajectory_passed"] = passed;
-    dc["passed"] = dc["passed"].get<bool>() && passed;
-    nlohmann::json& m = report["motion"];
-    m["source"] = "optimized";
-    m.erase("file");
-    m["optimized_duration_s"] = T;
-    m["duration_free"] = false;
-    m["intervals"] = s.intervalCount();
-    nlohmann::json t;
-    t["families"] = run.trajectory.family_names;
-    t["exchange_rounds"] = run.trajectory.exchange.rounds;
-    t["iterations"] = run.trajectory.exchange.solver.iterations;
-    t["joint_limits"] = s.settings.limit_method == TrajectoryLimitMethod::Exact
-                            ? "exact (polynomial families through the exchange)"
-                            : "convex hull (control points)";
-    t["hessian"] = s.settings.hessian == TrajectoryHessian::GaussNewton
-                       ? "gauss-newton (cost; exact for f~ and the jerk; constraint curvature neglected)"
-                   : s.settings.hessian == TrajectoryHessian::ExactByDifferences
-                       ? "exact by differences (joint columns: forward differences of the exact gradients of the cost and the rows)"
-                       : "limited-memory (L-BFGS)";
-    t["com_target"] = {s.com_target.x(), s.com_target.y(), s.com_target.z()};
-    t["com_end"] = {comEnd.x(), comEnd.y(), comEnd.z()};
-    nlohmann::json margins = nlohmann::json::array();
-    for (double w : run.trajectory.exchange.worst_margins) margins.push_back(number(finiteOrNan(w)));
-    t["worst_taylor_margins"] = margins;
-    report["trajectory"] = t;
-  };
+CsvTable torqueTable(const TrajectoryRun& run, const std::vector<double>& times) {
+  const TrajectorySetup& s = *run.setup;
+  const double T = run.trajectory.duration;
+  CsvTable torques;
+  torques.columns.push_back("t");
+  for (const std::string& j : s.model.jointNames()) torques.columns.push_back(j);
+  torques.values.resize(static_cast<Eigen::Index>(times.size()), s.nq + 1);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const TrajectorySample x =
+        evaluateTrajectory(s.model, s.root, s.contacts, *run.trajectory.q, *run.trajectory.ftilde, T, times[i]);
+    torques.values(static_cast<Eigen::Index>(i), 0) = times[i];
+    torques.values.row(static_cast<Eigen::Index>(i)).tail(s.nq) = x.tau.transpose();
+  }
+  return torques;
+}
+
+void addTrajectoryReport(TrajectoryRun& run, const std::vector<double>& times, nlohmann::json& report) {
+  const TrajectorySetup& s = *run.setup;
+  const double T = run.trajectory.duration;
+  std::vector<double> dense = times;
+  for (double c : s.cuts) dense.push_back(std::min(T, c * T));
+  const TrajectoryCheck c = checkTrajectory(s.model, s.root, s.contact_set, s.contacts, *run.trajectory.q,
+                                            *run.trajectory.ftilde, T, dense, s.settings.limits);
+  Data<double> d(s.model);
+  forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(1.0));
+  const Eigen::Vector3d comEnd = centerOfMass(s.model, d);
+  const double comError = (comEnd - s.com_target).cwiseAbs().maxCoeff();
+  const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
+  const bool passed = c.max_joint_limit_violation <= TrajectoryCheckTolerances{}.joint_limit && c.max_velocity_limit_ratio <= ratioLimit &&
+                      c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
+                      comError <= s.settings.com_tolerance + relax;
+  run.check = c;
+  run.check_passed = passed;
+  run.com_goal_error = comError;
+  nlohmann::json& dc = report["dense_check"];
+  dc["max_joint_limit_violation"] = number(c.max_joint_limit_violation);
+  dc["joint_limit_joint"] = c.joint_limit_joint;
+  dc["max_velocity_limit_ratio"] = number(c.max_velocity_limit_ratio);
+  dc["velocity_joint"] = c.velocity_joint;
+  dc["max_torque_limit_ratio"] = number(c.max_torque_limit_ratio);
+  dc["torque_joint"] = c.torque_joint;
+  dc["torque_time_s"] = c.torque_time;
+  dc["max_contact_drift_m"] = number(c.max_contact_drift_m);
+  dc["drift_surface"] = c.drift_surface;
+  dc["contact_drift_limit_m"] = s.settings.drift_tolerance;
+  dc["com_goal_error_m"] = number(comError);
+  dc["trajectory_passed"] = passed;
+  dc["passed"] = dc["passed"].get<bool>() && passed;
+  nlohmann::json& m = report["motion"];
+  m["source"] = "optimized";
+  m.erase("file");
+  m["optimized_duration_s"] = T;
+  m["duration_free"] = false;
+  m["intervals"] = s.intervalCount();
+  nlohmann::json t;
+  t["families"] = run.trajectory.family_names;
+  t["exchange_rounds"] = run.trajectory.exchange.rounds;
+  t["iterations"] = run.trajectory.exchange.solver.iterations;
+  t["joint_limits"] = s.settings.limit_method == TrajectoryLimitMethod::Exact
+                          ? "exact (polynomial families through the exchange)"
+                          : "convex hull (control points)";
+  t["hessian"] = s.settings.hessian == TrajectoryHessian::GaussNewton
+                     ? "gauss-newton (cost; exact for f~ and the jerk; constraint curvature neglected)"
+                 : s.settings.hessian == TrajectoryHessian::ExactByDifferences
+                     ? "exact by differences (joint columns: forward differences of the exact gradients of the cost and the rows)"
+                     : "limited-memory (L-BFGS)";
+  t["com_target"] = {s.com_target.x(), s.com_target.y(), s.com_target.z()};
+  t["com_end"] = {comEnd.x(), comEnd.y(), comEnd.z()};
+  nlohmann::json margins = nlohmann::json::array();
+  for (double w : run.trajectory.exchange.worst_margins) margins.push_back(number(finiteOrNan(w)));
+  t["worst_taylor_margins"] = margins;
+  report["trajectory"] = t;
 }
 
 std::string TrajectoryRun::trajectoryLine() const {

@@ -94,5 +94,10 @@ using ExtraOutputs = std::function<void(const std::filesystem::path& tmp_dir, nl
 /// scenario.output.figures (a failure to draw them is recorded in report.json, not thrown).
 FigureResult writeSolveOutputs(const std::filesystem::path& dir, const SolveRun& run,
                                const std::filesystem::path& plot_script, const ExtraOutputs& extra = {});
+/// The same with the tables and report.json's content already computed (sampleOutputs of `run`,
+/// makeReport and what a caller added to it, e.g. io::solveScenario's trajectory entries).
+FigureResult writeSolveOutputs(const std::filesystem::path& dir, const SolveRun& run, const OutputTables& tables,
+                               nlohmann::json report, const std::filesystem::path& plot_script,
+                               const ExtraOutputs& extra = {});
 
 }  // namespace contacto::io

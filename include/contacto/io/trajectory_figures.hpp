@@ -7,11 +7,13 @@
 /// per joint over time) and com_drift.png (CoM, drift of the non-root surfaces against the bound).
 /// `contacto check` recomputes com.csv and the limits (io/check_trajectory.hpp).
 #include <filesystem>
-#include <memory>
+#include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "contacto/io/csv.hpp"
 #include "contacto/io/figures.hpp"
-#include "contacto/io/solve_outputs.hpp"
 #include "contacto/io/trajectory_run.hpp"
 
 namespace contacto::io {
@@ -19,12 +21,17 @@ namespace contacto::io {
 /// The figure files plot_trajectory.py writes.
 const std::vector<std::string>& trajectoryFigureFiles();
 
-/// Writes com.csv and the limits, then (when `draw`) runs `plot_script` on the output folder after
-/// torques.csv is there: call it after trajectoryOutputs. The figures' outcome is added to
-/// report.json's "figures" (files appended, made only if both runs made theirs) and kept in
-/// `*figures` for the caller's summary. `run` must outlive the returned function.
-ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector<double>& times,
-                                     const std::filesystem::path& plot_script, bool draw,
-                                     std::shared_ptr<FigureResult> figures);
+/// com.csv's table at `times`: t, com.x, com.y, com.z (world, forward kinematics of the optimized motion).
+CsvTable comTable(const TrajectoryRun& run, const std::vector<double>& times);
+
+/// report.json's trajectory.torque_limits_nm, held_points, pose_goals (each goal's error at the
+/// solution), reference_cost, and dense_check.pose_goals_passed (into its "passed").
+void addTrajectoryFigureReport(const TrajectoryRun& run, nlohmann::json& report);
+
+/// When `draw`, runs `plot_script` on the output folder `tmp` (which must hold torques.csv and
+/// com.csv; report.json is written first, as it is now, for the script) and adds the outcome to
+/// report.json's "figures" (files appended, made only if the force figures were made too).
+FigureResult drawTrajectoryFigures(const std::filesystem::path& plot_script, const std::filesystem::path& tmp, bool draw,
+                                   nlohmann::json& report);
 
 }  // namespace contacto::io

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "contacto/io/csv.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
@@ -25,11 +26,11 @@ struct TrajectoryRun {
   /// its result (force_spline = f~ in real time): the force layer's outputs and dense check apply.
   std::optional<ScenarioProblem> problem;
   std::optional<ForceOptimizationResult> result;
-  /// Filled by trajectoryOutputs: the dense trajectory check and whether it passed.
+  /// Filled by addTrajectoryReport: the dense trajectory check and whether it passed.
   std::optional<TrajectoryCheck> check;
   bool check_passed = false;
   double com_goal_error = 0.0;
-  /// One line for the CLI: duration, rounds, the dense trajectory check (after trajectoryOutputs).
+  /// One line for the CLI: duration, rounds, the dense trajectory check (after addTrajectoryReport).
   std::string trajectoryLine() const;
 };
 
@@ -39,8 +40,13 @@ TrajectorySettings trajectorySettings(const Scenario& scenario);
 /// Builds and solves (progress per IPOPT iteration), then evaluates the dense trajectory check at `rate`.
 TrajectoryRun solveOptimizedMotion(const Scenario& scenario, const nlp::ProgressCallback& progress = {});
 
-/// torques.csv (t, one column per joint, URDF convention) and report.json's "trajectory" entry;
-/// keeps the dense trajectory check in `run` (which must outlive the returned function).
-ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& times);
+/// torques.csv's table at `times`: t, one column per independent joint (Model::jointNames order,
+/// URDF sign convention), the joint torques of the optimized motion and forces.
+CsvTable torqueTable(const TrajectoryRun& run, const std::vector<double>& times);
+
+/// report.json's trajectory entries: the dense trajectory check (at `times` and the interval cuts)
+/// into "dense_check" (and its "passed"), "motion" (source, optimized duration, intervals) and
+/// "trajectory" (families, rounds, Hessian, CoM goal, Taylor margins); keeps the check in `run`.
+void addTrajectoryReport(TrajectoryRun& run, const std::vector<double>& times, nlohmann::json& report);
 
 }  // namespace contacto::io
