@@ -7,24 +7,7 @@ import numpy as np
 import pytest
 
 import contacto
-from conftest import DATA, example
-
-TIMINGS = {"solve_time_s", "setup_time_s", "time_s", "motion_time_s", "wall_time_s", "cpu_time_s"}
-
-
-def without_timings(x):
-    if isinstance(x, dict):
-        return {k: without_timings(v) for k, v in x.items() if k not in TIMINGS and not k.endswith("_time_s")}
-    if isinstance(x, list):
-        return [without_timings(v) for v in x]
-    return x
-
-
-def csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-
+from conftest import DATA, csv, example, without_timings
 
 @pytest.fixture(scope="module")
 def flagship():

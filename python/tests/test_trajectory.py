@@ -17,8 +17,7 @@ import numpy as np
 import pytest
 
 import contacto
-from conftest import DATA, example
-from test_solve import csv, without_timings
+from conftest import DATA, csv, example, without_timings
 
 EXAMPLE = Path(os.environ.get("CONTACTO_PYTHON_EXAMPLES_DIR", Path(__file__).resolve().parents[2] / "examples" / "python"))
 
