@@ -16,10 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "contacto/contact/contacts_yaml.hpp"
-#include "contacto/model/kinematics.hpp"
-#include "contacto/model/model.hpp"
-#include "contacto/model/posture.hpp"
+#include "../tests/testing/standing_robot.hpp"
 #include "contacto/nlp/variable_layout.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 
@@ -27,29 +24,7 @@ namespace {
 
 using namespace contacto;
 
-std::string dataFile(const std::string& robot, const std::string& file) {
-  return std::string(CONTACTO_SOURCE_DATA_DIR) + "/robots/" + robot + "/" + file;
-}
-
-struct Robot {
-  explicit Robot(const std::string& name)
-      : model(Model::fromUrdfFile(dataFile(name, name + ".urdf"))),
-        q0(loadPosture(model, dataFile(name, "halfsitting.yaml"))),
-        root_link(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
-    ContactSetOptions o;
-    o.mu = 0.7;
-    o.root = "RightFoot";
-    contacts = std::make_unique<ContactSet>(loadContactSet(dataFile(name, "contacts.yaml"), o));
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translation().z() = name == "hrp2" ? 0.648702 : 0.8275;
-    root_pose = linkPoseFromBase(model, model.linkIndex(root_link), base, q0);
-  }
-  Model model;
-  Eigen::VectorXd q0;
-  std::string root_link;
-  std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d root_pose;
-};
+using Robot = testing::StandingRobot;
 
 const Robot& robot(int which) {
   static const Robot hrp2("hrp2"), jvrc1("jvrc1");
@@ -63,7 +38,7 @@ std::shared_ptr<TrajectorySetup> squat(const Robot& r, int intervals, int degree
   s.duration = 2.2;
   s.com_offset = Eigen::Vector3d(0, 0, -0.10);
   s.weight_torque = 0.1;
-  return std::make_shared<TrajectorySetup>(r.model, FixedRoot(r.model, r.root_link, r.root_pose), *r.contacts, r.q0, s);
+  return r.setup(s);
 }
 
 /// Two points near the start with every variable moved differently.

@@ -3,7 +3,7 @@
 #   P/include/contacto/...                         headers
 #   P/lib/libcontacto_<layer>.a                    one library per layer
 #   P/bin/contacto                                 the CLI
-#   P/share/contacto/{data,examples,scripts}       robots, motions, scenarios, the figure script
+#   P/share/contacto/{data,examples,scripts}       robots, motions, scenarios, the figure scripts
 #   P/lib/cmake/contacto/contactoConfig.cmake      targets contacto::contacto and contacto::<layer>
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -22,7 +22,10 @@ endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/examples
         DESTINATION ${CMAKE_INSTALL_DATADIR}/contacto
         PATTERN "CMakeLists.txt" EXCLUDE PATTERN "*.cpp" EXCLUDE PATTERN "sec2_two_link" EXCLUDE)
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_forces.py DESTINATION ${CMAKE_INSTALL_DATADIR}/contacto/scripts)
+# The figure scripts import their shared helpers (plot_common.py) from their own folder.
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_forces.py ${PROJECT_SOURCE_DIR}/scripts/plot_trajectory.py
+              ${PROJECT_SOURCE_DIR}/scripts/plot_common.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/contacto/scripts)
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/contactoConfig.cmake.in
   ${PROJECT_BINARY_DIR}/contactoConfig.cmake INSTALL_DESTINATION ${CONTACTO_INSTALL_CMAKEDIR}

@@ -11,7 +11,8 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(f include/contacto/io/scenario.hpp ${LIBDIR}/cmake/contacto/contactoConfig.cmake
           ${LIBDIR}/cmake/contacto/contactoConfigVersion.cmake bin/contacto share/contacto/data/robots/hrp2/hrp2.urdf
-          share/contacto/examples/hrp2_double_support.yaml share/contacto/scripts/plot_forces.py)
+          share/contacto/examples/hrp2_double_support.yaml share/contacto/scripts/plot_forces.py
+          share/contacto/scripts/plot_common.py)
   if(NOT EXISTS ${PREFIX}/${f})
     message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
   endif()

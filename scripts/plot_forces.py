@@ -11,78 +11,29 @@ writes
 Interval boundaries are drawn as thin vertical lines.
 Exit codes: 0 figures written, 2 bad or missing input files, 3 matplotlib is not available.
 """
-import csv
-import json
 import math
 import os
 import sys
 
-
-def fail(code, message):
-    sys.stderr.write("plot_forces.py: " + message + "\n")
-    sys.exit(code)
-
-
-def read_table(path):
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        fail(2, "cannot read %s: %s" % (path, e))
-    if not rows:
-        fail(2, "%s: empty file" % path)
-    header = rows[0]
-    columns = {name: [] for name in header}
-    for line_number, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(header):
-            fail(2, "%s:%d: expected %d fields, got %d" % (path, line_number, len(header), len(row)))
-        for name, value in zip(header, row):
-            try:
-                columns[name].append(float(value))
-            except ValueError:
-                fail(2, "%s:%d: column %s: not a number: %r" % (path, line_number, name, value))
-    return header, columns
+from plot_common import column, draw_intervals, fail, interval_boundaries, pyplot, read_report, read_table
 
 
 def main(argv):
     if len(argv) != 2:
         fail(2, "usage: plot_forces.py OUTPUT_DIR")
     out_dir = argv[1]
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        fail(3, "matplotlib is not available for %s (%s): install python3-matplotlib" % (sys.executable, e))
+    plt = pyplot()
 
-    report_path = os.path.join(out_dir, "report.json")
-    try:
-        with open(report_path) as f:
-            report = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(2, "cannot read %s: %s" % (report_path, e))
+    report, report_path = read_report(out_dir)
     try:
         contacts = [(c["name"], float(c["mu"]), len(c["points"])) for c in report["contacts"]]
-        intervals = report.get("interval_list", [])
-        boundaries = sorted({float(a) for a, b in intervals} | {float(b) for a, b in intervals})
+        boundaries = interval_boundaries(report)
     except (KeyError, TypeError, ValueError) as e:
         fail(2, "%s: missing or bad field: %s" % (report_path, e))
 
-    header, table = read_table(os.path.join(out_dir, "surface_forces.csv"))
-    if "t" not in table:
-        fail(2, "surface_forces.csv: missing column t")
-    t = table["t"]
-
-    def column(name):
-        if name not in table:
-            fail(2, "surface_forces.csv: missing column " + name)
-        return table[name]
-
-    def draw_intervals(ax):
-        for b in boundaries:
-            ax.axvline(b, color="0.7", linestyle=":", linewidth=0.8, zorder=0)
+    forces_path = os.path.join(out_dir, "surface_forces.csv")
+    _, table = read_table(forces_path)
+    t = column(table, "t", forces_path)
 
     title = "%s (%s, %s)" % (report.get("scenario_name", os.path.basename(os.path.normpath(out_dir))),
                              report.get("method", "?"), report.get("status", "?"))
@@ -91,10 +42,10 @@ def main(argv):
     fig, axes = plt.subplots(len(contacts), 1, figsize=(8, 2.8 * len(contacts)), squeeze=False, sharex=True)
     worst = 0.0
     for ax, (name, mu, count) in zip(axes[:, 0], contacts):
-        draw_intervals(ax)
+        draw_intervals(ax, boundaries)
         for i in range(count):
             p = "%s.%d." % (name, i)
-            ft1, ft2, fn = column(p + "ft1"), column(p + "ft2"), column(p + "fn")
+            ft1, ft2, fn = (column(table, p + suffix, forces_path) for suffix in ("ft1", "ft2", "fn"))
             ratio = [math.hypot(a, b) / (mu * n) if n > 0 else float("inf") for a, b, n in zip(ft1, ft2, fn)]
             finite = [r for r in ratio if math.isfinite(r)]
             worst = max([worst] + finite)
@@ -115,9 +66,9 @@ def main(argv):
     for row, (name, mu, count) in enumerate(contacts):
         for col, (suffix, label) in enumerate((("ft1", "f_t1"), ("ft2", "f_t2"), ("fn", "f_n"))):
             ax = axes[row, col]
-            draw_intervals(ax)
+            draw_intervals(ax, boundaries)
             for i in range(count):
-                ax.plot(t, column("%s.%d.%s" % (name, i, suffix)), linewidth=1.0, label="point %d" % i)
+                ax.plot(t, column(table, "%s.%d.%s" % (name, i, suffix), forces_path), linewidth=1.0, label="point %d" % i)
             if suffix == "fn":
                 ax.axhline(0.0, color="red", linestyle="--", linewidth=0.8)
             ax.set_title("%s: %s [N]" % (name, label), fontsize=9)

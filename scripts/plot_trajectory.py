@@ -15,80 +15,31 @@ forces.csv (t, per contact point its world position, force and normal) and write
 Interval boundaries are drawn as thin vertical lines. Prints one line per figure with its panels.
 Exit codes: 0 figures written, 2 bad or missing input files, 3 matplotlib is not available.
 """
-import csv
-import json
 import math
 import os
 import sys
 
-
-def fail(code, message):
-    sys.stderr.write("plot_trajectory.py: " + message + "\n")
-    sys.exit(code)
-
-
-def read_table(path):
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        fail(2, "cannot read %s: %s" % (path, e))
-    if not rows:
-        fail(2, "%s: empty file" % path)
-    header = rows[0]
-    columns = {name: [] for name in header}
-    for line_number, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(header):
-            fail(2, "%s:%d: expected %d fields, got %d" % (path, line_number, len(header), len(row)))
-        for name, value in zip(header, row):
-            try:
-                columns[name].append(float(value))
-            except ValueError:
-                fail(2, "%s:%d: column %s: not a number: %r" % (path, line_number, name, value))
-    return header, columns
-
-
-def column(table, name, path):
-    if name not in table:
-        fail(2, "%s: missing column %s" % (path, name))
-    return table[name]
+from plot_common import column, draw_intervals, fail, interval_boundaries, pyplot, read_report, read_table
 
 
 def main(argv):
     if len(argv) != 2:
         fail(2, "usage: plot_trajectory.py OUTPUT_DIR")
     out_dir = argv[1]
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        fail(3, "matplotlib is not available for %s (%s): install python3-matplotlib" % (sys.executable, e))
+    plt = pyplot()
 
-    report_path = os.path.join(out_dir, "report.json")
-    try:
-        with open(report_path) as f:
-            report = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(2, "cannot read %s: %s" % (report_path, e))
+    report, report_path = read_report(out_dir)
     try:
         contacts = [(c["name"], bool(c["root"]), len(c["points"])) for c in report["contacts"]]
         limits = {str(k): float(v) for k, v in report["trajectory"]["torque_limits_nm"].items()}
         com_target = [float(v) for v in report["trajectory"]["com_target"]]
         drift_limit = float(report["dense_check"]["contact_drift_limit_m"])
         held_points = {str(k): [int(i) for i in v] for k, v in report["trajectory"].get("held_points", {}).items()}
-        intervals = report.get("interval_list", [])
-        boundaries = sorted({float(a) for a, b in intervals} | {float(b) for a, b in intervals})
+        boundaries = interval_boundaries(report)
     except (KeyError, TypeError, ValueError, AttributeError) as e:
         fail(2, "%s: missing or bad field: %s" % (report_path, e))
     if len(com_target) != 3:
         fail(2, "%s: trajectory.com_target: expected 3 numbers" % report_path)
-
-    def draw_intervals(ax):
-        for b in boundaries:
-            ax.axvline(b, color="0.7", linestyle=":", linewidth=0.8, zorder=0)
 
     title = "%s (%s)" % (report.get("scenario_name", os.path.basename(os.path.normpath(out_dir))),
                          report.get("status", "?"))
@@ -105,7 +56,7 @@ def main(argv):
     fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
     ranked = sorted(ratios, key=lambda j: -max(ratios[j]))
     ax = axes[0]
-    draw_intervals(ax)
+    draw_intervals(ax, boundaries)
     for rank, joint in enumerate(ranked):
         if rank < 5:
             ax.plot(t, ratios[joint], linewidth=1.3, label="%s (max %.3f)" % (joint, max(ratios[joint])))
@@ -117,7 +68,7 @@ def main(argv):
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="upper right", fontsize=7)
     ax = axes[1]
-    draw_intervals(ax)
+    draw_intervals(ax, boundaries)
     envelope = [max(ratios[j][i] for j in ratios) if ratios else 0.0 for i in range(len(t))]
     ax.plot(t, envelope, color="black", linewidth=1.2, label="max over joints")
     ax.axhline(1.0, color="red", linestyle="--", linewidth=1.0, label="limit")
@@ -142,7 +93,7 @@ def main(argv):
     held = [(name, count) for name, root, count in contacts if not root]
     fig, axes = plt.subplots(1 + len(held), 1, figsize=(9, 3.0 * (1 + len(held))), squeeze=False, sharex=True)
     ax = axes[0, 0]
-    draw_intervals(ax)
+    draw_intervals(ax, boundaries)
     panels = ["CoM"]
     for i, axis in enumerate("xyz"):
         values = column(com, "com." + axis, com_path)
@@ -156,7 +107,7 @@ def main(argv):
     ax.legend(loc="lower left", fontsize=7)
     for row, (name, count) in enumerate(held, start=1):
         ax = axes[row, 0]
-        draw_intervals(ax)
+        draw_intervals(ax, boundaries)
         worst = 0.0
         for i in range(count):
             p = ["%s.%d.p%s" % (name, i, a) for a in "xyz"]

@@ -58,6 +58,33 @@ Scenario applyOverrides(Scenario s, const ScenarioOverrides& o) {
   return s;
 }
 
+ForceProblemSettings forceProblemSettings(const Scenario& s) {
+  ForceProblemSettings settings;
+  settings.force_degree = s.forces.degree;
+  settings.force_control_points = s.forces.control_points;
+  settings.regularization = s.forces.regularization;
+  settings.max_interval_length = s.intervals.max_length;
+  settings.taylor_order = s.constraints.taylor_order;
+  settings.formulation = underField(s, "constraints.formulation", [&] { return parseFormulation(s.constraints.formulation); });
+  settings.samples_per_interval = s.constraints.samples_per_interval;
+  settings.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
+  settings.strategy = s.constraints.strategy == "direct" ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
+  settings.constraint_margin = s.constraints.margin;
+  underField(s, "forces", [&] { validate(settings); });
+  return settings;
+}
+
+SolverSettings solverSettings(const Scenario& s) {
+  SolverSettings solver;
+  solver.tolerance = s.solver.tolerance;
+  solver.acceptable_tolerance = s.solver.acceptable_tolerance;
+  solver.max_iterations = s.solver.max_iterations;
+  solver.max_cpu_time = s.solver.time_limit;
+  solver.print_level = s.solver.print_level;
+  solver.hessian = s.solver.hessian == "exact" ? nlp::HessianMode::Exact : nlp::HessianMode::LimitedMemory;
+  return solver;
+}
+
 ScenarioSetup buildScenarioSetup(const Scenario& s) {
   auto model = std::make_shared<const Model>(
       underField(s, "robot.urdf", [&] { return Model::fromUrdfFile(s.robot.urdf.string()); }));
@@ -102,27 +129,7 @@ ScenarioSetup buildScenarioSetup(const Scenario& s) {
     return s.contacts.scale == 1.0 ? set : set.scaled(s.contacts.scale);
   });
 
-  ForceProblemSettings force_settings;
-  force_settings.force_degree = s.forces.degree;
-  force_settings.force_control_points = s.forces.control_points;
-  force_settings.regularization = s.forces.regularization;
-  force_settings.max_interval_length = s.intervals.max_length;
-  force_settings.taylor_order = s.constraints.taylor_order;
-  force_settings.formulation = underField(s, "constraints.formulation", [&] { return parseFormulation(s.constraints.formulation); });
-  force_settings.samples_per_interval = s.constraints.samples_per_interval;
-  force_settings.friction = s.constraints.friction == "pyramid" ? FrictionModel::Pyramid : FrictionModel::ExactCone;
-  force_settings.strategy = s.constraints.strategy == "direct" ? ContinuousStrategy::Direct : ContinuousStrategy::Exchange;
-  force_settings.constraint_margin = s.constraints.margin;
-  underField(s, "forces", [&] { validate(force_settings); });
-
-  SolverSettings solver;
-  solver.tolerance = s.solver.tolerance;
-  solver.acceptable_tolerance = s.solver.acceptable_tolerance;
-  solver.max_iterations = s.solver.max_iterations;
-  solver.max_cpu_time = s.solver.time_limit;
-  solver.print_level = s.solver.print_level;
-  solver.hessian = s.solver.hessian == "exact" ? nlp::HessianMode::Exact : nlp::HessianMode::LimitedMemory;
-  return ScenarioSetup{std::move(model), std::move(contacts), force_settings, solver, q_ref};
+  return ScenarioSetup{std::move(model), std::move(contacts), forceProblemSettings(s), solverSettings(s), q_ref};
 }
 
 void checkFixedIntervals(const Scenario& s, const BSpline& motion, const ForceProblemSettings& settings) {

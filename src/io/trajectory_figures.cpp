@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "contacto/core/atomic_file.hpp"
-#include "contacto/io/check_trajectory.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/json_file.hpp"
 #include "contacto/model/data.hpp"
@@ -52,8 +51,9 @@ ExtraOutputs trajectoryFigureOutputs(const TrajectoryRun& run, const std::vector
     bool goalsPassed = true;
     for (const PoseGoal& g : tracking.poses) {
       const PoseGoalError e = poseGoalErrorAt(s.model, s.root, *run.trajectory.q, g);
-      const bool ok = e.position <= g.position_tolerance + TrajectoryCheckTolerances{}.goal_relaxation &&
-                      (!g.orientation || e.orientation <= g.orientation_tolerance + TrajectoryCheckTolerances{}.goal_relaxation);
+      const double relaxation = run.tolerances.goal_relaxation;
+      const bool ok = e.position <= g.position_tolerance + relaxation &&
+                      (!g.orientation || e.orientation <= g.orientation_tolerance + relaxation);
       goalsPassed = goalsPassed && ok;
       nlohmann::json j = {{"link", g.link},
                           {"point", {g.point.x(), g.point.y(), g.point.z()}},

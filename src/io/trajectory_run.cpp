@@ -54,11 +54,7 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.exchange.max_rounds = p.max_rounds;
   // constraints.formulation continuous-critical: a cut at every critical point of each violated model.
   if (s.constraints.formulation == "continuous-critical") t.exchange.rule = sip::ExchangeRule::EveryCriticalPoint;
-  t.solver.tolerance = s.solver.tolerance;
-  t.solver.acceptable_tolerance = s.solver.acceptable_tolerance;
-  t.solver.max_iterations = s.solver.max_iterations;
-  t.solver.max_cpu_time = s.solver.time_limit;
-  t.solver.print_level = s.solver.print_level;
+  t.solver = solverSettings(s);  // its Hessian mode follows t.hessian (optimizeTrajectory)
   t.solver.mu_strategy = nlp::MuStrategy::Adaptive;
   t.hessian = s.solver.hessian == "limited-memory" ? TrajectoryHessian::LimitedMemory : TrajectoryHessian::GaussNewton;
   if (const char* h = std::getenv("CONTACTO_TRAJ_HESSIAN"); h && std::string_view(h) == "differences")  // EXPERIMENT
@@ -132,10 +128,11 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     forwardKinematics(s.model, s.root, d, run.trajectory.q->evaluate(1.0));
     comEnd = centerOfMass(s.model, d);
     const double comError = (comEnd - s.com_target).cwiseAbs().maxCoeff();
-    const double ratioLimit = 1.0 + 1e-6, relax = 1e-7;  // IPOPT's bound relaxation (1e-8 relative)
-    const bool passed = c.max_joint_limit_violation <= TrajectoryCheckTolerances{}.joint_limit && c.max_velocity_limit_ratio <= ratioLimit &&
-                        c.max_torque_limit_ratio <= ratioLimit && c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + 1e-3) &&
-                        comError <= s.settings.com_tolerance + relax;
+    const TrajectoryCheckTolerances& tol = run.tolerances;
+    const bool passed = c.max_joint_limit_violation <= tol.joint_limit && c.max_velocity_limit_ratio <= tol.ratio_limit &&
+                        c.max_torque_limit_ratio <= tol.ratio_limit &&
+                        c.max_contact_drift_m <= s.settings.drift_tolerance * (1.0 + tol.drift_relative) &&
+                        comError <= s.settings.com_tolerance + tol.com_relaxation;
     run.check = c;
     run.check_passed = passed;
     run.com_goal_error = comError;

@@ -23,34 +23,14 @@
 #include "contacto/nlp/derivative_check.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 #include "testing/data.hpp"
+#include "testing/standing_robot.hpp"
 
 using namespace contacto;
 using contacto::testing::robotFile;
 
 namespace {
 
-struct Robot {
-  explicit Robot(const std::string& name)
-      : model(Model::fromUrdfFile(robotFile(name, name + ".urdf"))),
-        q0(loadPosture(model, robotFile(name, "halfsitting.yaml"))),
-        root_link(name == "hrp2" ? "RLEG_LINK5" : "R_ANKLE_P_S") {
-    ContactSetOptions o;
-    o.mu = 0.7;
-    o.root = "RightFoot";
-    contacts = std::make_unique<ContactSet>(loadContactSet(robotFile(name, "contacts.yaml"), o));
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translation().z() = name == "hrp2" ? 0.648702 : 0.8275;
-    root_pose = linkPoseFromBase(model, model.linkIndex(root_link), base, q0);
-  }
-  std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
-    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, root_link, root_pose), *contacts, q0, s);
-  }
-  Model model;
-  Eigen::VectorXd q0;
-  std::string root_link;
-  std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d root_pose;
-};
+using Robot = contacto::testing::StandingRobot;
 
 TrajectorySettings squatSettings() {
   TrajectorySettings s;

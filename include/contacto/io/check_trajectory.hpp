@@ -29,6 +29,7 @@
 #include "contacto/io/check_outputs.hpp"
 #include "contacto/io/csv.hpp"
 #include "contacto/io/scenario.hpp"
+#include "contacto/io/trajectory_tolerances.hpp"
 #include "contacto/model/fixed_root.hpp"
 #include "contacto/model/model.hpp"
 
@@ -47,20 +48,6 @@ struct TrajectoryCheckInput {
   const CsvTable* forces = nullptr;   ///< forces.csv (its shape already checked)
   const CsvTable* torques = nullptr;  ///< torques.csv as loadSolutionFolder read it (null: absent)
   std::filesystem::path dir;          ///< com.csv is read from here
-};
-
-/// Tolerances of the trajectory comparisons (stated in docs/scenarios.md, "contacto check").
-struct TrajectoryCheckTolerances {
-  double torque_relative = 1e-9;  ///< torques.csv vs inverse dynamics: <= this * weight * 1 m [N m]
-  double ratio = 1e-9;            ///< report.json ratios vs recomputation (absolute)
-  double length = 1e-10;          ///< [m] drift, CoM, joint-limit excursion vs recomputation
-  double ratio_limit = 1.0 + 1e-6;  ///< velocity and torque ratios must stay <= this
-  /// [rad or m] allowed excursion beyond a joint limit: the exact limit families are held by the
-  /// exchange to its tolerance (TrajectorySettings::exchange_tolerance, 1e-6), plus rounding.
-  double joint_limit = 1e-6 + 1e-8;
-  double drift_relative = 1e-3;   ///< drift <= contact_drift * (1 + this)
-  double com_relaxation = 1e-7;   ///< [m] CoM error <= com_tolerance + this (IPOPT's bound relaxation)
-  double goal_relaxation = 1e-7;  ///< [m or rad] pose-goal errors <= tolerance + this (the same relaxation)
 };
 
 /// Adds the trajectory rows through `add(row, agreement)` (agreement: a file disagrees with the

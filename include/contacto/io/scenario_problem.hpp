@@ -37,6 +37,14 @@ struct ScenarioSetup {
 /// Loads the model and the contacts and maps the settings (InputError naming scenario fields).
 ScenarioSetup buildScenarioSetup(const Scenario& scenario);
 
+/// The force problem's settings from the scenario's forces, intervals and constraints sections,
+/// validated (InputError "<file>: forces: ..." / "constraints.formulation: ...").
+ForceProblemSettings forceProblemSettings(const Scenario& scenario);
+
+/// IPOPT's settings from the scenario's solver section: the one mapping of those fields, shared by
+/// the force problem and the trajectory problem (io/trajectory_run.hpp).
+SolverSettings solverSettings(const Scenario& scenario);
+
 /// The problem of a scenario, with the provenance of its motion.
 struct ScenarioProblem {
   ForceOptimizationInput input;

@@ -14,6 +14,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/io/trajectory_tolerances.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 
 namespace contacto::io {
@@ -25,6 +26,9 @@ struct TrajectoryRun {
   /// its result (force_spline = f~ in real time): the force layer's outputs and dense check apply.
   std::optional<ScenarioProblem> problem;
   std::optional<ForceOptimizationResult> result;
+  /// What the dense trajectory check and the pose goals are judged with (trajectoryOutputs,
+  /// trajectoryFigureOutputs): the same tolerances as `contacto check`'s.
+  TrajectoryCheckTolerances tolerances;
   /// Filled by trajectoryOutputs: the dense trajectory check and whether it passed.
   std::optional<TrajectoryCheck> check;
   bool check_passed = false;
