@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/forces/scenarios.hpp"
+#include "contacto/forces/force_expansion.hpp"
 #include "contacto/forces/force_nlp.hpp"
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
@@ -47,6 +48,34 @@ void BM_ForceSetup(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForceSetup)->Unit(benchmark::kMillisecond);
+
+// The motion's expansion alone (intervals, jets of d_f and of the contact points, affine force
+// models, cost): the setup of the exchange path, which builds no direct-row NLP.
+void BM_ForceExpansion(benchmark::State& state) {
+  const ForceOptimizationInput in = input(ConstraintFormulation::ContinuousMin, false);
+  for (auto _ : state) {
+    ForceExpansion expansion(in);
+    benchmark::DoNotOptimize(expansion.intervals().data());
+  }
+}
+BENCHMARK(BM_ForceExpansion)->Unit(benchmark::kMillisecond);
+
+// A problem on an existing expansion (another formulation and mu, as `study compare` and
+// `study frontier` build them): the friction coefficients and slots only.
+void BM_ForceSetupOnSharedExpansion(benchmark::State& state) {
+  ForceOptimizationInput in = input(ConstraintFormulation::ContinuousMin, false);
+  const auto expansion = std::make_shared<const ForceExpansion>(in);
+  std::vector<ContactSurface> surfaces = in.contacts.surfaces();
+  for (ContactSurface& s : surfaces) s.mu = 0.0151;
+  in.contacts = ContactSet(std::move(surfaces), in.contacts.root().name, "mu = 0.0151");
+  in.settings.formulation = ConstraintFormulation::Sampled;
+  for (auto _ : state) {
+    ForceProblemSetup setup(in, expansion);
+    if (setup.expansion() != expansion) state.SkipWithError("the expansion was not reused");
+    benchmark::DoNotOptimize(setup.slots().size());
+  }
+}
+BENCHMARK(BM_ForceSetupOnSharedExpansion)->Unit(benchmark::kMicrosecond);
 
 // Cases: 0 continuous-min (exchange, the default), 1 continuous-min (direct rows, the paper's),
 // 2 continuous-critical (exchange), 3 sampled (3 per interval), 4 hull.

@@ -128,8 +128,9 @@ double ForceEvaluator::t1() const { return impl_->motion.t1(); }
 DenseCheck denseCheck(ForceEvaluator& evaluator, const ForceOptimizationInput& input,
                       const ForceOptimizationResult& result, const std::vector<double>& times) {
   std::vector<double> all = times;
-  // Critical points of the Taylor models of every constraint function at the solution.
-  const ForceProblemSetup setup(input);
+  // Critical points of the Taylor models of every constraint function at the solution (on the
+  // solve's expansion of the motion when it serves this input).
+  const ForceProblemSetup setup(input, result.expansion ? result.expansion : input.expansion);
   const Eigen::VectorXd x = setup.variablesOf(result.force_spline);
   const int n = setup.order() + 1;
   std::vector<double> c(static_cast<std::size_t>(n)), crit(static_cast<std::size_t>(n));

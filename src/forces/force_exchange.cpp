@@ -71,19 +71,20 @@ void FrictionFamily::scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, cons
   for (const IntervalTaylorModel& iv : setup_.intervals())
     for (const PointTaylorModel& point_model : iv.points) {
       setup_.constraintForceCoefficients(iv, point_model, x, u);
+      const double mu = setup_.mu(point_model.point);
       for (const FrictionFunction fn : setup_.functions()) {
         candidates.clear();
         auto add = [&](double tau, bool is_critical) { candidates.push_back({sip::Cut{tau}, 0.0, is_critical}); };
         std::span<const double> model;
         if (isQuadratic(fn)) {
-          frictionCoefficients(fn, point_model.mu, u, product);  // all 2K + 1 coefficients
+          frictionCoefficients(fn, mu, u, product);  // all 2K + 1 coefficients
           const int k = poly::criticalPoints(product, -iv.h, iv.h, critical);
           for (int i = 0; i < k; ++i) add(critical[static_cast<std::size_t>(i)], true);
           add(-iv.h, true);
           add(iv.h, true);
           for (int j = 1; j < kConeSamples; ++j) add(-iv.h + 2.0 * iv.h * j / kConeSamples, false);
         } else {
-          frictionCoefficients(fn, point_model.mu, u, c);
+          frictionCoefficients(fn, mu, u, c);
           model = std::span<const double>(c.data(), c.size());
           add(poly::intervalMinimum(model, -iv.h, iv.h).argmin, true);  // eq. (15)
           if (every_critical_point) {
@@ -94,7 +95,7 @@ void FrictionFamily::scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, cons
           }
         }
         for (sip::Candidate& candidate : candidates)
-          candidate.margin = marginAt(fn, point_model.mu, u, model, candidate.cut.tau, candidate.cut.direction);
+          candidate.margin = marginAt(fn, mu, u, model, candidate.cut.tau, candidate.cut.direction);
         visit(slot++, candidates);
       }
     }
@@ -133,14 +134,15 @@ void ForceExchangeSubproblem::linearRow(std::size_t family, std::size_t slot, co
                      std::to_string(slot) + " of " + std::to_string(s.slots().size()));
   const FrictionSlot where = s.slots()[slot];
   const IntervalTaylorModel& iv = s.intervals()[static_cast<std::size_t>(where.interval)];
-  const PointTaylorModel& pm = iv.points[static_cast<std::size_t>(where.point)];
+  const PointTaylorModel& point_model = iv.points[static_cast<std::size_t>(where.point)];
+  const double mu = s.mu(where.point);
   if (!(std::abs(cut.tau) <= iv.h * (1.0 + 1e-12)))
     throw LogicError("ForceExchangeSubproblem::linearRow: cut at tau = " + std::to_string(cut.tau) +
                      " outside its interval [-h, h], h = " + std::to_string(iv.h));
   const bool plane = cut.hasDirection();
   if (isQuadratic(where.function) && !plane)
     throw LogicError("ForceExchangeSubproblem::linearRow: a cone cut without a direction is not a linear row");
-  const Eigen::Vector3d a = plane ? coneTangentPlaneWeights(pm.mu, cut.direction) : frictionWeights(where.function, pm.mu);
+  const Eigen::Vector3d a = plane ? coneTangentPlaneWeights(mu, cut.direction) : frictionWeights(where.function, mu);
   const double inv = 1.0 / s.functionScale(plane ? FrictionFunction::Normal : where.function);
   const int n = s.order() + 1;
   double w[kMaxTaylorOrder + 1];
@@ -149,21 +151,21 @@ void ForceExchangeSubproblem::linearRow(std::size_t family, std::size_t slot, co
   // Offset: the coefficients at x = 0 (local_offset, u_n shifted by -margin / mu).
   double value = 0.0;
   for (int m = 0; m < n; ++m) {
-    double um = a[0] * pm.local_offset(0, m) + a[1] * pm.local_offset(1, m) + a[2] * pm.local_offset(2, m);
-    if (m == 0) um -= a[2] * s.input().settings.constraint_margin / pm.mu;
-    value += w[m] * um;
+    double coefficient = a[0] * point_model.local_offset(0, m) + a[1] * point_model.local_offset(1, m) + a[2] * point_model.local_offset(2, m);
+    if (m == 0) coefficient -= a[2] * s.input().settings.constraint_margin / mu;
+    value += w[m] * coefficient;
   }
   offset = value * inv;
   lower = 0.0;
-  const auto nc = static_cast<Eigen::Index>(pm.columns.size());
-  for (Eigen::Index col = 0; col < nc; ++col) {
+  const auto column_count = static_cast<Eigen::Index>(point_model.columns.size());
+  for (Eigen::Index col = 0; col < column_count; ++col) {
     double v = 0.0;
     for (int axis = 0; axis < 3; ++axis) {
       if (a[axis] == 0.0) continue;
-      const Eigen::MatrixXd& L = pm.local_linear[static_cast<std::size_t>(axis)];
+      const Eigen::MatrixXd& L = point_model.local_linear[static_cast<std::size_t>(axis)];
       for (int m = 0; m < n; ++m) v += a[axis] * w[m] * L(m, col);
     }
-    columns.push_back(iv.first_variable + pm.columns[static_cast<std::size_t>(col)]);
+    columns.push_back(iv.first_variable + point_model.columns[static_cast<std::size_t>(col)]);
     values.push_back(v * inv);
   }
 }

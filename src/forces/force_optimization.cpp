@@ -8,6 +8,7 @@
 
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_exchange.hpp"
+#include "contacto/forces/force_expansion.hpp"
 #include "contacto/forces/force_nlp.hpp"
 #include "contacto/nlp/solve.hpp"
 
@@ -44,6 +45,7 @@ ForceOptimizationResult resultShell(const ForceProblemSetup& setup, const Eigen:
   ForceOptimizationResult out{SolverResults{}, setup.forceSpline(x)};
   out.intervals = setup.intervalBounds();
   out.variables = static_cast<int>(setup.numVariables());
+  out.expansion = setup.expansion();
   return out;
 }
 
@@ -130,7 +132,10 @@ ForceOptimizationResult run(const ForceOptimizationInput& input, const ForceOpti
                             const ProgressCallback& progress) {
   const auto t0 = Clock::now();
   const double cpu0 = threadCpuSeconds();
-  auto setup = std::make_shared<const ForceProblemSetup>(input);
+  // The motion's expansion from the input, else from the warm start's solve, else computed.
+  std::shared_ptr<const ForceExpansion> expansion = input.expansion;
+  if (!(expansion && input.model && expansion->serves(input)) && warm) expansion = warm->expansion;
+  auto setup = std::make_shared<const ForceProblemSetup>(input, std::move(expansion));
   if (warm && warm->solver.x.size() != setup->numVariables())
     throw InputError("warm start: " + std::to_string(warm->solver.x.size()) + " variables, expected " +
                      std::to_string(setup->numVariables()));

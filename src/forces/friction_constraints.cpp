@@ -128,7 +128,7 @@ void FrictionConstraints::linkWithVariables(const nlp::VariableLayout& vars) {
 
 void FrictionConstraints::jacobianRow(const PointTaylorModel& point_model, FrictionFunction fn, const double* w,
                                       double inv, Eigen::Ref<Eigen::VectorXd> jacobian) const {
-  const Eigen::Vector3d a = frictionWeights(fn, point_model.mu);
+  const Eigen::Vector3d a = frictionWeights(fn, setup_.mu(point_model.point));
   if (!isQuadratic(fn)) return linearJacobianRow(point_model, a, w, inv, jacobian);
   // d/dx sum_m w_m sum_{i+j=m} c_a u_{a,i} u_{a,j} = 2 sum_a c_a sum_j (sum_i w_{i+j} u_{a,i}) L_a.row(j)
   const int n = coefficients_;
@@ -170,22 +170,23 @@ void FrictionConstraints::updateSlot(const IntervalTaylorModel& iv, const PointT
                                      FrictionFunction fn, SlotRows& slot, bool recompute) {
   const int n = coefficients_;
   double c[kMaxTaylorOrder + 1], w[kMaxTaylorOrder + 1];
-  frictionCoefficients(fn, point_model.mu, u_, std::span<double>(c, static_cast<std::size_t>(n)));
+  frictionCoefficients(fn, setup_.mu(point_model.point), u_, std::span<double>(c, static_cast<std::size_t>(n)));
   constraints::IntervalWeights& weights = slot.weights;
   if (recompute)
     formulation_->evaluateValues(-iv.h, iv.h, std::span<const double>(c, static_cast<std::size_t>(n)), values_, weights);
-  const auto nc = static_cast<Eigen::Index>(point_model.columns.size());
+  const auto column_count = static_cast<Eigen::Index>(point_model.columns.size());
   const double inv = 1.0 / setup_.functionScale(fn);
   for (Eigen::Index r = 0; r < slot.rows(); ++r) {
     const Eigen::Index row = slot.first_row + r;
-    auto jacobian = jacobian_.segment(jacobian_offset_[static_cast<std::size_t>(row)], nc);
+    auto jacobian = jacobian_.segment(jacobian_offset_[static_cast<std::size_t>(row)], column_count);
     envelope_curvature_[static_cast<std::size_t>(row)] = 0.0;
     for (int m = 0; m < n; ++m) w[m] = weights.value(r, m);
     double v = 0.0;
     if (slot.isPlane(r)) {
       // Tangent plane of the cone: mu u_n - cos(theta) u_1 - sin(theta) u_2 >= 0 (linear).
       const double inv_normal = 1.0 / setup_.functionScale(FrictionFunction::Normal);
-      const Eigen::Vector3d a = coneTangentPlaneWeights(point_model.mu, slot.directions[static_cast<std::size_t>(r)]);
+      const Eigen::Vector3d a =
+          coneTangentPlaneWeights(setup_.mu(point_model.point), slot.directions[static_cast<std::size_t>(r)]);
       for (int m = 0; m < n; ++m) v += w[m] * (a[0] * u_(0, m) + a[1] * u_(1, m) + a[2] * u_(2, m));
       g_(row) = v * inv_normal;
       linearJacobianRow(point_model, a, w, inv_normal, jacobian);
@@ -200,7 +201,7 @@ void FrictionConstraints::updateSlot(const IntervalTaylorModel& iv, const PointT
     if (envelope_ && !frozen_ && weights.curvature[r] != 0.0) {
       // The critical-point term of a row at a moving interior critical point: v = d g~'(tau)/dx.
       for (int m = 0; m < n; ++m) w[m] = weights.slope(r, m);
-      jacobianRow(point_model, fn, w, 1.0, envelope_gradient_.col(row).head(nc));
+      jacobianRow(point_model, fn, w, 1.0, envelope_gradient_.col(row).head(column_count));
       envelope_curvature_[static_cast<std::size_t>(row)] = weights.curvature[r];
     }
   }
@@ -237,7 +238,7 @@ void FrictionConstraints::hessianStructure(const nlp::VariableLayout& /*vars*/, 
 bool FrictionConstraints::pointHessian(const PointTaylorModel& point_model, std::size_t first_slot,
                                        Eigen::Ref<const Eigen::VectorXd> lambda, Eigen::Ref<Eigen::MatrixXd> hessian) const {
   const int n = coefficients_;
-  const auto nc = static_cast<Eigen::Index>(point_model.columns.size());
+  const auto column_count = static_cast<Eigen::Index>(point_model.columns.size());
   bool touched = false;
   auto touch = [&] {
     if (!touched) hessian.setZero();
@@ -253,7 +254,7 @@ bool FrictionConstraints::pointHessian(const PointTaylorModel& point_model, std:
       const double curvature = envelope_curvature_[static_cast<std::size_t>(row)];
       if (lambda(row) == 0.0 || curvature == 0.0) continue;
       touch();
-      constraints::addCriticalPointHessianTerm(curvature, envelope_gradient_.col(row).head(nc), lambda(row) * inv,
+      constraints::addCriticalPointHessianTerm(curvature, envelope_gradient_.col(row).head(column_count), lambda(row) * inv,
                                                hessian);
     }
     if (!isQuadratic(fn)) continue;
@@ -269,8 +270,8 @@ bool FrictionConstraints::pointHessian(const PointTaylorModel& point_model, std:
     }
     if (!any) continue;
     touch();
-    auto product = product_.topLeftCorner(n, nc);
-    const Eigen::Vector3d c = frictionWeights(fn, point_model.mu);
+    auto product = product_.topLeftCorner(n, column_count);
+    const Eigen::Vector3d c = frictionWeights(fn, setup_.mu(point_model.point));
     for (int axis = 0; axis < 3; ++axis) {
       const Eigen::MatrixXd& L = point_model.local_linear[static_cast<std::size_t>(axis)];
       // product = 2 c_a H(w) L, H(w)_ij = w_{i+j} (i + j <= K)
@@ -294,27 +295,27 @@ void FrictionConstraints::hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda
   Eigen::Index out = 0;
   std::size_t slot = 0;
   for (const auto& iv : intervals) {
-    const Eigen::Index nl = iv.local_variables;
-    auto interval_hessian = interval_hessian_.topLeftCorner(nl, nl);
+    const Eigen::Index local = iv.local_variables;
+    auto interval_hessian = interval_hessian_.topLeftCorner(local, local);
     interval_hessian.setZero();
     for (const auto& point_model : iv.points) {
-      const auto nc = static_cast<Eigen::Index>(point_model.columns.size());
-      auto point_hessian = point_hessian_.topLeftCorner(nc, nc);
+      const auto column_count = static_cast<Eigen::Index>(point_model.columns.size());
+      auto point_hessian = point_hessian_.topLeftCorner(column_count, column_count);
       const bool touched = pointHessian(point_model, slot, lambda, point_hessian);
       slot += functions;
       if (!touched) continue;
-      if (nc == nl) {
+      if (column_count == local) {
         interval_hessian.template triangularView<Eigen::Lower>() += point_hessian;
         continue;
       }
       // columns are increasing, so u >= v stays in the lower triangle
-      for (Eigen::Index v = 0; v < nc; ++v)
-        for (Eigen::Index u = v; u < nc; ++u)
+      for (Eigen::Index v = 0; v < column_count; ++v)
+        for (Eigen::Index u = v; u < column_count; ++u)
           interval_hessian(point_model.columns[static_cast<std::size_t>(u)],
                            point_model.columns[static_cast<std::size_t>(v)]) += point_hessian(u, v);
     }
-    for (Eigen::Index v = 0; v < nl; ++v)
-      for (Eigen::Index u = v; u < nl; ++u) values(out++) = interval_hessian(u, v);
+    for (Eigen::Index v = 0; v < local; ++v)
+      for (Eigen::Index u = v; u < local; ++u) values(out++) = interval_hessian(u, v);
   }
 }
 

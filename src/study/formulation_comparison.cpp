@@ -13,6 +13,7 @@
 #include "contacto/core/atomic_file.hpp"
 #include "contacto/core/output_folder.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/forces/force_expansion.hpp"
 #include "table_numbers.hpp"
 
 namespace contacto::study {
@@ -125,7 +126,11 @@ Comparison compareFormulations(const ForceOptimizationInput& input, const std::s
   cmp.contact_points = static_cast<int>(input.contacts.pointCount());
   cmp.strategy = toString(input.settings.strategy);
   cmp.constraint_margin = input.settings.constraint_margin;
-  for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(input, c, rate, limits));
+  // One expansion of the motion for every formulation (and every dense check).
+  ForceOptimizationInput shared = input;
+  if (!cases.empty() && !(shared.expansion && shared.expansion->serves(shared)))
+    shared.expansion = std::make_shared<const ForceExpansion>(input);
+  for (const FormulationCase& c : cases) cmp.rows.push_back(runCase(shared, c, rate, limits));
   return cmp;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "contacto/core/error.hpp"
+#include "contacto/forces/force_expansion.hpp"
 
 namespace contacto::study {
 
@@ -40,10 +41,16 @@ FrontierResult findFrontier(const ForceOptimizationInput& input, const Formulati
   res.formulation = formulation;
   res.parameter = settings.parameter;
   res.infeasible_below = std::numeric_limits<double>::quiet_NaN();
+  // Bisecting on mu leaves the motion's expansion unchanged: computed once for every step (a
+  // surface scale moves the contact points, so each of its steps expands anew).
+  ForceOptimizationInput shared = input;
+  if (settings.parameter == FrontierParameter::FrictionCoefficient && input.model &&
+      !(shared.expansion && shared.expansion->serves(shared)))
+    shared.expansion = std::make_shared<const ForceExpansion>(input);
   auto solveAt = [&](double v) {
     ++res.solves;
     const ForceOptimizationInput in = settings.parameter == FrontierParameter::FrictionCoefficient
-                                          ? withFriction(input, v)
+                                          ? withFriction(shared, v)
                                           : withSurfaceScale(input, v);
     CaseOutcome o = runCase(in, formulation, settings.rate, settings.limits);
     res.steps.push_back(

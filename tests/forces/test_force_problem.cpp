@@ -11,6 +11,7 @@
 
 #include "contacto/contact/friction.hpp"
 #include "contacto/core/error.hpp"
+#include "contacto/forces/force_expansion.hpp"
 #include "contacto/forces/force_nlp.hpp"
 #include "contacto/nlp/problem.hpp"
 #include "contacto/nlp/solve.hpp"
@@ -370,7 +371,8 @@ TEST_P(ForceTaylorAccuracy, TaylorModelsMatchExactFunctions) {
         setup.functionCoefficients(iv, pm, FrictionFunction::Normal, x, cn.data());
         setup.functionCoefficients(iv, pm, FrictionFunction::Cone, x, cc.data());
         const double gn = ps->normal_inward.dot(ps->force);
-        const double gc = pm.mu * pm.mu * gn * gn - (ps->force - gn * ps->normal_inward).squaredNorm();
+        const double mu = setup.mu(pm.point);
+        const double gc = mu * mu * gn * gn - (ps->force - gn * ps->normal_inward).squaredNorm();
         maxNormal = std::max(maxNormal, std::abs(poly::evaluate(cn, tau) - gn));
         maxCone = std::max(maxCone, std::abs(poly::evaluate(cc, tau) - gc));
       }
@@ -399,7 +401,7 @@ TEST(ForceConstraintMargin, ShiftsTheNormalForceByDeltaOverMu) {
   const auto& iv0 = plain.intervals()[3];
   const auto& iv1 = shifted.intervals()[3];
   for (std::size_t p = 0; p < iv0.points.size(); ++p) {
-    const double mu = iv0.points[p].mu;
+    const double mu = plain.mu(static_cast<int>(p));
     plain.functionCoefficients(iv0, iv0.points[p], FrictionFunction::Normal, x, a.data());
     shifted.functionCoefficients(iv1, iv1.points[p], FrictionFunction::Normal, x, b.data());
     EXPECT_NEAR(a[0] - b[0], 0.25 / mu, 1e-12);
@@ -417,3 +419,55 @@ TEST(ForceConstraintMargin, ShiftsTheNormalForceByDeltaOverMu) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DoubleAndSingleSupport, ForceTaylorAccuracy, ::testing::Values(false, true));
+
+// One expansion of the motion serves problems that differ only in friction coefficients and
+// formulation (the studies' reuse): the solve and its dense check on a shared expansion agree
+// exactly with those on a freshly computed one, and an expansion whose motion, geometry or
+// discretization differs is not used (recomputed, same result as without it).
+TEST(ForceExpansion, SharedAcrossFrictionAndFormulationRecomputedOtherwise) {
+  const ForceOptimizationInput base = makeInput(hrp2Spec(), TestMotionOptions{});
+  const auto expansion = std::make_shared<const ForceExpansion>(base);
+  EXPECT_TRUE(expansion->serves(base));
+
+  ForceOptimizationInput other = base;  // another mu and formulation: the same motion
+  std::vector<ContactSurface> surfaces = other.contacts.surfaces();
+  for (ContactSurface& s : surfaces) s.mu = 0.0151;
+  other.contacts = ContactSet(std::move(surfaces), other.contacts.root().name, "mu = 0.0151");
+  for (const ConstraintFormulation f : {ConstraintFormulation::ContinuousMin, ConstraintFormulation::Sampled}) {
+    other.settings.formulation = f;
+    other.expansion = nullptr;
+    const ForceOptimizationResult fresh = optimizeForces(other);
+    other.expansion = expansion;
+    EXPECT_TRUE(expansion->serves(other));
+    const ForceOptimizationResult shared = optimizeForces(other);
+    EXPECT_EQ(shared.expansion, expansion);  // reused, not recomputed
+    EXPECT_NE(fresh.expansion, expansion);
+    ASSERT_EQ(fresh.solver.status, shared.solver.status);
+    EXPECT_EQ(fresh.solver.objective, shared.solver.objective);
+    EXPECT_EQ(fresh.solver.x, shared.solver.x);
+    ForceEvaluator evaluator(other, shared.force_spline);
+    const std::vector<double> times{0.0, 0.7, 1.3, 2.2};
+    other.expansion = nullptr;
+    ForceOptimizationResult without = fresh;
+    without.expansion = nullptr;
+    const DenseCheck a = denseCheck(evaluator, other, without, times);
+    const DenseCheck b = denseCheck(evaluator, other, shared, times);
+    EXPECT_EQ(a.samples, b.samples);  // the same Taylor-model critical points
+    EXPECT_EQ(a.min_cone_margin, b.min_cone_margin);
+  }
+
+  // What the expansion depends on: a changed motion, sole geometry or interval length is not served.
+  ForceOptimizationInput moved = base;
+  moved.motion = BSpline(base.motion.degree(), base.motion.knots(), base.motion.controlPoints() * 1.001);
+  EXPECT_FALSE(expansion->serves(moved));
+  ForceOptimizationInput scaled = base;
+  scaled.contacts = base.contacts.scaled(0.9);
+  EXPECT_FALSE(expansion->serves(scaled));
+  ForceOptimizationInput finer = base;
+  finer.settings.max_interval_length = 0.05;
+  EXPECT_FALSE(expansion->serves(finer));
+  finer.expansion = expansion;
+  const ForceProblemSetup recomputed(finer);
+  EXPECT_NE(recomputed.expansion(), expansion);
+  EXPECT_GT(recomputed.intervals().size(), expansion->intervals().size());
+}

@@ -351,7 +351,7 @@ TEST(ForceExchange, RowsAtFixedPointsAndTangentPlanesMatchFiniteDifferences) {
     for (int m = setup->order(); m >= 0; --m) acc = acc * iv.h + u(a, m);
     v[a] = acc;
   }
-  const double expected = (pm.mu * v[2] - std::cos(0.5) * v[0] - std::sin(0.5) * v[1]) / setup->referenceForce();
+  const double expected = (setup->mu(pm.point) * v[2] - std::cos(0.5) * v[0] - std::sin(0.5) * v[1]) / setup->referenceForce();
   EXPECT_NEAR(g(5), expected, 1e-12 * (1.0 + std::abs(expected)));
 }
 

@@ -35,11 +35,11 @@ class FedParametrization {
   /// 3 or collinear (rank of J_ff^T < 6), NumericError if a position is not finite.
   FedParametrization(const Eigen::Matrix3Xd& rootPointsWorld, Eigen::Index movingPointCount);
 
-  Eigen::Index rootPointCount() const { return kf_; }              ///< k_f
-  Eigen::Index movingPointCount() const { return kj_; }            ///< k_j
-  Eigen::Index pointCount() const { return kf_ + kj_; }            ///< k
-  Eigen::Index forceDimension() const { return 3 * (kf_ + kj_); }  ///< dim f = 3k
-  Eigen::Index reducedDimension() const { return 3 * (kf_ + kj_) - 6; }  ///< dim f~ = 3k - 6
+  Eigen::Index rootPointCount() const { return root_point_count_; }              ///< k_f
+  Eigen::Index movingPointCount() const { return moving_point_count_; }            ///< k_j
+  Eigen::Index pointCount() const { return root_point_count_ + moving_point_count_; }            ///< k
+  Eigen::Index forceDimension() const { return 3 * (root_point_count_ + moving_point_count_); }  ///< dim f = 3k
+  Eigen::Index reducedDimension() const { return 3 * (root_point_count_ + moving_point_count_) - 6; }  ///< dim f~ = 3k - 6
 
   const Eigen::Matrix3Xd& rootPoints() const { return root_points_; }
   /// Yf = Pi_1 R_1^{-1} Q^T (3k_f x 6): f_f's dependence on d_f.
@@ -76,7 +76,7 @@ class FedParametrization {
   Eigen::VectorXd reduce(const Eigen::VectorXd& f) const;
 
  private:
-  Eigen::Index kf_ = 0, kj_ = 0;
+  Eigen::Index root_point_count_ = 0, moving_point_count_ = 0;  // k_f, k_j
   Eigen::Matrix3Xd root_points_;
   Eigen::MatrixXd root_particular_;  // Yf
   Eigen::MatrixXd root_null_;        // N
@@ -93,15 +93,15 @@ void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::Mat
                                 const Eigen::MatrixBase<DT>& ftilde, const Eigen::MatrixBase<DF>& fOut) const {
   using S = typename DT::Scalar;
   auto& f = const_cast<Eigen::MatrixBase<DF>&>(fOut).derived();
-  eigen_assert(d.size() == 6 && moving_points.cols() == kj_ && ftilde.size() == reducedDimension() &&
+  eigen_assert(d.size() == 6 && moving_points.cols() == moving_point_count_ && ftilde.size() == reducedDimension() &&
                f.size() == forceDimension());
-  const Eigen::Index n2 = 3 * kf_ - 6;
+  const Eigen::Index root_free_dimension = 3 * root_point_count_ - 6;  // dim f_2: f~'s root part
   // r = d_f - J_fj^T f_j = d_f - sum_j [f_j; p_j x f_j]  (right-hand side of eq. (10))
   S r[6] = {d(0), d(1), d(2), d(3), d(4), d(5)};
-  for (Eigen::Index j = 0; j < kj_; ++j) {
-    const S& fx = ftilde(n2 + 3 * j);
-    const S& fy = ftilde(n2 + 3 * j + 1);
-    const S& fz = ftilde(n2 + 3 * j + 2);
+  for (Eigen::Index j = 0; j < moving_point_count_; ++j) {
+    const S& fx = ftilde(root_free_dimension + 3 * j);
+    const S& fy = ftilde(root_free_dimension + 3 * j + 1);
+    const S& fz = ftilde(root_free_dimension + 3 * j + 2);
     const S& px = moving_points(0, j);
     const S& py = moving_points(1, j);
     const S& pz = moving_points(2, j);
@@ -113,15 +113,15 @@ void FedParametrization::forces(const Eigen::MatrixBase<DD>& d, const Eigen::Mat
     r[5] -= px * fy - py * fx;
   }
   // f_f = Yf r + N f_2
-  for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
+  for (Eigen::Index i = 0; i < 3 * root_point_count_; ++i) {
     const double* w = root_map_.data() + i * root_map_.cols();
     S acc = r[0] * w[0];
     for (int c = 1; c < 6; ++c) acc += r[c] * w[c];
-    for (Eigen::Index m = 0; m < n2; ++m) acc += ftilde(m) * w[6 + m];
+    for (Eigen::Index m = 0; m < root_free_dimension; ++m) acc += ftilde(m) * w[6 + m];
     f(i) = acc;
   }
   // f_j = f~'s tail (identity block of Z)
-  for (Eigen::Index m = 0; m < 3 * kj_; ++m) f(3 * kf_ + m) = ftilde(n2 + m);
+  for (Eigen::Index m = 0; m < 3 * moving_point_count_; ++m) f(3 * root_point_count_ + m) = ftilde(root_free_dimension + m);
 }
 
 template <class DD, class DF>
@@ -129,27 +129,27 @@ void FedParametrization::particularForces(const Eigen::MatrixBase<DD>& d, const 
   using S = typename DD::Scalar;
   auto& f = const_cast<Eigen::MatrixBase<DF>&>(fOut).derived();
   eigen_assert(d.size() == 6 && f.size() == forceDimension());
-  for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
+  for (Eigen::Index i = 0; i < 3 * root_point_count_; ++i) {
     const double* w = root_map_.data() + i * root_map_.cols();
     S acc = d(0) * w[0];
     for (int c = 1; c < 6; ++c) acc += d(c) * w[c];
     f(i) = acc;
   }
-  for (Eigen::Index m = 0; m < 3 * kj_; ++m) f(3 * kf_ + m) = S(0.0);
+  for (Eigen::Index m = 0; m < 3 * moving_point_count_; ++m) f(3 * root_point_count_ + m) = S(0.0);
 }
 
 template <class DP, class DX>
 void FedParametrization::movingBlock(const Eigen::MatrixBase<DP>& moving_points, const Eigen::MatrixBase<DX>& XOut) const {
   using S = typename DP::Scalar;
   auto& X = const_cast<Eigen::MatrixBase<DX>&>(XOut).derived();
-  eigen_assert(moving_points.cols() == kj_ && X.rows() == 3 * kf_ && X.cols() == 3 * kj_);
+  eigen_assert(moving_points.cols() == moving_point_count_ && X.rows() == 3 * root_point_count_ && X.cols() == 3 * moving_point_count_);
   const Eigen::MatrixXd& Yf = root_particular_;
-  for (Eigen::Index j = 0; j < kj_; ++j) {
+  for (Eigen::Index j = 0; j < moving_point_count_; ++j) {
     const S& px = moving_points(0, j);
     const S& py = moving_points(1, j);
     const S& pz = moving_points(2, j);
     // column a of A(p) = [e_a; p x e_a]; X(:, 3j + a) = -Yf A(p)(:, a)
-    for (Eigen::Index i = 0; i < 3 * kf_; ++i) {
+    for (Eigen::Index i = 0; i < 3 * root_point_count_; ++i) {
       X(i, 3 * j + 0) = py * Yf(i, 5) - pz * Yf(i, 4) - S(Yf(i, 0));  // p x e_x = (0, pz, -py)
       X(i, 3 * j + 1) = pz * Yf(i, 3) - px * Yf(i, 5) - S(Yf(i, 1));  // p x e_y = (-pz, 0, px)
       X(i, 3 * j + 2) = px * Yf(i, 4) - py * Yf(i, 3) - S(Yf(i, 2));  // p x e_z = (py, -px, 0)
@@ -163,13 +163,13 @@ void FedParametrization::nullSpaceMatrix(const Eigen::MatrixBase<DP>& moving_poi
   using S = typename DP::Scalar;
   auto& Z = const_cast<Eigen::MatrixBase<DZ>&>(ZOut).derived();
   eigen_assert(Z.rows() == forceDimension() && Z.cols() == reducedDimension());
-  const Eigen::Index n2 = 3 * kf_ - 6;
+  const Eigen::Index root_free_dimension = 3 * root_point_count_ - 6;
   for (Eigen::Index c = 0; c < Z.cols(); ++c)
     for (Eigen::Index i = 0; i < Z.rows(); ++i) Z(i, c) = S(0.0);
-  for (Eigen::Index c = 0; c < n2; ++c)
-    for (Eigen::Index i = 0; i < 3 * kf_; ++i) Z(i, c) = S(root_null_(i, c));
-  movingBlock(moving_points, Z.block(0, n2, 3 * kf_, 3 * kj_));
-  for (Eigen::Index m = 0; m < 3 * kj_; ++m) Z(3 * kf_ + m, n2 + m) = S(1.0);
+  for (Eigen::Index c = 0; c < root_free_dimension; ++c)
+    for (Eigen::Index i = 0; i < 3 * root_point_count_; ++i) Z(i, c) = S(root_null_(i, c));
+  movingBlock(moving_points, Z.block(0, root_free_dimension, 3 * root_point_count_, 3 * moving_point_count_));
+  for (Eigen::Index m = 0; m < 3 * moving_point_count_; ++m) Z(3 * root_point_count_ + m, root_free_dimension + m) = S(1.0);
 }
 
 }  // namespace contacto

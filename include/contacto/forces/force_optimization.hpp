@@ -38,6 +38,8 @@ using nlp::SolverStatus;
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
+class ForceExpansion;  // force_expansion.hpp: the motion's Taylor expansion, shareable
+
 /// Everything the optimization needs (no file I/O).
 struct ForceOptimizationInput {
   std::shared_ptr<const Model> model;
@@ -47,6 +49,10 @@ struct ForceOptimizationInput {
   BSpline motion;                 ///< q(t): Model::jointNames() order, t in [t0, t1]
   ForceProblemSettings settings;
   SolverSettings solver;
+  /// Optional: the motion's expansion from an earlier problem on the same motion (another
+  /// formulation, another mu, the result of a solve). Used when it serves this input
+  /// (ForceExpansion::serves), recomputed otherwise: the result is the same either way.
+  std::shared_ptr<const ForceExpansion> expansion = nullptr;
 };
 
 /// Outcome of optimizeForces.
@@ -71,6 +77,9 @@ struct ForceOptimizationResult {
   /// the analytic minimum, in N: normal force, pyramid face or mu u_n - |u_t| at the cone's
   /// minimizer, all after the constraint_margin shift). NaN when not computed.
   double taylor_min_margin = std::numeric_limits<double>::quiet_NaN();
+  /// The motion's expansion the solve used: denseCheck and later problems on the same motion
+  /// reuse it (ForceOptimizationInput::expansion).
+  std::shared_ptr<const ForceExpansion> expansion = nullptr;
 };
 
 /// Builds the problem (validating the input: InputError naming the field) and solves it with IPOPT.

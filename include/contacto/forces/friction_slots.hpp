@@ -39,12 +39,12 @@ class FrictionSlots {
   }
   /// The slot at `index` (index < size()).
   FrictionSlot operator[](std::size_t index) const {
-    const std::size_t nf = functions_.size();
-    const auto per_interval = static_cast<std::size_t>(points_) * nf;
+    const std::size_t function_count = functions_.size();
+    const auto per_interval = static_cast<std::size_t>(points_) * function_count;
     FrictionSlot s;
     s.interval = static_cast<int>(index / per_interval);
-    s.point = static_cast<int>((index % per_interval) / nf);
-    s.function_index = static_cast<int>(index % nf);
+    s.point = static_cast<int>((index % per_interval) / function_count);
+    s.function_index = static_cast<int>(index % function_count);
     s.function = functions_[static_cast<std::size_t>(s.function_index)];
     return s;
   }
