@@ -145,7 +145,7 @@ void worldForceModel(int point, int reduced, int force_degree, const Eigen::Matr
   const int highest_force_term = force_degree < K ? force_degree : K;
   model.world_offset.resize(3, K + 1);
   for (int a = 0; a < 3; ++a) {
-    model.world_linear[static_cast<std::size_t>(a)].setZero(K + 1, column_count);
+    model.world_linear[static_cast<std::size_t>(a)].resize(K + 1, column_count);  // every entry set below
     for (int m = 0; m <= K; ++m) model.world_offset(a, m) = particular(3 * point + a)[m];
   }
   for (Eigen::Index ci = 0; ci < column_count; ++ci) {
@@ -309,6 +309,8 @@ void ForceExpansion::expand() {
   const auto root_points = static_cast<std::ptrdiff_t>(contacts_.rootPointCount());
   const std::vector<LinkPoint> moving_points(links_.begin() + root_points, links_.end());
   IntervalJets<K> jets(model, 3 * points, reduced_);
+  std::vector<std::vector<Eigen::Index>> columns(static_cast<std::size_t>(points));  // the same on every interval
+  for (int r = 0; r < points; ++r) columns[static_cast<std::size_t>(r)] = pointColumns(r);
   for (IntervalTaylorModel& iv : intervals_) {
     kinematicJets<K>(model, root_, motion_, iv, moving_points, jets);
     fedJets<K>(fed_, jets);
@@ -318,7 +320,7 @@ void ForceExpansion::expand() {
     for (int r = 0; r < points; ++r) {
       PointTaylorModel& point_model = iv.points[static_cast<std::size_t>(r)];
       point_model.point = r;
-      point_model.columns = pointColumns(r);
+      point_model.columns = columns[static_cast<std::size_t>(r)];
       worldForceModel<K>(r, reduced_, force_.degree(), iv.force_span_matrix, jets.null_space, jets.particular,
                          point_model);
       const Pose<Jet<K>> pose = framePose(model, jets.data, links_[static_cast<std::size_t>(r)].link);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include "contacto/core/error.hpp"
@@ -14,8 +16,12 @@ namespace {
 std::string str(Eigen::Index i) { return std::to_string(static_cast<long long>(i)); }
 
 // Merge duplicate entries: `raw` in component order -> unique entries sorted by (row, col) and, for
-// each raw entry, its slot in the merged list. Two stable counting sorts (by column, then by row):
-// linear in the number of entries, which matters for problems rebuilt every exchange round.
+// each raw entry, its slot in the merged list. One stable counting sort by row, then per row the
+// distinct columns (a per-column stamp: the merged slot of the current row's entry) sorted:
+// linear in the number of entries plus a small sort per row, with one index array of 4-byte
+// entries instead of two counting sorts over 8-byte index arrays (perf of BM_ForceSetup, the
+// direct-row force problem's 89k Hessian entries: mergeEntries' own share 12 % -> 7 % of the
+// samples; the whole benchmark's CPU time did not move beyond the noise, see docs/benchmarks.md).
 void mergeEntries(const std::vector<MatrixEntry>& raw, std::vector<MatrixEntry>& merged,
                   std::vector<Eigen::Index>& map) {
   Eigen::Index rows = 0, cols = 0;
@@ -23,24 +29,35 @@ void mergeEntries(const std::vector<MatrixEntry>& raw, std::vector<MatrixEntry>&
     rows = std::max(rows, e.row + 1);
     cols = std::max(cols, e.col + 1);
   }
-  std::vector<std::size_t> start, by_col(raw.size()), order(raw.size());
-  auto countingSort = [&](const std::vector<std::size_t>* input, Eigen::Index keys, auto key,
-                          std::vector<std::size_t>& output) {
-    start.assign(static_cast<std::size_t>(keys) + 1, 0);
-    for (std::size_t i = 0; i < raw.size(); ++i) ++start[static_cast<std::size_t>(key(input ? (*input)[i] : i)) + 1];
-    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      const std::size_t r = input ? (*input)[i] : i;
-      output[start[static_cast<std::size_t>(key(r))]++] = r;
-    }
-  };
-  countingSort(nullptr, cols, [&](std::size_t r) { return raw[r].col; }, by_col);
-  countingSort(&by_col, rows, [&](std::size_t r) { return raw[r].row; }, order);
+  std::vector<std::size_t> start(static_cast<std::size_t>(rows) + 1, 0);
+  for (const MatrixEntry& e : raw) ++start[static_cast<std::size_t>(e.row) + 1];
+  for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+  if (raw.size() > std::numeric_limits<std::uint32_t>::max())
+    throw LogicError("Problem::finalize: more than 2^32 structural entries");
+  std::vector<std::uint32_t> by_row(raw.size());
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < raw.size(); ++k)
+      by_row[next[static_cast<std::size_t>(raw[k].row)]++] = static_cast<std::uint32_t>(k);
+  }
   merged.clear();
   map.assign(raw.size(), 0);
-  for (std::size_t k : order) {
-    if (merged.empty() || !(merged.back() == raw[k])) merged.push_back(raw[k]);
-    map[k] = static_cast<Eigen::Index>(merged.size()) - 1;
+  std::vector<Eigen::Index> slot(static_cast<std::size_t>(cols), -1);  // merged slot of (current row, col)
+  for (std::size_t r = 0; r + 1 < start.size(); ++r) {
+    const auto first = static_cast<Eigen::Index>(merged.size());
+    for (std::size_t i = start[r]; i < start[r + 1]; ++i) {
+      Eigen::Index& s = slot[static_cast<std::size_t>(raw[by_row[i]].col)];
+      if (s < first) {  // the column's first entry in this row
+        s = static_cast<Eigen::Index>(merged.size());
+        merged.push_back(raw[by_row[i]]);
+      }
+    }
+    std::sort(merged.begin() + first, merged.end(),
+              [](const MatrixEntry& x, const MatrixEntry& y) { return x.col < y.col; });
+    for (auto j = static_cast<std::size_t>(first); j < merged.size(); ++j)
+      slot[static_cast<std::size_t>(merged[j].col)] = static_cast<Eigen::Index>(j);
+    for (std::size_t i = start[r]; i < start[r + 1]; ++i)
+      map[by_row[i]] = slot[static_cast<std::size_t>(raw[by_row[i]].col)];
   }
 }
 
