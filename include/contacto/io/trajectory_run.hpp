@@ -15,6 +15,7 @@
 #include "contacto/io/scenario.hpp"
 #include "contacto/io/scenario_problem.hpp"
 #include "contacto/io/solve_outputs.hpp"
+#include "contacto/io/trajectory_tolerances.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 
 namespace contacto::io {
@@ -26,6 +27,9 @@ struct TrajectoryRun {
   /// its result (force_spline = f~ in real time): the force layer's outputs and dense check apply.
   std::optional<ScenarioProblem> problem;
   std::optional<ForceOptimizationResult> result;
+  /// What the dense trajectory check and the pose goals are judged with (addTrajectoryReport,
+  /// the figures' report): the same tolerances as `contacto check`'s.
+  TrajectoryCheckTolerances tolerances;
   /// Filled by addTrajectoryReport: the dense trajectory check and whether it passed.
   std::optional<TrajectoryCheck> check;
   bool check_passed = false;
