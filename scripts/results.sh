@@ -8,7 +8,7 @@
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
 #   ONLY=certify ./scripts/results.sh     only the listed stages (comma-separated: sec2, compare,
 #                                         frontier_mu, frontier_scale, frontier_mu_rerun, scaling,
-#                                         certify, trajectory), then the figures and docs/results.md from all
+#                                         certify, trajectory, trajectory_formulations), then the figures and docs/results.md from all
 #                                         the raw tables present; run.json keeps the other stages'
 #                                         entries and records which stages this run redid
 #
@@ -137,7 +137,7 @@ fi
 if want trajectory; then
 echo "== trajectory optimization (motion.optimized): solve, then contacto check, per shipped example"
 mkdir -p "$OUT/trajectory"
-for f in "$ROOT"/examples/*_trajopt.yaml; do
+for f in "$ROOT"/examples/*_trajopt.yaml "$ROOT/examples/hrp2_sway_repair.yaml"; do
   name=$(basename "$f" .yaml)
   start=$(date +%s.%N)
   set +e
@@ -148,7 +148,33 @@ for f in "$ROOT"/examples/*_trajopt.yaml; do
   echo "exit $?" >> "$OUT/trajectory/$name.check.txt"
   set -e
 done
+# The repair's imposed motion, diagnosed per instant (exit 3: infeasible as imposed).
+set +e
+"$CLI" diagnose "$ROOT/examples/hrp2_sway_wide_infeasible.yaml" --out "$OUT/trajectory/hrp2_sway_wide_infeasible" \
+  --no-figures --quiet > "$OUT/trajectory/hrp2_sway_wide_infeasible.diagnose.txt" 2>&1
+echo "exit $?" >> "$OUT/trajectory/hrp2_sway_wide_infeasible.diagnose.txt"
+set -e
 stage trajectory
+fi
+
+if want trajectory_formulations; then
+echo "== trajectory formulations: the HRP-2 squat with continuous-min, sampled (S = 2, 4) and hull"
+# Variants of examples/hrp2_squat_trajopt.yaml in the output folder (data paths made absolute):
+# constraints.formulation and samples_per_interval only. CPU by /usr/bin/time, pinned to one core.
+FD="$OUT/trajectory_formulations"
+mkdir -p "$FD"
+for spec in continuous-min:1 sampled:2 sampled:4 hull:1; do
+  form=${spec%:*}; samples=${spec#*:}
+  v=$form; [ "$form" = sampled ] && v=sampled-$samples
+  sed -e "s|\.\./data/|$ROOT/data/|g" -e "s|^  friction: cone|  friction: cone\n  formulation: $form\n  samples_per_interval: $samples|" \
+    "$ROOT/examples/hrp2_squat_trajopt.yaml" > "$FD/hrp2_squat_$v.yaml"
+  set +e
+  /usr/bin/time -f "%U %S %e" -o "$FD/$v.time" taskset -c 1 "$CLI" solve "$FD/hrp2_squat_$v.yaml" --out "$FD/$v" --quiet \
+    > "$FD/$v.solve.txt" 2>&1
+  echo "exit $?" >> "$FD/$v.solve.txt"
+  set -e
+done
+stage trajectory_formulations
 fi
 
 IFS=,

@@ -54,6 +54,10 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.exchange.max_rounds = p.max_rounds;
   // constraints.formulation continuous-critical: a cut at every critical point of each violated model.
   if (s.constraints.formulation == "continuous-critical") t.exchange.rule = sip::ExchangeRule::EveryCriticalPoint;
+  // sampled / hull: fixed rows in one NLP (trajectory/trajectory_formulation.hpp), S samples per interval.
+  t.formulation = parseFormulation(s.constraints.formulation);
+  t.samples_per_interval = s.constraints.samples_per_interval;
+  t.friction_margin = s.constraints.margin;  // N, as the force problem's rows
   t.solver.tolerance = s.solver.tolerance;
   t.solver.acceptable_tolerance = s.solver.acceptable_tolerance;
   t.solver.max_iterations = s.solver.max_iterations;
@@ -161,6 +165,8 @@ ExtraOutputs trajectoryOutputs(TrajectoryRun& run, const std::vector<double>& ti
     m["intervals"] = s.intervalCount();
     nlohmann::json t;
     t["families"] = run.trajectory.family_names;
+    t["formulation"] = toString(s.settings.formulation);
+    if (s.settings.formulation == ConstraintFormulation::Sampled) t["samples_per_interval"] = s.settings.samples_per_interval;
     t["exchange_rounds"] = run.trajectory.exchange.rounds;
     t["iterations"] = run.trajectory.exchange.solver.iterations;
     t["joint_limits"] = s.settings.limit_method == TrajectoryLimitMethod::Exact

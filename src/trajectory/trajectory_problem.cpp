@@ -20,6 +20,7 @@
 #include "contacto/poly/polynomial.hpp"
 #include "contacto/spline/gauss_legendre.hpp"
 #include "contacto/trajectory/spline_costs.hpp"
+#include "contacto/trajectory/trajectory_formulation.hpp"
 
 namespace contacto {
 
@@ -53,6 +54,9 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (!(s.duration > 0.0) || !std::isfinite(s.duration)) throw InputError("trajectory: duration must be > 0");
   if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
   if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
+  if (!(s.friction_margin >= 0.0) || !std::isfinite(s.friction_margin)) throw InputError("trajectory: friction margin must be >= 0");
+  if (s.formulation == ConstraintFormulation::Sampled && !(s.samples_per_interval >= 1 && s.samples_per_interval <= 64))
+    throw InputError("trajectory: samples per interval must be in 1..64");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
   joint_control_points = s.intervals + s.joint_degree;
   force_control_points = s.intervals + s.force_degree;
@@ -252,6 +256,7 @@ TrajectoryFamily::Form TrajectoryFamily::form(const Slot& slot, const sip::Cut& 
       const double mu = s.contacts.mu[static_cast<std::size_t>(slot.item)];
       f.components = 3;
       f.scale = 1.0 / s.force_scale;
+      f.offset = -s.settings.friction_margin;  // [N]: the row is (w . u - margin) / W
       f.weights = fn == FrictionFunction::Cone ? coneTangentPlaneWeights(mu, cut.hasDirection() ? cut.direction : 0.0)
                                                : frictionWeights(fn, mu);
       break;
@@ -414,7 +419,7 @@ void TrajectoryFamily::scanSlot(std::size_t s, sip::ExchangeRule rule, std::vect
     sip::Candidate c;
     c.cut.tau = t;
     c.cut.direction = std::atan2(v[1], v[0]);
-    c.margin = (mu * v[2] - std::hypot(v[0], v[1])) / st.force_scale;
+    c.margin = (mu * v[2] - std::hypot(v[0], v[1]) - st.settings.friction_margin) / st.force_scale;
     c.critical = critical;
     out.push_back(c);
   };
@@ -947,11 +952,15 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   problem_->addVariableSet(nlp::VariableSet("C_q", lq, uq, x.head(nQ)));
   problem_->addVariableSet(nlp::VariableSet("C_f", Eigen::VectorXd::Constant(nF, -kInf),
                                             Eigen::VectorXd::Constant(nF, kInf), x.segment(nQ, nF)));
-  std::vector<CutRows::Row> rows;
-  for (std::size_t f = 0; f < families_.size(); ++f)
-    for (std::size_t slot = 0; slot < families_[f]->slotCount(); ++slot)
-      for (const sip::Cut& cut : cuts.cuts(f, slot)) rows.push_back({families_[f], families_[f]->slots()[slot], cut});
-  problem_->addConstraintSet(std::make_unique<CutRows>(evaluation_, std::move(rows)));
+  if (usesFixedRows(s.settings.formulation)) {  // sampled / hull: fixed rows, no cuts (trajectory_formulation.hpp)
+    problem_->addConstraintSet(makeFormulationRows(evaluation_, families_));
+  } else {
+    std::vector<CutRows::Row> rows;
+    for (std::size_t f = 0; f < families_.size(); ++f)
+      for (std::size_t slot = 0; slot < families_[f]->slotCount(); ++slot)
+        for (const sip::Cut& cut : cuts.cuts(f, slot)) rows.push_back({families_[f], families_[f]->slots()[slot], cut});
+    problem_->addConstraintSet(std::make_unique<CutRows>(evaluation_, std::move(rows)));
+  }
   if (std::vector<VelocityRows::Row> v = VelocityRows::build(s); !v.empty())
     problem_->addConstraintSet(std::make_unique<VelocityRows>(evaluation_, std::move(v)));
   problem_->addConstraintSet(std::make_unique<EndRows>(evaluation_));
@@ -991,7 +1000,11 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   }
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+  if (usesFixedRows(setup->settings.formulation)) {
+    result.exchange = solveFixedRows(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+  } else {
+    result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+  }
   evaluation.update(result.exchange.x);
   result.q = evaluation.jointSpline();
   result.ftilde = evaluation.forceSpline();

@@ -42,6 +42,7 @@
 
 #include <Eigen/Core>
 
+#include "contacto/constraints/formulation.hpp"
 #include "contacto/contact/contact_set.hpp"
 #include "contacto/contact/friction.hpp"
 #include "contacto/model/fixed_root.hpp"
@@ -103,6 +104,15 @@ struct TrajectorySettings {
   sip::ExchangeSettings exchange;
   nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
+  /// How the families are held: continuous-min / continuous-critical through the exchange
+  /// (exchange.rule), sampled / hull by fixed rows in one NLP (trajectory_formulation.hpp).
+  ConstraintFormulation formulation = ConstraintFormulation::ContinuousMin;
+  int samples_per_interval = 3;  ///< sampled only: S uniform points per interval, both ends included
+  /// [N] every friction row holds its function >= this (the force problem's constraints.margin):
+  /// u_n >= m, mu u_n - |u_t| >= m through the tangent planes, the pyramid's faces >= m. It absorbs
+  /// the exchange tolerance (1e-6 W ~ 7e-5 N on HRP-2) and the Taylor error where a contact point is
+  /// unloaded (the CoP at a sole edge), which the dense check (-1e-6 N) would otherwise see.
+  double friction_margin = 0.0;
 };
 
 /// Everything that does not change during the solve (built once; shared by the components).

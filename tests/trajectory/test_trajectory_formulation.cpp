@@ -1,0 +1,178 @@
+// The trajectory problem's fixed-row formulations (trajectory_formulation.hpp): sampled and hull.
+// Checked against: central differences (every row kind's Jacobian), the margins evaluated
+// independently (the family's own rows at the sample points; the cone from the jets' values, not
+// from the product's coefficients), the Bernstein end-point identity (beta_0 = g(-h), beta_n = g(h))
+// and the convex-hull property (min beta <= the dense minimum of the margin polynomial).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "contacto/contact/contacts_yaml.hpp"
+#include "contacto/core/error.hpp"
+#include "contacto/model/kinematics.hpp"
+#include "contacto/model/model.hpp"
+#include "contacto/model/posture.hpp"
+#include "contacto/nlp/derivative_check.hpp"
+#include "contacto/trajectory/trajectory_formulation.hpp"
+#include "contacto/trajectory/trajectory_problem.hpp"
+#include "testing/data.hpp"
+
+using namespace contacto;
+using contacto::testing::robotFile;
+
+namespace {
+
+constexpr int K = kTrajectoryOrder;
+
+struct Hrp2 {
+  Hrp2()
+      : model(Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"))),
+        q0(loadPosture(model, robotFile("hrp2", "halfsitting.yaml"))) {
+    ContactSetOptions o;
+    o.mu = 0.7;
+    o.root = "RightFoot";
+    contacts = std::make_unique<ContactSet>(loadContactSet(robotFile("hrp2", "contacts.yaml"), o));
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation().z() = 0.648702;
+    root_pose = linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
+  }
+  std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
+    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, "RLEG_LINK5", root_pose), *contacts, q0, s);
+  }
+  Model model;
+  Eigen::VectorXd q0;
+  std::unique_ptr<ContactSet> contacts;
+  Eigen::Isometry3d root_pose;
+};
+
+TrajectorySettings squat(ConstraintFormulation f, int intervals) {
+  TrajectorySettings s;
+  s.duration = 2.2;
+  s.com_offset = Eigen::Vector3d(0, 0, -0.10);
+  s.weight_torque = 0.1;
+  s.intervals = intervals;
+  s.formulation = f;
+  s.samples_per_interval = 4;
+  return s;
+}
+
+Eigen::VectorXd perturbed(const TrajectoryEvaluation& e) {
+  Eigen::VectorXd x = e.initialPoint();
+  const Eigen::Index nQ = e.setup().jointVariables();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += (i < nQ ? 0.02 : 0.05) * std::sin(1.7 * static_cast<double>(i) + 0.3);
+  return x;
+}
+
+bool isCone(const TrajectoryFamily& f, const TrajectoryFamily::Slot& s) {
+  return f.kind() == TrajectoryFamilyKind::Friction && static_cast<FrictionFunction>(s.function) == FrictionFunction::Cone;
+}
+
+/// The cone margin (mu^2 u_n^2 - |u_t|^2) / W^2 from the jets' VALUES at tau (independent of the
+/// rows' coefficient convolution).
+double coneAt(const TrajectoryEvaluation& e, const TrajectoryFamily::Slot& s, double tau) {
+  const auto p = static_cast<std::size_t>(s.item);
+  const auto& u = e.forces(s.interval).local[p];
+  const double mu = e.setup().contacts.mu[p], W = e.setup().force_scale;
+  const double u1 = u[0].eval(tau), u2 = u[1].eval(tau), un = u[2].eval(tau);
+  return (mu * mu * un * un - u1 * u1 - u2 * u2) / (W * W);
+}
+
+/// The slot's margin at tau, independently of the formulation rows: the family's own row for the
+/// linear functions (a cut there), coneAt for the cone.
+double marginAt(const TrajectoryEvaluation& e, const TrajectoryFamily& f, const TrajectoryFamily::Slot& s, double tau) {
+  if (isCone(f, s)) return coneAt(e, s, tau);
+  double v = 0.0;
+  f.rowValue(s, sip::Cut{tau}, v);
+  return v;
+}
+
+}  // namespace
+
+TEST(TrajectoryFormulation, FirstDerivativesOfEveryRowKindMatchCentralDifferences) {
+  const Hrp2 hrp2;
+  for (ConstraintFormulation form : {ConstraintFormulation::Sampled, ConstraintFormulation::Hull}) {
+    TrajectorySettings s = squat(form, 3);
+    const auto setup = hrp2.setup(s);
+    TrajectoryEvaluation e(setup);
+    const auto families = makeTrajectoryFamilies(e);
+    ASSERT_EQ(families.size(), 5u);
+    const Eigen::VectorXd x = perturbed(e);
+    for (const auto& family : families) {
+      TrajectorySubproblem sub(e, {family.get()});
+      nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
+      const nlp::DerivativeCheckResult r = nlp::checkDerivatives(problem, x, lambda, 1.0, 1e-6);
+      std::printf("%s %s: rows %ld, jacobian max abs %.3g rel %.3g\n", toString(form).c_str(),
+                  std::string(family->name()).c_str(), static_cast<long>(problem.numConstraints()), r.jacobian.max_abs,
+                  r.jacobian.max_rel);
+      EXPECT_LT(r.jacobian.max_rel, 1e-5) << toString(form) << " " << family->name();
+    }
+  }
+}
+
+TEST(TrajectoryFormulation, SampledRowsAreTheMarginsAtTheSamplesAndHullRowsBoundThemBelow) {
+  const Hrp2 hrp2;
+  for (ConstraintFormulation form : {ConstraintFormulation::Sampled, ConstraintFormulation::Hull}) {
+    const auto setup = hrp2.setup(squat(form, 3));
+    TrajectoryEvaluation e(setup);
+    const auto families = makeTrajectoryFamilies(e);
+    const Eigen::VectorXd x = perturbed(e);
+    for (const auto& family : families) {
+      TrajectorySubproblem sub(e, {family.get()});
+      nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
+      problem.setVariables(x);
+      const nlp::VariableBlock block = problem.constraintBlock("formulation_rows");
+      Eigen::VectorXd g(problem.numConstraints());
+      problem.constraints(g);
+      Eigen::Index row = block.offset;
+      double worstSample = 0.0, worstEnd = 0.0, worstHull = -1e300;
+      int sampledRows = 0, hullConservative = 0;
+      for (const TrajectoryFamily::Slot& slot : family->slots()) {
+        const double h = family->halfWidth(static_cast<std::size_t>(&slot - family->slots().data()));
+        const double scale = 1.0 + std::abs(marginAt(e, *family, slot, 0.0));
+        if (form == ConstraintFormulation::Sampled) {
+          const int S = setup->settings.samples_per_interval;
+          for (int r = 0; r < S; ++r, ++row, ++sampledRows) {
+            const double tau = -h + 2.0 * h * r / (S - 1);
+            worstSample = std::max(worstSample, std::abs(g[row] - marginAt(e, *family, slot, tau)) / scale);
+          }
+        } else {
+          const int n = isCone(*family, slot) ? 2 * K + 1 : K + 1;
+          const Eigen::VectorXd beta = g.segment(row, n);
+          row += n;
+          // Bernstein end points are the polynomial's end values.
+          worstEnd = std::max(worstEnd, std::abs(beta[0] - marginAt(e, *family, slot, -h)) / scale);
+          worstEnd = std::max(worstEnd, std::abs(beta[n - 1] - marginAt(e, *family, slot, h)) / scale);
+          // Convex hull: min beta <= min over a dense sampling of the polynomial.
+          double dense = 1e300;
+          for (int j = 0; j <= 400; ++j) dense = std::min(dense, marginAt(e, *family, slot, -h + 2.0 * h * j / 400));
+          worstHull = std::max(worstHull, (beta.minCoeff() - dense) / scale);
+          if (beta.minCoeff() < dense - 1e-9 * scale) ++hullConservative;
+        }
+      }
+      EXPECT_EQ(row, block.offset + block.size) << family->name();
+      if (form == ConstraintFormulation::Sampled) {
+        EXPECT_EQ(sampledRows, block.size);
+        EXPECT_LT(worstSample, 1e-10) << family->name();
+      } else {
+        std::printf("hull %s: end-point error %.3g, max (min beta - dense min) %.3g, %d slots strictly conservative\n",
+                    std::string(family->name()).c_str(), worstEnd, worstHull, hullConservative);
+        EXPECT_LT(worstEnd, 1e-9) << family->name();
+        EXPECT_LT(worstHull, 1e-9) << family->name();
+        EXPECT_GT(hullConservative, 0) << family->name();  // a perturbed point: not every margin is monotone
+      }
+    }
+  }
+}
+
+TEST(TrajectoryFormulation, BadSampleCountIsAnInputError) {
+  const Hrp2 hrp2;
+  TrajectorySettings s = squat(ConstraintFormulation::Sampled, 3);
+  s.samples_per_interval = 0;
+  EXPECT_THROW(hrp2.setup(s), InputError);
+}
