@@ -23,7 +23,7 @@ motion:
     duration: 2.0
     intervals: 16               # 0.125 s knot spans: 8 per sway period
     degree: 5
-    initial_guess: posture
+    initial_guess: reference     # start from the imposed sway (the reference below)
     goals:
       com_offset: [0.0, 0.0, 0.0]   # the sway ends where it started
       com_tolerance: 5.0e-3

@@ -126,7 +126,7 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     p.duration = opt.required("duration").positive();
     p.intervals = opt.child("intervals").integer(1, 200, p.intervals);
     p.degree = opt.child("degree").integer(3, 7, p.degree);
-    if (opt.child("initial_guess").present()) opt.child("initial_guess").oneOf({"posture"});
+    if (opt.child("initial_guess").present()) p.initial_guess = opt.child("initial_guess").oneOf({"posture", "reference"});
     if (const YamlField goals = opt.child("goals"); goals.present()) {
       goals.requireMap({"com_offset", "com_tolerance", "poses"});
       if (goals.child("poses").present()) p.pose_goals = readPoseGoals(goals.child("poses"), p.duration);
@@ -163,6 +163,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
       }
     }
     checkReferenceWeight(opt, p);
+    if (p.initial_guess == "reference" && p.reference != "motion")
+      opt.child("initial_guess").fail("initial_guess: reference needs a reference motion (motion.optimized.reference: {generated: ...} or {csv: ...})");
   } else if (g.present()) {
     m.source = MotionSource::Generated;
     GeneratedMotionParams& p = m.generated;

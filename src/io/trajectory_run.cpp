@@ -58,6 +58,7 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
   t.formulation = parseFormulation(s.constraints.formulation);
   t.samples_per_interval = s.constraints.samples_per_interval;
   t.friction_margin = s.constraints.margin;  // N, as the force problem's rows
+  t.start_from_reference = p.initial_guess == "reference";
   t.solver.tolerance = s.solver.tolerance;
   t.solver.acceptable_tolerance = s.solver.acceptable_tolerance;
   t.solver.max_iterations = s.solver.max_iterations;

@@ -49,6 +49,12 @@ class FormulationRows final : public nlp::ConstraintSet {
     point_gq_.resize(qc, R);
     point_gf_.resize(fc, R);
     cone_w_.resize(3 * R);
+    cone_slots_.resize(static_cast<std::size_t>(s.intervalCount()));
+    for (std::size_t k = 0; k < slots_.size(); ++k)
+      if (slots_[k].cone) cone_slots_[static_cast<std::size_t>(slots_[k].slot.interval)].push_back(k);
+    H_.resize(fc, fc);
+    M_.resize(3 * R, 3 * R);
+    LM_.resize(3 * R, fc);
     // Every interval has the same half-width (uniform cuts in normalized time): one set of weights.
     const double h = e.kin(0).basis.half_width;
     for (int i = 0; i < s.intervalCount(); ++i)
@@ -99,8 +105,51 @@ class FormulationRows final : public nlp::ConstraintSet {
           for (Eigen::Index c = 0; c < gf.size(); ++c) values[n++] = gf[c];
       });
   }
-  // Gauss–Newton strategy (trajectory_problem.hpp): the rows' curvature is neglected.
+  // Gauss–Newton strategy (trajectory_problem.hpp): the rows' curvature is neglected, except the
+  // cone's in the f~ block, which is exact and cheap: u is linear in C_f (u = Y d_f + Z W C_f), so
+  // d^2 g_r / dC_f^2 = 2 sum_a c_a L_a^T Hankel(w_r) L_a with L_a = du_a / dC_f (R x f columns) and
+  // Hankel(w)_ij = w_{i+j}. Without it IPOPT did not converge on the HRP-2 squat (sampled, S = 2:
+  // 3000 iterations, objective 6.78 against continuous-min's 2.216): the cone's negative curvature
+  // along u_n and positive along u_t are what the quadratic rows are about.
   bool hasHessian() const override { return e_.setup().settings.hessian != TrajectoryHessian::LimitedMemory; }
+  void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
+    for (std::size_t i = 0; i < cone_slots_.size(); ++i) {
+      if (cone_slots_[i].empty()) continue;
+      for (Eigen::Index a = 0; a < gf_.size(); ++a)
+        for (Eigen::Index b = 0; b <= a; ++b)
+          pattern.add(e_.fColumn(static_cast<int>(i), static_cast<int>(a)), e_.fColumn(static_cast<int>(i), static_cast<int>(b)));
+    }
+  }
+  void hessianValues(Eigen::Ref<const Eigen::VectorXd> lambda, Eigen::Ref<Eigen::VectorXd> values) const override {
+    const TrajectorySetup& s = e_.setup();
+    Eigen::Index n = 0;
+    for (std::size_t i = 0; i < cone_slots_.size(); ++i) {
+      if (cone_slots_[i].empty()) continue;
+      H_.setZero();
+      const TrajectoryEvaluation::Forces& F = e_.forces(static_cast<int>(i));
+      for (std::size_t k : cone_slots_[i]) {
+        const SlotRows& r = slots_[k];
+        const auto p = static_cast<std::size_t>(r.slot.item);
+        const double mu = s.contacts.mu[p];
+        const double c[3] = {-1.0, -1.0, mu * mu};
+        M_.setZero();
+        for (int row = 0; row < r.rows; ++row) {
+          const double l = lambda[r.first + row];
+          if (l == 0.0) continue;
+          double w[RC];
+          coneWeights(row, w);
+          for (int a = 0; a < 3; ++a)
+            for (int ii = 0; ii < R; ++ii)
+              for (int jj = 0; jj < R; ++jj) M_(a * R + ii, a * R + jj) += 2.0 * l * c[a] * w[ii + jj];
+        }
+        // (W C_f units: du / dC_f = W local_f, and g is scaled by 1 / W^2: the factors cancel.)
+        LM_.noalias() = M_ * F.local_f[p];
+        H_.noalias() += F.local_f[p].transpose() * LM_;
+      }
+      for (Eigen::Index a = 0; a < gf_.size(); ++a)
+        for (Eigen::Index b = 0; b <= a; ++b) values[n++] = H_(a, b);
+    }
+  }
 
  private:
   template <class Gradient = std::nullptr_t>
@@ -154,12 +203,7 @@ class FormulationRows final : public nlp::ConstraintSet {
       for (int m = 0; m < R; ++m) u[a][m] = F.local[p][a][m];
     for (int k = 0; k < r.rows; ++k) {
       double w[RC];
-      if (formulation_ == ConstraintFormulation::Sampled) {
-        double pw = 1.0;
-        for (int m = 0; m < RC; ++m, pw *= samples_[static_cast<std::size_t>(k)]) w[m] = pw;
-      } else {
-        for (int m = 0; m < RC; ++m) w[m] = cone_bernstein_(k, m);
-      }
+      coneWeights(k, w);
       if constexpr (withGradient) {
         for (int a = 0; a < 3; ++a)
           for (int i = 0; i < R; ++i) {
@@ -180,8 +224,21 @@ class FormulationRows final : public nlp::ConstraintSet {
     }
   }
 
+  /// Weights of cone row k on the product's 2K + 1 coefficients: the sample's powers or a row of
+  /// the degree-2K Bernstein matrix.
+  void coneWeights(int k, double* w) const {
+    if (formulation_ == ConstraintFormulation::Sampled) {
+      double pw = 1.0;
+      for (int m = 0; m < RC; ++m, pw *= samples_[static_cast<std::size_t>(k)]) w[m] = pw;
+    } else {
+      for (int m = 0; m < RC; ++m) w[m] = cone_bernstein_(k, m);
+    }
+  }
+
   TrajectoryEvaluation& e_;
   std::vector<SlotRows> slots_;
+  std::vector<std::vector<std::size_t>> cone_slots_;  // per interval: its cone slots (indices into slots_)
+  mutable Eigen::MatrixXd H_, M_, LM_;                // Hessian scratch
   ConstraintFormulation formulation_ = ConstraintFormulation::Sampled;
   std::vector<double> samples_, points_;
   Eigen::MatrixXd bernstein_from_points_, cone_bernstein_;

@@ -20,6 +20,7 @@
 #include "contacto/poly/polynomial.hpp"
 #include "contacto/spline/gauss_legendre.hpp"
 #include "contacto/trajectory/spline_costs.hpp"
+#include "contacto/trajectory/initial_guess.hpp"
 #include "contacto/trajectory/trajectory_formulation.hpp"
 
 namespace contacto {
@@ -123,6 +124,7 @@ TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup
       F_(setup_->settings.force_degree, setup_->knots_f,
          setup_->initial_force.replicate(1, setup_->force_control_points)) {
   const TrajectorySetup& s = *setup_;
+  if (s.settings.start_from_reference) Q_.setControlPoints(referenceControlPoints(s));  // initial_guess.hpp
   P_ = Q_.controlPoints();
   PF_ = F_.controlPoints();
   for (int i = 0; i < s.intervalCount(); ++i) {

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/forces/friction_diagnosis.hpp"
 #include "contacto/io/scenario.hpp"
@@ -101,6 +102,47 @@ TEST(SwayRepair, TheImposedSwayIsInfeasibleAndTheRepairedOneHoldsDensely) {
   // A repair, not a standstill: it still sways, less than imposed.
   EXPECT_LT(repairedAmplitude, imposedAmplitude);
   EXPECT_GT(repairedAmplitude, 0.5 * imposedAmplitude);
+}
+
+io::Scenario parseText(const std::string& text) {
+  return io::parseScenario(text, (examplesDir() / "bad.yaml").string(), examplesDir());
+}
+
+std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+  const auto p = text.find(from);
+  EXPECT_NE(p, std::string::npos) << "test setup: '" << from << "' not found";
+  if (p != std::string::npos) text.replace(p, from.size(), to);
+  return text;
+}
+
+// constraints.formulation of a motion.optimized scenario reaches the trajectory problem (no silent
+// continuous-min): sampled with its sample count, hull; the friction margin; the initial guess.
+TEST(SwayRepair, FormulationMarginAndInitialGuessReachTheTrajectorySettings) {
+  const std::string text = readText(examplesDir() / "hrp2_sway_repair.yaml");
+  const TrajectorySettings shipped = io::trajectorySettings(parseText(text));
+  EXPECT_EQ(shipped.formulation, ConstraintFormulation::ContinuousMin);
+  EXPECT_TRUE(shipped.start_from_reference);
+  EXPECT_EQ(shipped.friction, FrictionModel::Pyramid);
+  EXPECT_DOUBLE_EQ(shipped.friction_margin, 1e-3);  // constraints.margin's default
+  const TrajectorySettings sampled = io::trajectorySettings(parseText(replacedOnce(
+      text, "  friction: pyramid", "  formulation: sampled\n  samples_per_interval: 3\n  margin: 0.002\n  friction: pyramid")));
+  EXPECT_EQ(sampled.formulation, ConstraintFormulation::Sampled);
+  EXPECT_EQ(sampled.samples_per_interval, 3);
+  EXPECT_DOUBLE_EQ(sampled.friction_margin, 0.002);
+  const TrajectorySettings hull =
+      io::trajectorySettings(parseText(replacedOnce(text, "  friction: pyramid", "  formulation: hull\n  friction: pyramid")));
+  EXPECT_EQ(hull.formulation, ConstraintFormulation::Hull);
+  // initial_guess: reference without a reference motion: an input error naming the field.
+  const std::string noRef = replacedOnce(readText(examplesDir() / "hrp2_squat_trajopt.yaml"), "initial_guess: posture",
+                                         "initial_guess: reference");
+  try {
+    parseText(noRef);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("initial_guess"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
+  }
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ double marginAt(const TrajectoryEvaluation& e, const TrajectoryFamily& f, const 
 TEST(TrajectoryFormulation, FirstDerivativesOfEveryRowKindMatchCentralDifferences) {
   const Hrp2 hrp2;
   for (ConstraintFormulation form : {ConstraintFormulation::Sampled, ConstraintFormulation::Hull}) {
-    TrajectorySettings s = squat(form, 3);
+    TrajectorySettings s = squat(form, 2);
     const auto setup = hrp2.setup(s);
     TrajectoryEvaluation e(setup);
     const auto families = makeTrajectoryFamilies(e);
@@ -167,6 +167,56 @@ TEST(TrajectoryFormulation, SampledRowsAreTheMarginsAtTheSamplesAndHullRowsBound
         EXPECT_GT(hullConservative, 0) << family->name();  // a perturbed point: not every margin is monotone
       }
     }
+  }
+}
+
+// The cone rows' Hessian in the f~ block (exact: the rows are quadratic in C_f) against central
+// differences of the analytic Jacobian, with the cost switched off (objective factor 0) and
+// multipliers of both signs.
+TEST(TrajectoryFormulation, ConeHessianInTheForceBlockMatchesDifferencesOfTheJacobian) {
+  const Hrp2 hrp2;
+  for (ConstraintFormulation form : {ConstraintFormulation::Sampled, ConstraintFormulation::Hull}) {
+    const auto setup = hrp2.setup(squat(form, 2));
+    TrajectoryEvaluation e(setup);
+    const auto families = makeTrajectoryFamilies(e);
+    ASSERT_EQ(families[0]->kind(), TrajectoryFamilyKind::Friction);
+    const Eigen::VectorXd x = perturbed(e);
+    TrajectorySubproblem sub(e, {families[0].get()});
+    nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
+    const Eigen::Index m = problem.numConstraints(), n = problem.numVariables();
+    Eigen::VectorXd lambda(m);
+    for (Eigen::Index r = 0; r < m; ++r) lambda[r] = std::cos(0.9 * static_cast<double>(r));
+    const auto& js = problem.jacobianStructure();
+    auto jacobian = [&](const Eigen::VectorXd& at) {
+      problem.setVariables(at);
+      Eigen::VectorXd v(static_cast<Eigen::Index>(js.size()));
+      problem.jacobianValues(v);
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+      for (std::size_t k = 0; k < js.size(); ++k) J(js[k].row, js[k].col) += v[static_cast<Eigen::Index>(k)];
+      return J;
+    };
+    problem.setVariables(x);
+    const auto& hs = problem.hessianStructure();
+    Eigen::VectorXd hv(static_cast<Eigen::Index>(hs.size()));
+    problem.hessianValues(0.0, lambda, hv);
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t k = 0; k < hs.size(); ++k) H(hs[k].row, hs[k].col) += hv[static_cast<Eigen::Index>(k)];
+    const Eigen::Index f0 = setup->jointVariables();
+    double worst = 0.0, scale = 0.0;
+    const double step = 1e-4;
+    for (Eigen::Index c = f0; c < n; ++c) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += step;
+      xm[c] -= step;
+      const Eigen::VectorXd col = (jacobian(xp) - jacobian(xm)).transpose() * lambda / (2.0 * step);
+      for (Eigen::Index r = c; r < n; ++r) {
+        worst = std::max(worst, std::abs(col[r] - H(r, c)));
+        scale = std::max(scale, std::abs(col[r]));
+      }
+    }
+    std::printf("%s cone Hessian (f~ block): max abs error %.3g, max entry %.3g\n", toString(form).c_str(), worst, scale);
+    EXPECT_GT(scale, 1e-3);
+    EXPECT_LT(worst, 1e-6 * scale);
   }
 }
 

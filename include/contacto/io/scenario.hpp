@@ -100,6 +100,9 @@ struct OptimizedMotionParams {
   std::shared_ptr<const ScenarioMotion> reference_motion;
   double weight_reference = 0.0;
   std::vector<PoseGoalParams> pose_goals;
+  /// initial_guess: "posture" (held still) or "reference" (the reference motion's values at the
+  /// joint spline's Greville abscissae; needs a reference motion).
+  std::string initial_guess = "posture";
 };
 
 struct ScenarioMotion {

@@ -113,6 +113,8 @@ struct TrajectorySettings {
   /// the exchange tolerance (1e-6 W ~ 7e-5 N on HRP-2) and the Taylor error where a contact point is
   /// unloaded (the CoP at a sole edge), which the dense check (-1e-6 N) would otherwise see.
   double friction_margin = 0.0;
+  /// Start of the solve: q0 held still (false) or the tracking reference (true; initial_guess.hpp).
+  bool start_from_reference = false;
 };
 
 /// Everything that does not change during the solve (built once; shared by the components).
