@@ -160,13 +160,15 @@ fi
 if want trajectory_formulations; then
 echo "== trajectory formulations: the HRP-2 squat with continuous-min, sampled (S = 2, 4) and hull"
 # Variants of examples/hrp2_squat_trajopt.yaml in the output folder (data paths made absolute):
-# constraints.formulation and samples_per_interval only. CPU by /usr/bin/time, pinned to one core.
+# constraints.formulation and samples_per_interval, and a 1800 s CPU limit (hull's ~15000 rows: the
+# default 300 s was not enough). CPU by /usr/bin/time, pinned to one core.
 FD="$OUT/trajectory_formulations"
 mkdir -p "$FD"
-for spec in continuous-min:1 sampled:2 sampled:4 hull:1; do
+for spec in ${TF_SPECS:-continuous-min:1 sampled:2 sampled:4 hull:1}; do
   form=${spec%:*}; samples=${spec#*:}
   v=$form; [ "$form" = sampled ] && v=sampled-$samples
   sed -e "s|\.\./data/|$ROOT/data/|g" -e "s|^  friction: cone|  friction: cone\n  formulation: $form\n  samples_per_interval: $samples|" \
+    -e "s|^solver:|solver:\n  time_limit: 1800|" \
     "$ROOT/examples/hrp2_squat_trajopt.yaml" > "$FD/hrp2_squat_$v.yaml"
   set +e
   /usr/bin/time -f "%U %S %e" -o "$FD/$v.time" taskset -c 1 "$CLI" solve "$FD/hrp2_squat_$v.yaml" --out "$FD/$v" --quiet \

@@ -112,7 +112,7 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
     const io::Scenario sc = io::loadScenario(file);
     if (sc.motion.source != io::MotionSource::Optimized) continue;
     const std::string name = file.stem().string();
-    if (name == "hrp2_sway_repair") continue;  // ~2 min: its reduced variant in test_sway_repair.cpp
+    if (name == "hrp2_sway_repair") continue;  // ~2 min: solved and checked once, by test_sway_repair.cpp
     SCOPED_TRACE(name);
     const io::TrajectoryRun run = io::solveOptimizedMotion(sc);
     const ForceOptimizationInput& in = run.problem->input;

@@ -60,11 +60,11 @@ TEST(SwayRepair, TheImposedSwayIsInfeasibleAndTheRepairedOneHoldsDensely) {
   const double imposedAmplitude =
       lateralAmplitude(*pb.input.model, root, pb.input.motion, denseTimes(pb.input.motion.t0(), pb.input.motion.t1(), 200.0));
 
-  // The repair. Reduced variant (test time): 12 intervals instead of the example's 16 (the full
-  // example runs in scripts/results.sh, stage trajectory).
-  io::Scenario sc = io::loadScenario(examplesDir() / "hrp2_sway_repair.yaml");
+  // The repair, as shipped (~120 s CPU, 16 exchange rounds). No reduced variant: with 12 intervals
+  // instead of 16 the solve hit the 300 s CPU limit, and without velocity / torque limits it still
+  // took 86 s (measured; docs/trajectory.md "Sway repair").
+  const io::Scenario sc = io::loadScenario(examplesDir() / "hrp2_sway_repair.yaml");
   ASSERT_EQ(sc.motion.source, io::MotionSource::Optimized);
-  sc.motion.optimized.intervals = 12;
   const io::TrajectoryRun run = io::solveOptimizedMotion(sc);
   const ForceOptimizationInput& in = run.problem->input;
   const ForceOptimizationResult& r = *run.result;
