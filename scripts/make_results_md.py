@@ -194,7 +194,8 @@ def diagnose_line(tdir):
         lines = open(t).read().strip().splitlines()
         code = lines[-1] if lines else "?"
     if not os.path.exists(p):
-        return "not run: " + code
+        return ("not in docs/results/trajectory/: stage `trajectory` has not been re-run since the repair was added; "
+                "measured figures in docs/trajectory.md \"Sway repair\"")
     d = json.load(open(p))
     return "forces exist: %s, per-instant feasible: %s, infeasible at %s of %s instants; %s" % (
         d.get("forces_exist"), d.get("per_instant_feasible"), d.get("infeasible_instants"), d.get("instants"), code)
@@ -295,7 +296,7 @@ def trajectory_formulations_section(res):
         worst = tr.get("worst_taylor_margins", [])
         wm = ", ".join("%s %s" % (f, gg(w, "%.3g")) for f, w in zip(fams, worst)) or "-"
         rows.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            v, r.get("status", "?"), gg(r.get("objective"), "%.5g"), gg(r.get("motion", {}).get("optimized_duration_s")),
+            v, r.get("status", "?"), gg(r.get("objective"), "%.7g"), gg(r.get("motion", {}).get("optimized_duration_s")),
             tr.get("exchange_rounds", "-"), tr.get("iterations", "-"), r.get("constraints", "-"), cpu,
             gg(dc.get("min_cone_margin")), gg(dc.get("min_normal_force")), gg(dc.get("max_torque_limit_ratio"), "%.4f"),
             gg(dc.get("max_joint_limit_violation"), "%.3g"), gg(dc.get("max_velocity_limit_ratio"), "%.4f"),
