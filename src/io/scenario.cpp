@@ -146,7 +146,7 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
     readOptimizedDuration(opt.required("duration"), p);
     p.intervals = opt.child("intervals").integer(1, 200, p.intervals);
     p.degree = opt.child("degree").integer(3, 7, p.degree);
-    if (opt.child("initial_guess").present()) opt.child("initial_guess").oneOf({"posture"});
+    if (opt.child("initial_guess").present()) p.initial_guess = opt.child("initial_guess").oneOf({"posture", "reference"});
     if (const YamlField goals = opt.child("goals"); goals.present()) {
       goals.requireMap({"com_offset", "com_tolerance", "poses"});
       if (goals.child("poses").present()) {
@@ -193,6 +193,8 @@ void readMotion(const YamlField& f, const fs::path& base, ScenarioMotion& m) {
       }
     }
     checkReferenceWeight(opt, p);
+    if (p.initial_guess == "reference" && p.reference != "motion")
+      opt.child("initial_guess").fail("initial_guess: reference needs a reference motion (motion.optimized.reference: {generated: ...} or {csv: ...})");
   } else if (g.present()) {
     m.source = MotionSource::Generated;
     GeneratedMotionParams& p = m.generated;
@@ -334,6 +336,12 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
       s.certify.fed_relative = f.child("fed_relative").positive(s.certify.fed_relative);
     }
   }
+  // The sampled / hull trajectory rows (trajectory_formulation.hpp) have no derivative in T.
+  if (s.motion.source == MotionSource::Optimized && s.motion.optimized.duration_free &&
+      (s.constraints.formulation == "sampled" || s.constraints.formulation == "hull"))
+    root.child("constraints").child("formulation").fail(
+        "a free motion.optimized.duration needs continuous-min or continuous-critical (the sampled / hull rows "
+        "carry no duration derivative yet); give a fixed duration or another formulation");
   if (s.motion.source == MotionSource::Generated) checkSizes(root, s, s.motion.generated.duration);
   if (s.motion.source == MotionSource::Generated && !s.intervals.boundaries.empty() &&
       std::abs(s.intervals.boundaries.back() - s.motion.generated.duration) > 1e-12)
