@@ -16,6 +16,11 @@ struct StudyLimitOptions {
   int max_iterations = 0;
   double time_limit = 0.0;
   std::vector<std::string> ipopt;
+  /// IPOPT mumps_mem_percent of every study solve. MUMPS's default extra workspace (1000 %) costs
+  /// a fresh, page-faulted and zeroed allocation per factorization: about half the solve time of
+  /// these problems on this machine. 10 % gives the same iterates (IPOPT enlarges it if MUMPS
+  /// asks) in half the time. An --ipopt mumps_mem_percent=N overrides it.
+  int mumps_mem_percent = 10;
 
   /// --max-iterations, --time-limit (CPU and wall clock), --ipopt NAME=VALUE (repeatable).
   void add(CLI::App& sub, int default_iterations, double default_time) {
@@ -37,10 +42,7 @@ struct StudyLimitOptions {
     l.max_iterations = max_iterations;
     l.cpu_time_s = time_limit;
     l.wall_time_s = time_limit;
-    // MUMPS's default extra workspace (IPOPT mumps_mem_percent = 1000) costs a fresh, page-faulted
-    // and zeroed allocation per factorization: about half the solve time of these problems on this
-    // machine. 10 % gives the same iterates (IPOPT enlarges it if MUMPS asks) in half the time.
-    l.mumps_mem_percent = 10;
+    l.mumps_mem_percent = mumps_mem_percent;
     for (const std::string& kv : ipopt) {
       const std::size_t eq = kv.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())

@@ -48,16 +48,21 @@ struct ContactFunctionSet::Impl {
   std::vector<LinkPoint> links;               // parametrization order
   std::vector<std::size_t> bodies;            // body of each point
   std::vector<Eigen::Vector3d> normal_body;   // inward normal in the body frame (constant)
-  std::vector<double> mu;                     // per parametrization point
+  std::vector<double> friction_coefficients;  // per parametrization point
   std::vector<int> output_to_param;
   std::vector<std::string> names;             // per output point
-  int k = 0, kf = 0, kj = 0, n2 = 0, nq = 0, D = 0;
+  int point_count = 0, root_point_count = 0;
+  int moving_point_count = 0;  // point_count - root_point_count
+  int root_null_count = 0;     // 3 root_point_count - 6: the root forces' null-space coordinates f2 (eq. 11)
+  int configuration_size = 0;  // Model::nq()
+  int reduced_dimension = 0;   // 3k - 6: the force spline's dimension
   double fed_bound = 0.0, weight = 0.0;
   // Newton–Euler: residual = -E1 r + E2 f2 with r = d_f - sum_moving A(p_j) f_j (see residualBound).
   bool have_e = false;
   Eigen::Matrix<Interval, 6, 6> E1;
   Eigen::Matrix<Interval, 6, Eigen::Dynamic> E2;
-  Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic> qc, fc;  // spline Taylor coefficients
+  // Spline Taylor coefficients.
+  Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic> motion_coefficients, force_coefficients;
   std::tuple<std::unique_ptr<Workspace<3>>, std::unique_ptr<Workspace<4>>, std::unique_ptr<Workspace<5>>,
              std::unique_ptr<Workspace<6>>, std::unique_ptr<Workspace<7>>, std::unique_ptr<Workspace<8>>>
       workspaces;
@@ -66,7 +71,8 @@ struct ContactFunctionSet::Impl {
              std::unique_ptr<Workspace<6, LTM>>, std::unique_ptr<Workspace<7, LTM>>, std::unique_ptr<Workspace<8, LTM>>>
       workspaces_tm;
   bool hull_taylor_models = false;
-  Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic> qa, fa;  // point coefficients at t_mid (hull models)
+  // Point coefficients at t_mid (hull models).
+  Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic> motion_mid_coefficients, force_mid_coefficients;
 
   Impl(const ForceOptimizationInput& in, const BSpline& fs, double bound)
       : model(in.model),
@@ -79,16 +85,16 @@ struct ContactFunctionSet::Impl {
         evaluator(in, fs),
         fed_bound(bound) {
     const ContactSet& cs = in.contacts;
-    k = static_cast<int>(cs.pointCount());
-    kf = static_cast<int>(cs.rootPointCount());
-    kj = k - kf;
-    n2 = 3 * kf - 6;
-    nq = model->nq();
-    D = static_cast<int>(cs.reducedDimension());
-    links.resize(static_cast<std::size_t>(k));
+    point_count = static_cast<int>(cs.pointCount());
+    root_point_count = static_cast<int>(cs.rootPointCount());
+    moving_point_count = point_count - root_point_count;
+    root_null_count = 3 * root_point_count - 6;
+    configuration_size = model->nq();
+    reduced_dimension = static_cast<int>(cs.reducedDimension());
+    links.resize(static_cast<std::size_t>(point_count));
     bodies.resize(links.size());
     normal_body.resize(links.size());
-    mu.resize(links.size());
+    friction_coefficients.resize(links.size());
     for (const Eigen::Index s : cs.order()) {
       const ContactSurface& surf = cs.surface(s);
       for (Eigen::Index i = 0; i < surf.pointCount(); ++i) {
@@ -99,7 +105,7 @@ struct ContactFunctionSet::Impl {
         // The evaluator's normal is R_body (placement.linear() inward): the constant factor is
         // data, computed once in double exactly as there.
         normal_body[p] = li.placement.linear() * surf.inwardNormal();
-        mu[p] = surf.mu;
+        friction_coefficients[p] = surf.mu;
       }
     }
     for (Eigen::Index s = 0; s < cs.surfaceCount(); ++s) {
@@ -122,10 +128,10 @@ struct ContactFunctionSet::Impl {
     }();
     if (!w) {
       w = std::make_unique<Workspace<N, T>>(*model);
-      w->moving.resize(3, kj);
-      w->ftilde.resize(D);
-      w->f.resize(3 * k);
-      w->out.resize(static_cast<std::size_t>(4 * k + 6 + n2));
+      w->moving.resize(3, moving_point_count);
+      w->ftilde.resize(reduced_dimension);
+      w->f.resize(3 * point_count);
+      w->out.resize(static_cast<std::size_t>(4 * point_count + 6 + root_null_count));
     }
     return *w;
   }
@@ -137,9 +143,9 @@ struct ContactFunctionSet::Impl {
     const Eigen::MatrixXd& Yf = fed.rootParticular();
     const Eigen::MatrixXd& Nb = fed.rootNullBlock();
     E1.setConstant(Interval(0.0));
-    E2.resize(6, n2);
+    E2.resize(6, root_null_count);
     E2.setConstant(Interval(0.0));
-    for (int i = 0; i < kf; ++i) {
+    for (int i = 0; i < root_point_count; ++i) {
       const Interval px = e.points[static_cast<std::size_t>(i)][0][0], py = e.points[static_cast<std::size_t>(i)][1][0],
                      pz = e.points[static_cast<std::size_t>(i)][2][0];
       // A(p) rows applied to a 3-vector v: [v; p x v].
@@ -153,7 +159,7 @@ struct ContactFunctionSet::Impl {
       };
       for (int c = 0; c < 6; ++c)
         apply(Interval(Yf(3 * i, c)), Interval(Yf(3 * i + 1, c)), Interval(Yf(3 * i + 2, c)), E1, c);
-      for (int c = 0; c < n2; ++c)
+      for (int c = 0; c < root_null_count; ++c)
         apply(Interval(Nb(3 * i, c)), Interval(Nb(3 * i + 1, c)), Interval(Nb(3 * i + 2, c)), E2, c);
     }
     for (int r = 0; r < 6; ++r)
@@ -188,17 +194,20 @@ struct ContactFunctionSet::Impl {
       Workspace<N, LTM>& w = workspace<N, LTM>();
       const double t_mid = 0.5 * t.lower() + 0.5 * t.upper();
       const double h = rounding::up(std::max(t.upper() - t_mid, t_mid - t.lower()));
-      motion_expansion.taylorCoefficients(motion_span, Interval(t_mid), std::max(N + 2, motion.degree()), qa);
-      force_expansion.taylorCoefficients(force_span, Interval(t_mid), std::max(N, force.degree()), fa);
-      for (int i = 0; i < nq; ++i)
+      motion_expansion.taylorCoefficients(motion_span, Interval(t_mid), std::max(N + 2, motion.degree()),
+                                          motion_mid_coefficients);
+      force_expansion.taylorCoefficients(force_span, Interval(t_mid), std::max(N, force.degree()),
+                                         force_mid_coefficients);
+      for (int i = 0; i < configuration_size; ++i)
         for (int j = 0; j <= N; ++j) {
-          w.data.q[static_cast<std::size_t>(i)][j] = coefficientModel(qa, i, j, h);
-          w.data.qd[static_cast<std::size_t>(i)][j] = coefficientModel(qa, i, j + 1, h) * LTM(static_cast<double>(j + 1));
+          w.data.q[static_cast<std::size_t>(i)][j] = coefficientModel(motion_mid_coefficients, i, j, h);
+          w.data.qd[static_cast<std::size_t>(i)][j] =
+              coefficientModel(motion_mid_coefficients, i, j + 1, h) * LTM(static_cast<double>(j + 1));
           w.data.qdd[static_cast<std::size_t>(i)][j] =
-              coefficientModel(qa, i, j + 2, h) * LTM(static_cast<double>((j + 1) * (j + 2)));
+              coefficientModel(motion_mid_coefficients, i, j + 2, h) * LTM(static_cast<double>((j + 1) * (j + 2)));
         }
-      for (int m = 0; m < D; ++m)
-        for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = coefficientModel(fa, m, j, h);
+      for (int m = 0; m < reduced_dimension; ++m)
+        for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = coefficientModel(force_mid_coefficients, m, j, h);
       functions<N, LTM>(w, std::span<Jet<N, LTM>>(w.out));
       for (std::size_t i = 0; i < w.out.size(); ++i)
         for (int j = 0; j <= N; ++j) g[i][j] = w.out[i][j].range();
@@ -206,20 +215,20 @@ struct ContactFunctionSet::Impl {
     }
     Workspace<N>& w = workspace<N>();
     DataJet<N, Interval>& data = w.data;
-    motion_expansion.taylorCoefficients(motion_span, t, N + 2, qc);
-    force_expansion.taylorCoefficients(force_span, t, N, fc);
-    for (int i = 0; i < nq; ++i) {
+    motion_expansion.taylorCoefficients(motion_span, t, N + 2, motion_coefficients);
+    force_expansion.taylorCoefficients(force_span, t, N, force_coefficients);
+    for (int i = 0; i < configuration_size; ++i) {
       IJet<N>& q = data.q[static_cast<std::size_t>(i)];
       IJet<N>& qd = data.qd[static_cast<std::size_t>(i)];
       IJet<N>& qdd = data.qdd[static_cast<std::size_t>(i)];
       for (int j = 0; j <= N; ++j) {
-        q[j] = qc(i, j);
-        qd[j] = qc(i, j + 1) * static_cast<double>(j + 1);
-        qdd[j] = qc(i, j + 2) * static_cast<double>((j + 1) * (j + 2));
+        q[j] = motion_coefficients(i, j);
+        qd[j] = motion_coefficients(i, j + 1) * static_cast<double>(j + 1);
+        qdd[j] = motion_coefficients(i, j + 2) * static_cast<double>((j + 1) * (j + 2));
       }
     }
-    for (int m = 0; m < D; ++m)
-      for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = fc(m, j);
+    for (int m = 0; m < reduced_dimension; ++m)
+      for (int j = 0; j <= N; ++j) w.ftilde(m)[j] = force_coefficients(m, j);
     functions<N, Interval>(w, g);
   }
 
@@ -231,11 +240,12 @@ struct ContactFunctionSet::Impl {
     expandJointJets(*model, root, data, links, w.expansion);
     if constexpr (std::is_same_v<T, Interval>)
       if (!have_e) computeResidualMatrices<N>(w.expansion);
-    for (int j = 0; j < kj; ++j) w.moving.col(j) = w.expansion.points[static_cast<std::size_t>(kf + j)];
+    for (int j = 0; j < moving_point_count; ++j)
+      w.moving.col(j) = w.expansion.points[static_cast<std::size_t>(root_point_count + j)];
     for (int c = 0; c < 6; ++c) w.wrench(c) = w.expansion.wrench(c);
     fed.forces(w.wrench, w.moving, w.ftilde, w.f);  // eq. (11)
     // Per point: f_n, g_c, m, |f_t|^2.
-    for (int p = 0; p < k; ++p) {
+    for (int p = 0; p < point_count; ++p) {
       const Vector3<J> n = contacto::detail::mulConst(data.rotation[bodies[static_cast<std::size_t>(p)]],
                                                   normal_body[static_cast<std::size_t>(p)]);
       const J& fx = w.f(3 * p);
@@ -244,7 +254,7 @@ struct ContactFunctionSet::Impl {
       const J fn = fx * n[0] + fy * n[1] + fz * n[2];
       const J tx = fx - fn * n[0], ty = fy - fn * n[1], tz = fz - fn * n[2];
       const J ft2 = square(tx) + square(ty) + square(tz);
-      const double m = mu[static_cast<std::size_t>(p)];
+      const double m = friction_coefficients[static_cast<std::size_t>(p)];
       g[static_cast<std::size_t>(4 * p)] = fn;
       g[static_cast<std::size_t>(4 * p + 1)] = square(fn) * (m * m) - ft2;
       g[static_cast<std::size_t>(4 * p + 2)] = fn * m - sqrt(ft2);
@@ -253,10 +263,10 @@ struct ContactFunctionSet::Impl {
     // r = d_f - sum_moving [f_j; p_j x f_j] (as in FedParametrization::forces), and f2.
     J r[6];
     for (int c = 0; c < 6; ++c) r[c] = w.wrench(c);
-    for (int j = 0; j < kj; ++j) {
-      const J& fx = w.f(3 * (kf + j));
-      const J& fy = w.f(3 * (kf + j) + 1);
-      const J& fz = w.f(3 * (kf + j) + 2);
+    for (int j = 0; j < moving_point_count; ++j) {
+      const J& fx = w.f(3 * (root_point_count + j));
+      const J& fy = w.f(3 * (root_point_count + j) + 1);
+      const J& fz = w.f(3 * (root_point_count + j) + 2);
       const J& px = w.moving(0, j);
       const J& py = w.moving(1, j);
       const J& pz = w.moving(2, j);
@@ -267,8 +277,8 @@ struct ContactFunctionSet::Impl {
       r[4] -= pz * fx - px * fz;
       r[5] -= px * fy - py * fx;
     }
-    for (int c = 0; c < 6; ++c) g[static_cast<std::size_t>(4 * k + c)] = r[c];
-    for (int m = 0; m < n2; ++m) g[static_cast<std::size_t>(4 * k + 6 + m)] = w.ftilde(m);
+    for (int c = 0; c < 6; ++c) g[static_cast<std::size_t>(4 * point_count + c)] = r[c];
+    for (int m = 0; m < root_null_count; ++m) g[static_cast<std::size_t>(4 * point_count + 6 + m)] = w.ftilde(m);
   }
 
   double coneBound(int p, std::span<const FunctionRange> g) const {
@@ -276,7 +286,7 @@ struct ContactFunctionSet::Impl {
     const FunctionRange& gc = g[static_cast<std::size_t>(4 * p + 1)];
     const FunctionRange& m = g[static_cast<std::size_t>(4 * p + 2)];
     const FunctionRange& ft2 = g[static_cast<std::size_t>(4 * p + 3)];
-    const double mu_p = mu[static_cast<std::size_t>(p)];
+    const double mu_p = friction_coefficients[static_cast<std::size_t>(p)];
     double best = -kInf;
     if (m.finite) best = m.lower;  // the margin's own Taylor model
     if (!fn.finite || !gc.finite || !ft2.finite) return best;
@@ -306,13 +316,13 @@ struct ContactFunctionSet::Impl {
     if (!have_e) return kInf;
     Interval rr[6];
     for (int c = 0; c < 6; ++c) {
-      const FunctionRange& f = g[static_cast<std::size_t>(4 * k + c)];
+      const FunctionRange& f = g[static_cast<std::size_t>(4 * point_count + c)];
       if (!f.finite) return kInf;
       rr[c] = Interval(f.lower, f.upper);
     }
-    std::vector<Interval> f2(static_cast<std::size_t>(n2));
-    for (int m = 0; m < n2; ++m) {
-      const FunctionRange& f = g[static_cast<std::size_t>(4 * k + 6 + m)];
+    std::vector<Interval> f2(static_cast<std::size_t>(root_null_count));
+    for (int m = 0; m < root_null_count; ++m) {
+      const FunctionRange& f = g[static_cast<std::size_t>(4 * point_count + 6 + m)];
       if (!f.finite) return kInf;
       f2[static_cast<std::size_t>(m)] = Interval(f.lower, f.upper);
     }
@@ -320,7 +330,7 @@ struct ContactFunctionSet::Impl {
     for (int row = 0; row < 6; ++row) {
       Interval s(0.0);
       for (int c = 0; c < 6; ++c) s -= E1(row, c) * rr[c];
-      for (int m = 0; m < n2; ++m) s += E2(row, m) * f2[static_cast<std::size_t>(m)];
+      for (int m = 0; m < root_null_count; ++m) s += E2(row, m) * f2[static_cast<std::size_t>(m)];
       sup = std::max(sup, s.mag());
     }
     return sup;
@@ -336,8 +346,8 @@ ContactFunctionSet::ContactFunctionSet(const ForceOptimizationInput& input, cons
 }
 ContactFunctionSet::~ContactFunctionSet() = default;
 
-int ContactFunctionSet::functionCount() const { return 4 * impl_->k + 6 + impl_->n2; }
-int ContactFunctionSet::constraintCount() const { return 2 * impl_->k + 1; }
+int ContactFunctionSet::functionCount() const { return 4 * impl_->point_count + 6 + impl_->root_null_count; }
+int ContactFunctionSet::constraintCount() const { return 2 * impl_->point_count + 1; }
 
 template <int N>
 void ContactFunctionSet::expand(const Interval& t, std::span<Jet<N, Interval>> g) {
@@ -351,14 +361,14 @@ template void ContactFunctionSet::expand<7>(const Interval&, std::span<Jet<7, In
 template void ContactFunctionSet::expand<8>(const Interval&, std::span<Jet<8, Interval>>);
 
 ContactConstraintKind ContactFunctionSet::kind(int k) const {
-  if (k == 2 * impl_->k) return ContactConstraintKind::NewtonEuler;
+  if (k == 2 * impl_->point_count) return ContactConstraintKind::NewtonEuler;
   return k % 2 == 0 ? ContactConstraintKind::NormalForce : ContactConstraintKind::ConeMargin;
 }
 
-int ContactFunctionSet::pointOf(int k) const { return k == 2 * impl_->k ? -1 : k / 2; }
+int ContactFunctionSet::pointOf(int k) const { return k == 2 * impl_->point_count ? -1 : k / 2; }
 
 std::string ContactFunctionSet::constraintName(int k) const {
-  if (k == 2 * impl_->k) return "newton_euler";
+  if (k == 2 * impl_->point_count) return "newton_euler";
   return impl_->names[static_cast<std::size_t>(k / 2)];
 }
 
@@ -377,7 +387,7 @@ std::vector<double> ContactFunctionSet::breakpoints() const {
 
 double ContactFunctionSet::constraintLowerBound(int k, std::span<const FunctionRange> g) const {
   const Impl& m = *impl_;
-  if (k == 2 * m.k) return (Interval(m.fed_bound) - m.residualBound(g)).lower();
+  if (k == 2 * m.point_count) return (Interval(m.fed_bound) - m.residualBound(g)).lower();
   const int p = m.output_to_param[static_cast<std::size_t>(k / 2)];
   if (k % 2 == 0) {
     const FunctionRange& fn = g[static_cast<std::size_t>(4 * p)];
@@ -394,7 +404,7 @@ void ContactFunctionSet::sample(double t, std::span<double> c) {
     c[2 * o] = ps.normal_inward.dot(ps.force);
     c[2 * o + 1] = coneMargin(ps.mu, ps.normal_inward, ps.force);
   }
-  c[static_cast<std::size_t>(2 * m.k)] = m.fed_bound - m.sample.fed_residual.cwiseAbs().maxCoeff();
+  c[static_cast<std::size_t>(2 * m.point_count)] = m.fed_bound - m.sample.fed_residual.cwiseAbs().maxCoeff();
 }
 
 ContactCertificate certifyContactForces(const ForceOptimizationInput& input, const BSpline& force_spline,

@@ -25,19 +25,14 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The force problem's initial barrier parameter (unless the caller sets one). The initial point
-// is the unconstrained optimum or a previous solution and the objective is scaled to O(1), so
-// IPOPT's default mu_init = 0.1 only pushes it away first (32 iterations instead of 4 on the
-// HRP-2 double support, docs/forces.md "Solve").
-constexpr double kForceMuInit = 1e-4;
-
 bool isContinuous(ConstraintFormulation f) {
   return f == ConstraintFormulation::ContinuousMin || f == ConstraintFormulation::ContinuousCritical;
 }
 
-nlp::SolverSettings forceSolverSettings(const nlp::SolverSettings& user) {
-  nlp::SolverSettings s = user;
-  if (!s.mu_init) s.mu_init = kForceMuInit;
+// The caller's solver settings with the force problem's default mu_init where it left it empty.
+nlp::SolverSettings forceSolverSettings(const ForceOptimizationInput& input) {
+  nlp::SolverSettings s = input.solver;
+  if (!s.mu_init) s.mu_init = input.default_mu_init;
   return s;
 }
 
@@ -57,7 +52,7 @@ ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetu
   if (warm) nlp.problem().setInitialValues(setup->variablesOf(warm->force_spline));
   const auto t1 = Clock::now();
   const double cpu1 = threadCpuSeconds();
-  SolverResults res = nlp::solve(nlp.problem(), forceSolverSettings(input.solver), warm ? &warm->solver : nullptr,
+  SolverResults res = nlp::solve(nlp.problem(), forceSolverSettings(input), warm ? &warm->solver : nullptr,
                                  progress);
   const auto t2 = Clock::now();
   const double cpu2 = threadCpuSeconds();
@@ -95,7 +90,7 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
   exchange.max_rounds = settings.max_exchange_rounds;
   exchange.warm_start = settings.exchange_warm_start;
   exchange.round_solver = settings.exchange_by_ipopt ? sip::RoundSolver::Ipopt : sip::RoundSolver::DualActiveSet;
-  nlp::SolverSettings solver = forceSolverSettings(input.solver);
+  nlp::SolverSettings solver = forceSolverSettings(input);
   // Every exchange row is linear and the cost quadratic: IPOPT may evaluate the constraint
   // Jacobian and the Hessian once.
   solver.constant_inequality_jacobian = true;

@@ -980,7 +980,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
                                                                                 : nlp::HessianMode::Exact;
   // MUMPS's default 1000 % workspace is a large zeroed allocation per factorization (measured:
   // a quarter of the time of an iteration in memset and page faults).
-  if (!solver.mumps_mem_percent) solver.mumps_mem_percent = 10;
+  if (!solver.mumps_mem_percent) solver.mumps_mem_percent = setup->settings.default_mumps_mem_percent;
   // IPOPT's constr_viol_tol (1e-4, unscaled) would accept rows violated beyond the exchange's
   // tolerance (measured on JVRC-1: a drift row at -3.4e-6 ended the exchange with "violated at its
   // own rows"): ask for a tenth of it.

@@ -49,6 +49,11 @@ struct ForceOptimizationInput {
   BSpline motion;                 ///< q(t): Model::jointNames() order, t in [t0, t1]
   ForceProblemSettings settings;
   SolverSettings solver;
+  /// IPOPT mu_init of the force problem's cold starts where solver.mu_init is empty. The initial
+  /// point is the unconstrained optimum or a previous solution and the objective is scaled to
+  /// O(1), so IPOPT's own 0.1 only pushes it away first (32 iterations instead of 4 on the HRP-2
+  /// double support, docs/forces.md "Solve").
+  double default_mu_init = 1e-4;
   /// Optional: the motion's expansion from an earlier problem on the same motion (another
   /// formulation, another mu, the result of a solve). Used when it serves this input
   /// (ForceExpansion::serves), recomputed otherwise: the result is the same either way.

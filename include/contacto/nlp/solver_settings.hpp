@@ -23,7 +23,7 @@ struct SolverSettings {
   bool warm_start = false;
   double warm_start_mu_init = 1e-6;
   /// IPOPT mu_init of a cold start (warm starts use warm_start_mu_init). Empty: the caller's
-  /// default (IPOPT's 0.1 for nlp::solve; the force problem sets 1e-4, docs/forces.md "Solve").
+  /// default (IPOPT's 0.1 for nlp::solve; ForceOptimizationInput::default_mu_init for the force problem).
   std::optional<double> mu_init;
   /// IPOPT jac_d_constant / hessian_constant: the inequality Jacobian / the Hessian of the
   /// Lagrangian do not depend on x, so IPOPT evaluates them once (linear rows, quadratic cost:

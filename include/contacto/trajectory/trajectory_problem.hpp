@@ -102,6 +102,10 @@ struct TrajectorySettings {
   TrajectoryHessian hessian = TrajectoryHessian::GaussNewton;
   sip::ExchangeSettings exchange;
   nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
+  /// IPOPT mumps_mem_percent where solver.mumps_mem_percent is empty. MUMPS's default 1000 %
+  /// workspace is a large zeroed allocation per factorization (measured: a quarter of the time of
+  /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks.
+  int default_mumps_mem_percent = 10;
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
 };
 
