@@ -32,7 +32,8 @@ struct SolverSettings {
   bool constant_hessian = false;
   /// IPOPT mumps_mem_percent: the extra workspace MUMPS reserves for pivoting [%]. Empty: IPOPT's
   /// default (1000). A small value avoids a large zeroed allocation per factorization (IPOPT
-  /// enlarges it if MUMPS asks); the studies use 10.
+  /// enlarges it if MUMPS asks); the trajectory problem and the study commands use 10
+  /// (TrajectorySettings::default_mumps_mem_percent, cli::StudyLimitOptions).
   std::optional<int> mumps_mem_percent;
   /// IPOPT slack_bound_push / slack_bound_frac: how far a slack starts inside its bound (empty:
   /// IPOPT's 1e-2). Small values keep a start that satisfies a constraint by less than that.
