@@ -23,7 +23,7 @@ struct SolverSettings {
   bool warm_start = false;
   double warm_start_mu_init = 1e-6;
   /// IPOPT mu_init of a cold start (warm starts use warm_start_mu_init). Empty: the caller's
-  /// default (IPOPT's 0.1 for nlp::solve; the force problem sets 1e-4, docs/forces.md "Solve").
+  /// default (IPOPT's 0.1 for nlp::solve; ForceOptimizationInput::default_mu_init for the force problem).
   std::optional<double> mu_init;
   /// IPOPT jac_d_constant / hessian_constant: the inequality Jacobian / the Hessian of the
   /// Lagrangian do not depend on x, so IPOPT evaluates them once (linear rows, quadratic cost:
@@ -32,7 +32,8 @@ struct SolverSettings {
   bool constant_hessian = false;
   /// IPOPT mumps_mem_percent: the extra workspace MUMPS reserves for pivoting [%]. Empty: IPOPT's
   /// default (1000). A small value avoids a large zeroed allocation per factorization (IPOPT
-  /// enlarges it if MUMPS asks); the studies use 10.
+  /// enlarges it if MUMPS asks); the trajectory problem and the study commands use 10
+  /// (TrajectorySettings::default_mumps_mem_percent, cli::StudyLimitOptions).
   std::optional<int> mumps_mem_percent;
   /// IPOPT slack_bound_push / slack_bound_frac: how far a slack starts inside its bound (empty:
   /// IPOPT's 1e-2). Small values keep a start that satisfies a constraint by less than that.
