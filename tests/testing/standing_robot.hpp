@@ -1,6 +1,7 @@
 #pragma once
 // A shipped robot standing in half-sitting on both soles (root: the right sole's link, mu 0.7),
 // the start of the trajectory tests' and benchmarks' motions (squat, sway).
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -40,5 +41,14 @@ struct StandingRobot {
   std::unique_ptr<ContactSet> contacts;
   Eigen::Isometry3d root_pose;
 };
+
+/// A point near the trajectory problem's start with every variable moved, so that no row sits at a
+/// special value (the derivative tests' evaluation point).
+inline Eigen::VectorXd perturbedStart(const TrajectoryEvaluation& e) {
+  Eigen::VectorXd x = e.initialPoint();
+  const Eigen::Index nQ = e.setup().jointVariables();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += (i < nQ ? 0.02 : 0.05) * std::sin(1.7 * static_cast<double>(i) + 0.3);
+  return x;
+}
 
 }  // namespace contacto::testing

@@ -26,30 +26,15 @@
 #include "contacto/trajectory/spline_costs.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 #include "testing/data.hpp"
+#include "testing/standing_robot.hpp"
 
 using namespace contacto;
-using contacto::testing::robotFile;
 
 namespace {
 
-struct Hrp2 {
-  Hrp2()
-      : model(Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"))), q0(loadPosture(model, robotFile("hrp2", "halfsitting.yaml"))) {
-    ContactSetOptions o;
-    o.mu = 0.7;
-    o.root = "RightFoot";
-    contacts = std::make_unique<ContactSet>(loadContactSet(robotFile("hrp2", "contacts.yaml"), o));
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translation().z() = 0.648702;
-    root_pose = linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
-  }
-  std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
-    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, "RLEG_LINK5", root_pose), *contacts, q0, s);
-  }
-  Model model;
-  Eigen::VectorXd q0;
-  std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d root_pose;
+// HRP-2 standing in half-sitting (tests/testing/standing_robot.hpp).
+struct Hrp2 : contacto::testing::StandingRobot {
+  Hrp2() : StandingRobot("hrp2") {}
 };
 
 TrajectorySettings freeSquat() {

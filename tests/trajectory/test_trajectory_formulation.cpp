@@ -21,33 +21,17 @@
 #include "contacto/trajectory/trajectory_formulation.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 #include "testing/data.hpp"
+#include "testing/standing_robot.hpp"
 
 using namespace contacto;
-using contacto::testing::robotFile;
 
 namespace {
 
 constexpr int K = kTrajectoryOrder;
 
-struct Hrp2 {
-  Hrp2()
-      : model(Model::fromUrdfFile(robotFile("hrp2", "hrp2.urdf"))),
-        q0(loadPosture(model, robotFile("hrp2", "halfsitting.yaml"))) {
-    ContactSetOptions o;
-    o.mu = 0.7;
-    o.root = "RightFoot";
-    contacts = std::make_unique<ContactSet>(loadContactSet(robotFile("hrp2", "contacts.yaml"), o));
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translation().z() = 0.648702;
-    root_pose = linkPoseFromBase(model, model.linkIndex("RLEG_LINK5"), base, q0);
-  }
-  std::shared_ptr<TrajectorySetup> setup(const TrajectorySettings& s) const {
-    return std::make_shared<TrajectorySetup>(model, FixedRoot(model, "RLEG_LINK5", root_pose), *contacts, q0, s);
-  }
-  Model model;
-  Eigen::VectorXd q0;
-  std::unique_ptr<ContactSet> contacts;
-  Eigen::Isometry3d root_pose;
+// HRP-2 standing in half-sitting (tests/testing/standing_robot.hpp).
+struct Hrp2 : contacto::testing::StandingRobot {
+  Hrp2() : StandingRobot("hrp2") {}
 };
 
 TrajectorySettings squat(ConstraintFormulation f, int intervals) {
@@ -61,12 +45,6 @@ TrajectorySettings squat(ConstraintFormulation f, int intervals) {
   return s;
 }
 
-Eigen::VectorXd perturbed(const TrajectoryEvaluation& e) {
-  Eigen::VectorXd x = e.initialPoint();
-  const Eigen::Index nQ = e.setup().jointVariables();
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += (i < nQ ? 0.02 : 0.05) * std::sin(1.7 * static_cast<double>(i) + 0.3);
-  return x;
-}
 
 bool isCone(const TrajectoryFamily& f, const TrajectoryFamily::Slot& s) {
   return f.kind() == TrajectoryFamilyKind::Friction && static_cast<FrictionFunction>(s.function) == FrictionFunction::Cone;
@@ -101,7 +79,7 @@ TEST(TrajectoryFormulation, FirstDerivativesOfEveryRowKindMatchCentralDifference
     TrajectoryEvaluation e(setup);
     const auto families = makeTrajectoryFamilies(e);
     ASSERT_EQ(families.size(), 5u);
-    const Eigen::VectorXd x = perturbed(e);
+    const Eigen::VectorXd x = contacto::testing::perturbedStart(e);
     for (const auto& family : families) {
       TrajectorySubproblem sub(e, {family.get()});
       nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
@@ -121,7 +99,7 @@ TEST(TrajectoryFormulation, SampledRowsAreTheMarginsAtTheSamplesAndHullRowsBound
     const auto setup = hrp2.setup(squat(form, 3));
     TrajectoryEvaluation e(setup);
     const auto families = makeTrajectoryFamilies(e);
-    const Eigen::VectorXd x = perturbed(e);
+    const Eigen::VectorXd x = contacto::testing::perturbedStart(e);
     for (const auto& family : families) {
       TrajectorySubproblem sub(e, {family.get()});
       nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
@@ -180,7 +158,7 @@ TEST(TrajectoryFormulation, ConeHessianInTheForceBlockMatchesDifferencesOfTheJac
     TrajectoryEvaluation e(setup);
     const auto families = makeTrajectoryFamilies(e);
     ASSERT_EQ(families[0]->kind(), TrajectoryFamilyKind::Friction);
-    const Eigen::VectorXd x = perturbed(e);
+    const Eigen::VectorXd x = contacto::testing::perturbedStart(e);
     TrajectorySubproblem sub(e, {families[0].get()});
     nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
     const Eigen::Index m = problem.numConstraints(), n = problem.numVariables();

@@ -40,13 +40,6 @@ TrajectorySettings squatSettings() {
   return s;
 }
 
-/// A point near the start with every variable moved (so no row is at a special value).
-Eigen::VectorXd perturbed(const TrajectoryEvaluation& e) {
-  Eigen::VectorXd x = e.initialPoint();
-  const Eigen::Index nQ = e.setup().jointVariables();
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += (i < nQ ? 0.02 : 0.05) * std::sin(1.7 * static_cast<double>(i) + 0.3);
-  return x;
-}
 
 }  // namespace
 
@@ -59,7 +52,7 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
   TrajectoryEvaluation e(setup);
   const auto families = makeTrajectoryFamilies(e);
   ASSERT_EQ(families.size(), 5u);  // friction, torque, drift, joint position, joint velocity (exact)
-  const Eigen::VectorXd x = perturbed(e);
+  const Eigen::VectorXd x = contacto::testing::perturbedStart(e);
   for (const auto& family : families) {
     // Two cuts per slot, away from the midpoint; cone cuts in an arbitrary direction.
     sip::CutSet cuts({family->slotCount()});
