@@ -47,6 +47,6 @@ solver:
   tolerance: 1.0e-6
   acceptable_tolerance: 1.0e-4
   max_iterations: 3000
-  time_limit: 1800              # s: ~120 s CPU alone, but the exchange's budget runs on the wall clock
+  time_limit: 600               # s of CPU time (~120 s needed; the exchange's budget is CPU time)
 output:
   rate: 1000

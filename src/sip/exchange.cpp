@@ -5,6 +5,7 @@
 #include <ctime>
 #include <string>
 
+#include "contacto/core/cpu_time.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/dual_active_set.hpp"
 #include "contacto/nlp/solve.hpp"
@@ -15,6 +16,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
+// solver.max_cpu_time is a CPU-time budget for all rounds together (IPOPT's max_cpu_time is CPU
+// time): each round gets what the solving thread has not yet spent since the exchange started.
+// Wall time would be wrong on a shared machine, where a solve waiting for a core used to hit its
+// limit early (a 120 s CPU sway repair reached a 300 s limit).
+//
 // The remaining CPU budget of a round is floored: IPOPT rejects max_cpu_time <= 0, and a round
 // started with (almost) no time left must still report TimeLimit rather than fail to start.
 constexpr double kMinRoundCpuTime = 1e-3;  // s
@@ -61,12 +67,12 @@ bool anyViolation(std::span<const SemiInfiniteFamily* const> families, const std
 // One round by IPOPT; rounds after the first restart from the previous primal-dual point (old
 // rows keep their multipliers, new ones start at 0).
 nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSettings& solver, int iterations,
-                                     double elapsed_s, int round, const ExchangeResult& out,
+                                     double elapsed_cpu_s, int round, const ExchangeResult& out,
                                      const CutSet& solved_cuts, bool warm_start, const ExchangeStart& start,
                                      const nlp::ProgressCallback& progress) {
   nlp::SolverSettings round_solver = solver;
   round_solver.max_iterations = std::max(0, solver.max_iterations - iterations);
-  round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - elapsed_s);
+  round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - elapsed_cpu_s);
   const nlp::SolverResults* warm = nullptr;
   nlp::SolverResults previous;
   if (round == 0 && start.solver && solver.warm_start && start.solver->lambda.size() == problem.numConstraints()) {
@@ -193,13 +199,20 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   }
 
   int iterations = 0;
-  const auto solve_start = Clock::now();
-  const std::clock_t cpu_start = std::clock();
+  const double cpu_start = threadCpuSeconds();
   CutSet solved_cuts;  // the rows of the previous round
   std::size_t total_slots = 0;
   for (std::size_t f = 0; f < families.size(); ++f) total_slots += out.cuts.slotCount(f);
   std::vector<std::size_t> in_qp(total_slots, 0), pool_slot, pool_position;
   for (int round = 0; round < settings.max_rounds; ++round) {
+    // A round started with the budget spent (assembling and scanning cost CPU too) would get
+    // IPOPT's floor of kMinRoundCpuTime, which a small round may finish within: stop here.
+    if (round > 0 && threadCpuSeconds() - cpu_start >= solver.max_cpu_time) {
+      out.solver.status = nlp::SolverStatus::TimeLimit;
+      out.solver.message = "exchange: max_cpu_time (" + std::to_string(solver.max_cpu_time) +
+                           " s of CPU time) spent after round " + std::to_string(round);
+      break;
+    }
     nlp::Problem* problem = nullptr;
     Eigen::Index rows = 0;
     const auto a = Clock::now();
@@ -240,12 +253,12 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
         }
       }
       if (nlp::isSolved(res.status) &&
-          static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC > solver.max_cpu_time) {
+          threadCpuSeconds() - cpu_start > solver.max_cpu_time) {
         res.status = nlp::SolverStatus::TimeLimit;
         res.message = "exchange: max_cpu_time reached after round " + std::to_string(round + 1);
       }
     } else {
-      res = solveRoundByIpopt(*problem, solver, iterations, secondsSince(solve_start), round, out, solved_cuts,
+      res = solveRoundByIpopt(*problem, solver, iterations, threadCpuSeconds() - cpu_start, round, out, solved_cuts,
                               settings.warm_start, start, progress);
     }
     out.solve_time_s += secondsSince(a);

@@ -5,13 +5,17 @@
 //
 // whose solution is x = c / |c|. The circle of directions is cut into 8 slots; the family's model
 // is the exact margin (its minimum over a slot is at the slot's direction closest to x's).
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 #include <gtest/gtest.h>
 
+#include "contacto/core/cpu_time.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/nlp/constraint_set.hpp"
 #include "contacto/nlp/cost_term.hpp"
@@ -132,6 +136,7 @@ class DiscSubproblem final : public sip::ExchangeSubproblem {
  public:
   DiscSubproblem(Eigen::Vector2d c, std::optional<double> cap) : c_(c), cap_(cap) {}
   nlp::Problem& assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) override {
+    if (on_assemble) on_assemble();
     problem_ = std::make_unique<nlp::Problem>();
     problem_->addVariableSet(nlp::VariableSet("dummy", Eigen::VectorXd::Constant(3, 0.25),
                                               Eigen::VectorXd::Constant(3, 0.25), Eigen::VectorXd::Constant(3, 0.25)));
@@ -145,6 +150,7 @@ class DiscSubproblem final : public sip::ExchangeSubproblem {
     return *problem_;
   }
   int assembled = 0;
+  std::function<void()> on_assemble;  // run before each round's NLP is built
 
  private:
   Eigen::Vector2d c_;
@@ -160,14 +166,18 @@ nlp::SolverSettings tightSolver() {
 }
 
 sip::ExchangeResult solveDisc(const Eigen::Vector2d& c, std::optional<double> cap, sip::ExchangeSettings settings,
-                              int* assembled = nullptr, Eigen::Vector2d start = Eigen::Vector2d::Zero()) {
+                              int* assembled = nullptr, Eigen::Vector2d start = Eigen::Vector2d::Zero(),
+                              std::function<void()> on_assemble = {}, double max_cpu_time = 0.0) {
   DiscFamily family(3);
   const sip::SemiInfiniteFamily* families[] = {&family};
   DiscSubproblem sub(c, cap);
+  sub.on_assemble = std::move(on_assemble);
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
   x0.head<3>().setConstant(0.25);
   x0.tail<2>() = start;
-  const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, settings, tightSolver());
+  nlp::SolverSettings solver = tightSolver();
+  if (max_cpu_time > 0.0) solver.max_cpu_time = max_cpu_time;
+  const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, settings, solver);
   if (assembled) *assembled = sub.assembled;
   return r;
 }
@@ -270,4 +280,58 @@ TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
   EXPECT_THROW(earlier.rowMap(cuts, 0), LogicError);
   EXPECT_THROW(cuts.cuts(2, 0), LogicError);
   EXPECT_THROW(cuts.add(0, 5, {0.0}, 1.0), LogicError);
+}
+
+// solver.max_cpu_time is CPU time of the solving thread over all rounds. A solve that waits (here:
+// sleeps 0.25 s before each round, as a loaded machine makes it wait for a core) spends wall time
+// beyond the budget but little CPU: it must not stop. With the budget charged in wall time, as it
+// was, the rounds after the second got the 1e-3 s floor and the exchange ended with TimeLimit.
+TEST(SipExchange, CpuBudgetIsNotSpentByWaiting) {
+  const double budget = 0.5;  // s of CPU time
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
+  const sip::ExchangeResult r = solveDisc({1.0, 0.5}, std::nullopt, {}, nullptr, Eigen::Vector2d::Zero(),
+                                          [] { std::this_thread::sleep_for(std::chrono::milliseconds(250)); }, budget);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu = threadCpuSeconds() - cpu0;
+  ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+  EXPECT_NEAR(r.solver.objective, -std::sqrt(1.25), 2e-7);
+  // The premise: the wall time exceeded the budget, the CPU time did not.
+  EXPECT_GT(r.rounds, 3);
+  EXPECT_GT(wall, budget);
+  EXPECT_LT(cpu, budget);
+}
+
+// The other way round: CPU time spent between the IPOPT solves (here: 0.2 s burnt before each
+// round, as assembling a large NLP does) counts. Round 1 starts with 0.2 of the 0.3 s spent and
+// solves; round 2 starts with 0.4 s spent: its IPOPT gets the floor of 1e-3 s, or, if it solves
+// within that, round 3 is not started. Either way the exchange reports TimeLimit after 2 rounds.
+TEST(SipExchange, CpuBudgetCountsWhatIsSpentBetweenTheSolves) {
+  auto burn = [] {
+    const double until = threadCpuSeconds() + 0.2;
+    volatile double sink = 0.0;
+    while (threadCpuSeconds() < until) sink = sink + 1.0;
+  };
+  const sip::ExchangeResult r = solveDisc({1.0, 0.5}, std::nullopt, {}, nullptr, Eigen::Vector2d::Zero(), burn, 0.3);
+  EXPECT_EQ(r.solver.status, nlp::SolverStatus::TimeLimit) << r.solver.message;
+  EXPECT_EQ(r.rounds, 2);
+  ASSERT_EQ(r.x.size(), 5);
+  EXPECT_TRUE(r.x.allFinite());
+}
+
+// The helper itself: thread CPU time advances with work, not with sleep, and agrees with the
+// process's CPU clock (std::clock) on work done by this single thread.
+TEST(CpuTime, ThreadCpuSecondsCountsWorkNotSleep) {
+  const double a = threadCpuSeconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const double slept = threadCpuSeconds() - a;
+  EXPECT_LT(slept, 0.05);
+  const std::clock_t c0 = std::clock();
+  const double b = threadCpuSeconds();
+  volatile double sink = 0.0;
+  while (threadCpuSeconds() - b < 0.1) sink = sink + 1.0;
+  const double worked = threadCpuSeconds() - b;
+  const double process = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  EXPECT_GE(worked, 0.1);
+  EXPECT_NEAR(process, worked, 0.02);  // other threads of this process (none here) would add to it
 }

@@ -129,7 +129,9 @@ struct ExchangeResult {
 };
 
 /// Runs the exchange from x0 (families: the order of their rows). solver.max_iterations and
-/// solver.max_cpu_time bound all rounds together. progress sees every IPOPT iteration with
+/// solver.max_cpu_time bound all rounds together; the time is the CPU time of the calling thread
+/// (threadCpuSeconds, core/cpu_time.hpp) since the call, not wall time: each IPOPT round gets the
+/// remainder as its max_cpu_time, and a round is not started once it is spent (TimeLimit). progress sees every IPOPT iteration with
 /// `iteration` counted over all rounds, `round` (1-based) and `constraints` set. With
 /// RoundSolver::DualActiveSet an iteration is one active-set change (settings.max_active_set_changes
 /// bounds them), progress is called once per round, solver.max_cpu_time is checked between
