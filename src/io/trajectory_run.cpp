@@ -98,7 +98,14 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   Eigen::VectorXd qref = base.reference_posture;
   ForceOptimizationInput input{base.model, rootSurface.link, rootPose, base.contacts, std::move(motion), base.settings,
                                base.solver};
-  run.problem.emplace(ScenarioProblem{.input = std::move(input), .reference_posture = std::move(qref), .motion_time_s = motionTime});
+  // Every field named (-Wmissing-field-initializers): an optimized motion is neither generated
+  // from a motion section nor fitted to a CSV file.
+  run.problem.emplace(ScenarioProblem{.input = std::move(input),
+                                      .reference_posture = std::move(qref),
+                                      .generated = std::nullopt,
+                                      .csv_fit = std::nullopt,
+                                      .csv_time_offset = 0.0,
+                                      .motion_time_s = motionTime});
   ForceOptimizationResult& r =
       run.result.emplace(ForceOptimizationResult{run.trajectory.exchange.solver, realTimeSpline(*run.trajectory.ftilde, T)});
   for (std::size_t i = 0; i + 1 < run.setup->cuts.size(); ++i)

@@ -353,13 +353,15 @@ TEST(ContactCertificate, TheTightnessTargetBisectsUntilTheBoundsReachItAndStaysS
     denseMinima(ev, ib.t_a, ib.t_b, 600, cone, normal);
     for (std::size_t c = 0; c < c_tight.kinds.size(); ++c) {
       const int p = static_cast<int>(c / 2);
-      if (c_tight.kinds[c] == certify::ContactConstraintKind::ConeMargin)
+      if (c_tight.kinds[c] == certify::ContactConstraintKind::ConeMargin) {
         EXPECT_LE(ib.lower[c], cone[p] + 1e-12) << c_tight.constraint_names[c];
-      else if (c_tight.kinds[c] == certify::ContactConstraintKind::NormalForce)
+      } else if (c_tight.kinds[c] == certify::ContactConstraintKind::NormalForce) {
         EXPECT_LE(ib.lower[c], normal[p] + 1e-12) << c_tight.constraint_names[c];
+      }
       // The target is met wherever the depth did not run out.
-      if (ib.depth < tight.certify.max_depth && ib.sampled[c] > 0.0)
+      if (ib.depth < tight.certify.max_depth && ib.sampled[c] > 0.0) {
         EXPECT_GE(ib.lower[c], 0.9 * ib.sampled[c]) << c_tight.constraint_names[c] << " [" << ib.t_a << ", " << ib.t_b << "]";
+      }
     }
   }
   RecordProperty("tightness_loose", std::to_string(c_loose.min_cone_margin_bound / c_loose.sampled_min_cone_margin));

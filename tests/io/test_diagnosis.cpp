@@ -241,7 +241,9 @@ TEST(Diagnosis, CliExitCodesAndOutputs) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_FALSE(j["per_instant_feasible"].get<bool>());
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "diagnosis.csv"));
-  if (j["figures"]["made"].get<bool>()) EXPECT_TRUE(std::filesystem::is_regular_file(out / "friction_needed.png"));
+  if (j["figures"]["made"].get<bool>()) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / "friction_needed.png"));
+  }
 }
 
 }  // namespace

@@ -167,7 +167,9 @@ TEST(ShippedScenarios, OptimizedMotionsAreSolvedAndHoldDensely) {
       std::cout << "  pose goal " << g.link << ": position error " << e.position << " m (tolerance "
                 << g.position_tolerance << "), orientation error " << e.orientation << " rad\n";
       EXPECT_LE(e.position, g.position_tolerance + 1e-7) << g.link;
-      if (g.orientation) EXPECT_LE(e.orientation, g.orientation_tolerance + 1e-7) << g.link;
+      if (g.orientation) {
+        EXPECT_LE(e.orientation, g.orientation_tolerance + 1e-7) << g.link;
+      }
     }
     ++checked;
   }

@@ -275,7 +275,9 @@ TEST(IntervalJet, HullExpansionContainsTheCoefficientsAtEveryPointAndShrinksWith
     EXPECT_LT(factor, 3.0);
     for (int j = 0; j <= K; ++j) {
       const double width = gi[j].upper() - gi[j].lower();
-      if (level > 0) EXPECT_LT(width, previous[j] / 1.6) << "coefficient " << j << " level " << level;
+      if (level > 0) {
+        EXPECT_LT(width, previous[j] / 1.6) << "coefficient " << j << " level " << level;
+      }
       previous[j] = width;
     }
     RecordProperty("value_factor_level" + std::to_string(level), std::to_string(factor));
