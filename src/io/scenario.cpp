@@ -336,12 +336,6 @@ Scenario parseScenario(const std::string& yaml, const std::string& file, const f
       s.certify.fed_relative = f.child("fed_relative").positive(s.certify.fed_relative);
     }
   }
-  // The sampled / hull trajectory rows (trajectory_formulation.hpp) have no derivative in T.
-  if (s.motion.source == MotionSource::Optimized && s.motion.optimized.duration_free &&
-      (s.constraints.formulation == "sampled" || s.constraints.formulation == "hull"))
-    root.child("constraints").child("formulation").fail(
-        "a free motion.optimized.duration needs continuous-min or continuous-critical (the sampled / hull rows "
-        "carry no duration derivative yet); give a fixed duration or another formulation");
   if (s.motion.source == MotionSource::Generated) checkSizes(root, s, s.motion.generated.duration);
   if (s.motion.source == MotionSource::Generated && !s.intervals.boundaries.empty() &&
       std::abs(s.intervals.boundaries.back() - s.motion.generated.duration) > 1e-12)

@@ -48,6 +48,7 @@ class FormulationRows final : public nlp::ConstraintSet {
     gf_.resize(fc);
     point_gq_.resize(qc, R);
     point_gf_.resize(fc, R);
+    point_gT_.resize(R);
     cone_w_.resize(3 * R);
     cone_slots_.resize(static_cast<std::size_t>(s.intervalCount()));
     for (std::size_t k = 0; k < slots_.size(); ++k)
@@ -94,15 +95,18 @@ class FormulationRows final : public nlp::ConstraintSet {
           if (usesColumn(r, c)) pattern.add(row, e_.qColumn(r.slot.interval, static_cast<int>(c)));
         if (r.family->dependsOnForces())
           for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(row, e_.fColumn(r.slot.interval, static_cast<int>(c)));
+        if (r.family->dependsOnDuration()) pattern.add(row, e_.tColumn());  // free T: friction, torque, velocity
       }
   }
   void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
     Eigen::Index n = 0;
-    for (const SlotRows& r : slots_) slotRows(r, nullptr, [&](int, const Eigen::VectorXd& gq, const Eigen::VectorXd& gf) {
+    for (const SlotRows& r : slots_)
+      slotRows(r, nullptr, [&](int, const Eigen::VectorXd& gq, const Eigen::VectorXd& gf, double gT) {
         for (Eigen::Index c = 0; c < gq.size(); ++c)
           if (usesColumn(r, c)) values[n++] = gq[c];
         if (r.family->dependsOnForces())
           for (Eigen::Index c = 0; c < gf.size(); ++c) values[n++] = gf[c];
+        if (r.family->dependsOnDuration()) values[n++] = gT;
       });
   }
   // Gauss–Newton strategy (trajectory_problem.hpp): the rows' curvature is neglected, except the
@@ -161,7 +165,7 @@ class FormulationRows final : public nlp::ConstraintSet {
         const sip::Cut cut{samples_[static_cast<std::size_t>(k)]};
         if constexpr (withGradient) {
           r.family->rowGradient(r.slot, cut, gq_, gf_);
-          gradient(k, gq_, gf_);
+          gradient(k, gq_, gf_, durationDerivative(r, cut));
         } else {
           r.family->rowValue(r.slot, cut, values[k]);
         }
@@ -171,14 +175,17 @@ class FormulationRows final : public nlp::ConstraintSet {
     // Hull: beta = (M V^-1) g(points), and the same combination of the points' gradients.
     if constexpr (withGradient) {
       for (int j = 0; j < R; ++j) {
-        r.family->rowGradient(r.slot, sip::Cut{points_[static_cast<std::size_t>(j)]}, gq_, gf_);
+        const sip::Cut cut{points_[static_cast<std::size_t>(j)]};
+        r.family->rowGradient(r.slot, cut, gq_, gf_);
         point_gq_.col(j) = gq_;
         point_gf_.col(j) = gf_;
+        point_gT_[j] = durationDerivative(r, cut);
       }
       for (int k = 0; k < R; ++k) {
         gq_.noalias() = point_gq_ * bernstein_from_points_.row(k).transpose();
         gf_.noalias() = point_gf_ * bernstein_from_points_.row(k).transpose();
-        gradient(k, gq_, gf_);
+        // The points are fixed in tau (normalized time): the same combination holds for d / dT.
+        gradient(k, gq_, gf_, bernstein_from_points_.row(k).dot(point_gT_));
       }
     } else {
       Eigen::Matrix<double, R, 1> v;
@@ -187,10 +194,17 @@ class FormulationRows final : public nlp::ConstraintSet {
     }
   }
 
+  /// d row / dT of a linear family's row at a cut (0 with a fixed duration or a T-free family):
+  /// TrajectoryFamily::rowDurationDerivative (free_duration.cpp), exact.
+  double durationDerivative(const SlotRows& r, const sip::Cut& cut) const {
+    return r.family->dependsOnDuration() ? r.family->rowDurationDerivative(r.slot, cut) : 0.0;
+  }
+
   /// The cone g_c / W^2 = (mu^2 u_n^2 - u_1^2 - u_2^2) / W^2, the full product of the truncated
   /// Taylor models u_a(tau) = sum_m u_am tau^m (degree 2K). A row is sum_m w_m g_cm with w the
   /// sample's powers (sampled) or a row of the degree-2K Bernstein matrix (hull); its gradient is
-  /// sum_{a, i} 2 c_a (sum_j w_{i+j} u_aj) d u_ai / dx (c = (-1, -1, mu^2)).
+  /// sum_{a, i} 2 c_a (sum_j w_{i+j} u_aj) d u_ai / dx (c = (-1, -1, mu^2)), x = C_q, C_f and T
+  /// (a free duration: d u_ai / dT = IntervalForces::local_T, through d_f's inertial part).
   template <bool withGradient, class Gradient>
   void coneRows(const SlotRows& r, double* values, Gradient& gradient) const {
     const TrajectorySetup& s = e_.setup();
@@ -213,7 +227,7 @@ class FormulationRows final : public nlp::ConstraintSet {
           }
         gq_.noalias() = F.local_q[p].transpose() * cone_w_;
         gf_.noalias() = F.local_f[p].transpose() * (cone_w_ * s.force_scale);  // C_f in units of W
-        gradient(k, gq_, gf_);
+        gradient(k, gq_, gf_, r.family->dependsOnDuration() ? F.local_T[p].dot(cone_w_) : 0.0);
       } else {
         double v = 0.0;
         for (int a = 0; a < 3; ++a)
@@ -242,7 +256,7 @@ class FormulationRows final : public nlp::ConstraintSet {
   ConstraintFormulation formulation_ = ConstraintFormulation::Sampled;
   std::vector<double> samples_, points_;
   Eigen::MatrixXd bernstein_from_points_, cone_bernstein_;
-  mutable Eigen::VectorXd gq_, gf_, cone_w_;     // scratch
+  mutable Eigen::VectorXd gq_, gf_, cone_w_, point_gT_;  // scratch
   mutable Eigen::MatrixXd point_gq_, point_gf_;  // scratch
 };
 

@@ -55,9 +55,6 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (s.force_degree < 1 || s.force_degree > 7) throw InputError("trajectory: force degree must be in 1..7");
   if (!(s.duration > 0.0) || !std::isfinite(s.duration)) throw InputError("trajectory: duration must be > 0");
   validateFreeDuration(s);  // free_duration.hpp
-  if (s.duration_free && usesFixedRows(s.formulation))  // their rows have no T column (trajectory_formulation.hpp)
-    throw InputError("trajectory: a free duration needs the continuous-min or continuous-critical formulation "
-                     "(the sampled / hull rows carry no duration derivative yet)");
   if (!(s.drift_tolerance > 0.0)) throw InputError("trajectory: drift tolerance must be > 0");
   if (!(s.com_tolerance > 0.0)) throw InputError("trajectory: CoM tolerance must be > 0");
   if (!(s.friction_margin >= 0.0) || !std::isfinite(s.friction_margin)) throw InputError("trajectory: friction margin must be >= 0");
@@ -627,9 +624,12 @@ class VelocityRows final : public nlp::ConstraintSet {
     double factor;  // p / (knot difference) / v_max (the row divides by the current T)
   };
   VelocityRows(TrajectoryEvaluation& e, std::vector<Row> rows)
-      : nlp::ConstraintSet("velocity_limits", Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), -1.0),
-                           Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), 1.0)),
+      : nlp::ConstraintSet("velocity_limits",
+                           Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), -bound(e.setup())),
+                           Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rows.size()), bound(e.setup()))),
         e_(e), rows_(std::move(rows)) {}
+  // |derivative control point| <= (1 - limit_margin) v_max, the exact velocity rows' margin.
+  static double bound(const TrajectorySetup& s) { return 1.0 - s.settings.limit_margin; }
   static std::vector<Row> build(const TrajectorySetup& s) {
     std::vector<Row> rows;
     if (!s.settings.limits.velocities || s.settings.limit_method != TrajectoryLimitMethod::ConvexHull) return rows;
@@ -982,10 +982,12 @@ nlp::Problem& TrajectorySubproblem::assemble(const sip::CutSet& cuts, const Eige
   problem_ = std::make_unique<nlp::Problem>();
   const Eigen::Index nQ = s.jointVariables(), nF = s.forceVariables();
   Eigen::VectorXd lq = Eigen::VectorXd::Constant(nQ, -kInf), uq = Eigen::VectorXd::Constant(nQ, kInf);
+  // Hull limits: the control points within the limits less limit_margin, as the exact rows hold
+  // them (IPOPT relaxes bounds by bound_relax_factor, 1e-8 relative).
   if (s.settings.limits.positions && s.settings.limit_method == TrajectoryLimitMethod::ConvexHull)
     for (int cp = 0; cp < s.joint_control_points - TrajectorySetup::kFixedFront; ++cp) {
-      lq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.lowerLimits();
-      uq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.upperLimits();
+      lq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.lowerLimits().array() + s.settings.limit_margin;
+      uq.segment(static_cast<Eigen::Index>(cp) * s.nq, s.nq) = s.model.upperLimits().array() - s.settings.limit_margin;
     }
   problem_->addVariableSet(nlp::VariableSet("C_q", lq, uq, x.head(nQ)));
   problem_->addVariableSet(nlp::VariableSet("C_f", Eigen::VectorXd::Constant(nF, -kInf),

@@ -112,11 +112,16 @@ TEST(Scenario, OptimizedMotionValuesAndErrors) {
                                        "examples/free.yaml", examplesDir());
   EXPECT_TRUE(freeT.motion.optimized.duration_free);
   EXPECT_EQ(freeT.motion.optimized.weight_duration, 0.0);
-  // The sampled / hull rows carry no duration derivative: a free duration with them is refused.
+  // The sampled / hull rows carry their T column (trajectory_formulation.hpp): a free duration with
+  // them is accepted and reaches the settings.
   for (const char* formulation : {"sampled", "hull"}) {
     std::string t = in("duration: 2.2", "duration: {initial: 2.2, min: 0.5, max: 3.0}");
     t.replace(t.find("friction: cone"), 14, std::string("friction: cone\n  formulation: ") + formulation);
-    expectError(t, {"constraints.formulation", "free motion.optimized.duration"});
+    const contacto::TrajectorySettings ts =
+        contacto::io::trajectorySettings(parseScenario(t, "examples/fixed_rows_free.yaml", examplesDir()));
+    EXPECT_TRUE(ts.duration_free) << formulation;
+    EXPECT_EQ(ts.formulation, std::string(formulation) == "sampled" ? contacto::ConstraintFormulation::Sampled
+                                                                    : contacto::ConstraintFormulation::Hull);
   }
   expectError(in("torques: true}", "torques: true, method: taylor}"), {"motion.optimized.limits.method", "exact", "hull"});
   const Scenario hull = parseScenario(in("torques: true}", "torques: true, method: hull}"), "examples/hull.yaml", examplesDir());

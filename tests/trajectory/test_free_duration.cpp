@@ -241,6 +241,100 @@ TEST(FreeDuration, DriftAndTorqueRowsHoldTheMarginOnTheTaylorModel) {
   EXPECT_GT(torqueRows, 0);
 }
 
+// limits.method hull holds the same limit_margin as the exact rows: the control points within
+// [q_min + m, q_max - m], the velocity rows (derivative control points / (v_max T)) within
+// +-(1 - m). Checked on the spline itself (dense sampling, independent of the rows): with every
+// free control point at its upper (lower) bound the spline reaches q_max - m (q_min + m) at the end
+// and never beyond; with a motion scaled so that the largest velocity row is exactly 1 - m, the
+// spline's velocity stays within (1 - m) v_max (the hull property) and comes close to it.
+TEST(FreeDuration, HullLimitsHoldTheLimitLessTheMargin) {
+  const Hrp2 robot;
+  TrajectorySettings s = freeSquat();
+  s.duration_free = false;
+  s.weight_duration = 0.0;
+  s.limit_method = TrajectoryLimitMethod::ConvexHull;
+  s.limit_margin = 1e-4;  // larger than the default 1e-6, so that its effect is far above rounding
+  const auto setup = robot.setup(s);
+  TrajectoryEvaluation e(setup);
+  const auto families = makeTrajectoryFamilies(e);
+  const TrajectoryFamily* drift = nullptr;  // a round needs cut rows: the drift's, one per slot
+  for (const auto& f : families)
+    if (f->kind() == TrajectoryFamilyKind::Drift) drift = f.get();
+  ASSERT_NE(drift, nullptr);
+  sip::CutSet cuts({drift->slotCount()});
+  for (std::size_t slot = 0; slot < drift->slotCount(); ++slot) cuts.add(0, slot, sip::Cut{0.0}, drift->halfWidth(slot));
+  TrajectorySubproblem sub(e, {drift});
+  const Eigen::VectorXd x0 = e.initialPoint();
+  nlp::Problem& problem = sub.assemble(cuts, x0);
+  const Eigen::Index nQ = setup->jointVariables();
+  const int nq = setup->nq;
+  const Eigen::VectorXd& lo = setup->model.lowerLimits();
+  const Eigen::VectorXd& hi = setup->model.upperLimits();
+  const Eigen::VectorXd vmax = s.limits.velocity_scale * setup->model.velocityLimits();
+  // Dense extremes of the joint spline (normalized time s in [0, 1]) and of its real-time velocity.
+  auto extremes = [&](const Eigen::VectorXd& x, Eigen::VectorXd& qmax, Eigen::VectorXd& qmin, Eigen::VectorXd& vratio) {
+    e.update(x);
+    const BSpline& Q = e.jointSpline();
+    qmax = Eigen::VectorXd::Constant(nq, -1e300);
+    qmin = Eigen::VectorXd::Constant(nq, 1e300);
+    vratio = Eigen::VectorXd::Zero(nq);
+    for (int k = 0; k <= 20000; ++k) {
+      const double sk = k / 20000.0;
+      const Eigen::VectorXd q = Q.evaluate(sk), qs = Q.evaluate(sk, 1);
+      qmax = qmax.cwiseMax(q);
+      qmin = qmin.cwiseMin(q);
+      for (int c = 0; c < nq; ++c)
+        if (std::isfinite(vmax[c]) && vmax[c] > 0.0) vratio[c] = std::max(vratio[c], std::abs(qs[c]) / (s.duration * vmax[c]));
+    }
+  };
+  int joints = 0;
+  for (int side : {+1, -1}) {
+    Eigen::VectorXd x = x0;
+    for (Eigen::Index i = 0; i < nQ; ++i) {
+      const double b = side > 0 ? problem.variableUpper()[i] : problem.variableLower()[i];
+      const int c = static_cast<int>(i % nq);
+      if (!std::isfinite(b)) continue;
+      EXPECT_NEAR(b, side > 0 ? hi[c] - s.limit_margin : lo[c] + s.limit_margin, 1e-14);
+      x[i] = b;
+    }
+    Eigen::VectorXd qmax, qmin, vr;
+    extremes(x, qmax, qmin, vr);
+    for (int c = 0; c < nq; ++c) {
+      if (!std::isfinite(hi[c]) || !std::isfinite(lo[c])) continue;
+      if (side > 0) {
+        EXPECT_NEAR(qmax[c], hi[c] - s.limit_margin, 1e-12) << c;  // the clamped end: the last control point
+      } else {
+        EXPECT_NEAR(qmin[c], lo[c] + s.limit_margin, 1e-12) << c;
+      }
+      ++joints;
+    }
+  }
+  EXPECT_GT(joints, nq);
+  // Velocity rows: bounds and the spline's velocity.
+  const nlp::VariableBlock vb = problem.constraintBlock("velocity_limits");
+  ASSERT_GT(vb.size, 0);
+  for (Eigen::Index r = vb.offset; r < vb.offset + vb.size; ++r) {
+    EXPECT_EQ(problem.constraintUpper()[r], 1.0 - s.limit_margin);
+    EXPECT_EQ(problem.constraintLower()[r], -(1.0 - s.limit_margin));
+  }
+  Eigen::VectorXd dir = contacto::testing::perturbedStart(e) - x0;
+  dir.tail(dir.size() - nQ).setZero();
+  Eigen::VectorXd g(problem.numConstraints());
+  problem.setVariables(x0 + dir);
+  problem.constraints(g);
+  const double largest = g.segment(vb.offset, vb.size).cwiseAbs().maxCoeff();  // rows linear in dir (q0 still: 0)
+  ASSERT_GT(largest, 1e-6);
+  const Eigen::VectorXd x = x0 + dir * ((1.0 - s.limit_margin) / largest);
+  problem.setVariables(x);
+  problem.constraints(g);
+  EXPECT_NEAR(g.segment(vb.offset, vb.size).cwiseAbs().maxCoeff(), 1.0 - s.limit_margin, 1e-12);
+  Eigen::VectorXd qmax, qmin, vr;
+  extremes(x, qmax, qmin, vr);
+  std::printf("hull velocity rows at 1 - m: spline's max |v| / v_max %.6f\n", vr.maxCoeff());
+  EXPECT_LE(vr.maxCoeff(), 1.0 - s.limit_margin + 1e-12);
+  EXPECT_GT(vr.maxCoeff(), 0.25);  // conservative (0.53 measured), not vacuous
+}
+
 TEST(FreeDuration, BadDurationSettingsAreInputErrors) {
   const Hrp2 robot;
   auto expectError = [&](TrajectorySettings s, const std::string& what) {

@@ -198,6 +198,74 @@ TEST(TrajectoryFormulation, ConeHessianInTheForceBlockMatchesDifferencesOfTheJac
   }
 }
 
+// A free duration (the variable T): the T column of every row kind of both formulations against
+// central differences of the rows in T (drift and joint positions: no T entry, no dependence),
+// then the whole NLP in every column. Velocity limits at 0.05 of the URDF's so that their rows
+// matter; T = 1.7 in [0.5, 4].
+TEST(TrajectoryFormulation, FreeDurationRowsHaveTheirExactDurationColumn) {
+  const Hrp2 hrp2;
+  for (ConstraintFormulation form : {ConstraintFormulation::Sampled, ConstraintFormulation::Hull}) {
+    TrajectorySettings s = squat(form, 2);
+    s.duration = 1.9;
+    s.duration_free = true;
+    s.duration_min = 0.5;
+    s.duration_max = 4.0;
+    s.weight_duration = 0.3;
+    s.limits.velocity_scale = 0.05;
+    const auto setup = hrp2.setup(s);
+    TrajectoryEvaluation e(setup);
+    const auto families = makeTrajectoryFamilies(e);
+    ASSERT_EQ(families.size(), 5u);
+    Eigen::VectorXd x = contacto::testing::perturbedStart(e);
+    const Eigen::Index t = x.size() - 1;
+    ASSERT_EQ(t, setup->jointVariables() + setup->forceVariables());
+    x[t] = 1.7;
+    for (const auto& family : families) {
+      TrajectorySubproblem sub(e, {family.get()});
+      nlp::Problem& problem = sub.assemble(sip::CutSet{}, x);
+      const nlp::VariableBlock block = problem.constraintBlock("formulation_rows");
+      const auto& js = problem.jacobianStructure();
+      problem.setVariables(x);
+      Eigen::VectorXd v(static_cast<Eigen::Index>(js.size()));
+      problem.jacobianValues(v);
+      Eigen::VectorXd column = Eigen::VectorXd::Zero(block.size);
+      int entries = 0;
+      for (std::size_t k = 0; k < js.size(); ++k)
+        if (js[k].col == t && js[k].row >= block.offset && js[k].row < block.offset + block.size) {
+          column[js[k].row - block.offset] += v[static_cast<Eigen::Index>(k)];
+          ++entries;
+        }
+      const double step = 1e-6;
+      Eigen::VectorXd xp = x, xm = x, gp(problem.numConstraints()), gm(problem.numConstraints());
+      xp[t] += step;
+      xm[t] -= step;
+      problem.setVariables(xp);
+      problem.constraints(gp);
+      problem.setVariables(xm);
+      problem.constraints(gm);
+      const Eigen::VectorXd fd = (gp - gm).segment(block.offset, block.size) / (2.0 * step);
+      double worst = 0.0;
+      for (Eigen::Index r = 0; r < block.size; ++r)
+        worst = std::max(worst, std::abs(fd[r] - column[r]) / std::max(1.0, std::abs(fd[r])));
+      std::printf("%s %s: %ld rows, %d T entries, d row / dT max %.3g, error %.3g\n", toString(form).c_str(),
+                  std::string(family->name()).c_str(), static_cast<long>(block.size), entries, fd.cwiseAbs().maxCoeff(),
+                  worst);
+      EXPECT_LT(worst, 1e-6) << toString(form) << " " << family->name();
+      if (family->dependsOnDuration()) {
+        EXPECT_EQ(entries, block.size) << family->name();
+        EXPECT_GT(fd.cwiseAbs().maxCoeff(), 1e-2) << family->name();  // a real dependence, tested
+      } else {
+        EXPECT_EQ(entries, 0) << family->name();
+        EXPECT_LT(fd.cwiseAbs().maxCoeff(), 1e-9) << family->name();  // drift, positions: Q(s) only
+      }
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
+      const nlp::DerivativeCheckResult r = nlp::checkDerivatives(problem, x, lambda, 1.0, 1e-6);
+      EXPECT_LT(r.jacobian.max_rel, 1e-5) << toString(form) << " " << family->name();
+      EXPECT_LT(r.gradient.max_rel, 1e-5) << toString(form) << " " << family->name();
+    }
+  }
+}
+
 TEST(TrajectoryFormulation, BadSampleCountIsAnInputError) {
   const Hrp2 hrp2;
   TrajectorySettings s = squat(ConstraintFormulation::Sampled, 3);

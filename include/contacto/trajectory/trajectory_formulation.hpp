@@ -19,8 +19,15 @@
 /// 1 / W^2: its full product polynomial of degree 2K, sampled at the same points or through its
 /// 2K + 1 Bernstein coefficients; with u_n >= 0 (the normal rows) it selects the upper nappe.
 ///
+/// A free duration (settings.duration_free): the rows of the T-dependent families (friction,
+/// torque, exact velocity limits) get their exact T column, the same combination of the family's
+/// rowDurationDerivative at the samples / Chebyshev points (free_duration.hpp), and for the cone
+/// 2 sum c_a (sum_j w_{i+j} u_aj) d u_ai / dT (IntervalForces::local_T). Drift and joint positions
+/// do not depend on T.
+///
 /// Hessian: the rows' curvature is neglected, as the Gauss–Newton strategy does for every row
-/// (trajectory_problem.hpp; the cone's constant curvature in f~ included).
+/// (trajectory_problem.hpp), except the cone's constant curvature in the f~ block, which is exact;
+/// its T entries (f~-T, T-T) are neglected like the C_q ones.
 #include <memory>
 #include <span>
 #include <vector>

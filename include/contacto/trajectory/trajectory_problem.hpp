@@ -109,9 +109,9 @@ struct TrajectorySettings {
   /// The same for the torque rows: (1 - torque_margin) of the limit on the Taylor model of tau
   /// (measured on hrp2_fast_squat_trajopt without it: active torque rows certified only to -3.8e-7).
   double torque_margin = 1e-3;
-  /// The exact joint position / velocity rows hold the limit less this (rad or m; fraction of
-  /// v_max): their rows are the functions themselves, but IPOPT returns rows down to -constr_viol_tol
-  /// (1e-7 here; measured -9.3e-9 rad at CHEST_JOINT1 on hrp2_fast_squat_trajopt, which
+  /// The exact joint position / velocity rows, and the hull method's control-point bounds and
+  /// velocity rows, hold the limit less this (rad or m; fraction of v_max): the exact rows are the
+  /// functions themselves, but IPOPT returns rows down to -constr_viol_tol (1e-7 here; measured -9.3e-9 rad at CHEST_JOINT1 on hrp2_fast_squat_trajopt, which
   /// `contacto certify` then calls violated).
   double limit_margin = 1e-6;
   /// Margin tolerance of every family, in its scaled units (friction: fraction of W; torque: of the
