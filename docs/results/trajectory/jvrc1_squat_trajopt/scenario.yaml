@@ -1,0 +1,45 @@
+# Trajectory optimization (issue 12): JVRC-1 in double support lowers its CoM by 10 cm in 2.2 s from
+# half-sitting. The motion is NOT given: the joint B-spline, the contact forces and every limit are
+# optimized together (motion.optimized, docs/scenarios.md and docs/trajectory.md). Initial guess:
+# the half-sitting posture held still. The right sole is the fixed root; the left sole must stay
+# within 0.1 mm of where it starts; friction cones, joint position / velocity / torque limits hold
+# on every interval (exchange rounds), rest at both ends.
+name: jvrc1_squat_trajopt
+description: JVRC-1 squat (CoM -10 cm in 2.2 s), motion and forces optimized together
+robot:
+  urdf: ../data/robots/jvrc1/jvrc1.urdf
+  posture: ../data/robots/jvrc1/halfsitting.yaml
+  base_pose:
+    position: [0.0, 0.0, 0.8275]
+    orientation: [1.0, 0.0, 0.0, 0.0]
+contacts:
+  file: ../data/robots/jvrc1/contacts.yaml
+  surfaces: [RightFoot, LeftFoot]
+  root: RightFoot
+  mu: 0.7
+motion:
+  optimized:
+    duration: 2.2
+    intervals: 11               # knot spans of the joint (degree 5) and force (degree 3) splines
+    degree: 5
+    initial_guess: posture
+    goals:
+      com_offset: [0.0, 0.0, -0.10]
+      com_tolerance: 1.0e-3
+    limits: {positions: true, velocities: true, torques: true}
+    contact_drift: 1.0e-4
+    # jerk 1e-2 (HRP-2: 1e-4): JVRC-1's fingers, wrists and neck barely change the force and torque
+    # costs, so with the Gauss-Newton Hessian (constraint curvature neglected) those directions are
+    # almost flat and IPOPT's steps cycled (measured with 1e-4: round 1 not converged after 1300
+    # iterations, steps of 0.3-1 rad, inf_pr 1e-4..1); the jerk term gives them curvature.
+    weights: {force: 1.0, torque: 0.1, jerk: 1.0e-2}
+forces:
+  degree: 3
+constraints:
+  friction: cone
+solver:
+  tolerance: 1.0e-6
+  acceptable_tolerance: 1.0e-4
+  max_iterations: 3000
+output:
+  rate: 1000
