@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "contacto/core/cpu_time.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/io/check_trajectory.hpp"
@@ -72,6 +73,7 @@ TrajectorySettings trajectorySettings(const Scenario& s) {
 
 TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   ScenarioSetup base = buildScenarioSetup(s);
   const Model& model = *base.model;
   const ContactSurface& rootSurface = base.contacts.root();
@@ -87,7 +89,9 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
     throw InputError(s.path.string() + ": motion.optimized: " + e.what());
   }
   const double motionTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu1 = threadCpuSeconds();
   run.trajectory = optimizeTrajectory(run.setup, progress);
+  const double cpu2 = threadCpuSeconds();
   const double T = run.trajectory.duration;
   // The optimized motion and forces in real time, as a force problem and its result.
   BSpline motion = realTimeSpline(*run.trajectory.q, T);
@@ -114,6 +118,10 @@ TrajectoryRun solveOptimizedMotion(const Scenario& s, const nlp::ProgressCallbac
   r.constraints = static_cast<int>(run.trajectory.exchange.constraints);
   r.setup_time_s = run.trajectory.setup_time_s + motionTime;
   r.solve_time_s = run.trajectory.exchange.solve_time_s;
+  // CPU time of this thread (comparable with docs/benchmarks.md): the scenario and TrajectorySetup,
+  // then optimizeTrajectory whole (its short setup, every round and scan).
+  r.setup_cpu_time_s = cpu1 - cpu0;
+  r.solve_cpu_time_s = cpu2 - cpu1;
   r.strategy = ContinuousStrategy::Exchange;
   r.exchange_rounds = run.trajectory.exchange.rounds;
   return run;

@@ -10,6 +10,7 @@
 //  - the figures exist, are PNGs, and have the expected panels; the script on a synthetic folder.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -121,10 +122,12 @@ class TrajectoryOutputs : public ::testing::Test {
     dir_->handToUnprivilegedUser();
     contacto::testing::CliOptions o;
     o.unprivileged_in = dir_;
+    const auto start = std::chrono::steady_clock::now();
     solve_ = new contacto::testing::CliResult(contacto::testing::runCli(
         "solve " + quote((contacto::testing::examplesDir() / "hrp2_squat_reach_trajopt.yaml").string()) + " --out " +
             quote((dir_->path / "out").string()) + " --quiet",
         o));
+    solve_wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   static void TearDownTestSuite() {
     delete solve_;
@@ -151,6 +154,7 @@ class TrajectoryOutputs : public ::testing::Test {
   }
   static inline TempDir* dir_ = nullptr;
   static inline contacto::testing::CliResult* solve_ = nullptr;
+  static inline double solve_wall_s_ = 0.0;  // the whole `contacto solve` process, wall clock
 };
 
 bool isPng(const fs::path& p) {
@@ -182,6 +186,18 @@ TEST_F(TrajectoryOutputs, CheckRecomputesEveryTrajectoryQuantityAndPasses) {
     EXPECT_FALSE(line.empty()) << "no row '" << row << "'";
     EXPECT_TRUE(line.find(" ok") != std::string::npos || line.find(" info:") != std::string::npos) << line;
   }
+}
+
+// report.json's CPU times of an optimized motion are the solving thread's (they were left at 0):
+// positive, and together within the wall time of the whole process (one thread's CPU time cannot
+// exceed it).
+TEST_F(TrajectoryOutputs, ReportCarriesTheSolvingThreadsCpuTimes) {
+  const nlohmann::json report = io::readJson(out() / "report.json");
+  const double setup = report.at("setup_cpu_time_s").get<double>(), solve = report.at("solve_cpu_time_s").get<double>();
+  std::printf("setup %.3f s CPU, solve %.3f s CPU, process %.3f s wall\n", setup, solve, solve_wall_s_);
+  EXPECT_GT(setup, 0.0);
+  EXPECT_GT(solve, 0.0);
+  EXPECT_LE(setup + solve, solve_wall_s_);
 }
 
 TEST_F(TrajectoryOutputs, TamperedTorquesAreReported) {
