@@ -8,7 +8,8 @@
 #   QUICK=1 ./scripts/results.sh          coarse bisection, lower iteration caps, no repeats
 #   ONLY=certify ./scripts/results.sh     only the listed stages (comma-separated: sec2, compare,
 #                                         frontier_mu, frontier_scale, frontier_mu_rerun, scaling,
-#                                         certify, trajectory, trajectory_formulations), then the figures and docs/results.md from all
+#                                         certify, trajectory, trajectory_formulations, trajectory_formulations_free),
+#                                         then the figures and docs/results.md from all
 #                                         the raw tables present; run.json keeps the other stages'
 #                                         entries and records which stages this run redid
 #
@@ -157,26 +158,36 @@ set -e
 stage trajectory
 fi
 
+# formulation_variants EXAMPLE OUTDIR SPECS: variants of examples/EXAMPLE.yaml in OUTDIR (data paths
+# made absolute): constraints.formulation and samples_per_interval, and a 1800 s CPU limit (hull's
+# ~15000 rows: the default 300 s was not enough); each solved, CPU by /usr/bin/time, pinned to one core.
+formulation_variants() {
+  local example=$1 FD=$2 spec form samples v
+  mkdir -p "$FD"
+  for spec in $3; do
+    form=${spec%:*}; samples=${spec#*:}
+    v=$form; [ "$form" = sampled ] && v=sampled-$samples
+    sed -e "s|\.\./data/|$ROOT/data/|g" -e "s|^  friction: cone|  friction: cone\n  formulation: $form\n  samples_per_interval: $samples|" \
+      -e "s|^solver:|solver:\n  time_limit: 1800|" \
+      "$ROOT/examples/$example.yaml" > "$FD/${example%_trajopt}_$v.yaml"
+    set +e
+    /usr/bin/time -f "%U %S %e" -o "$FD/$v.time" taskset -c 1 "$CLI" solve "$FD/${example%_trajopt}_$v.yaml" --out "$FD/$v" --quiet \
+      > "$FD/$v.solve.txt" 2>&1
+    echo "exit $?" >> "$FD/$v.solve.txt"
+    set -e
+  done
+}
+
 if want trajectory_formulations; then
 echo "== trajectory formulations: the HRP-2 squat with continuous-min, sampled (S = 2, 4) and hull"
-# Variants of examples/hrp2_squat_trajopt.yaml in the output folder (data paths made absolute):
-# constraints.formulation and samples_per_interval, and a 1800 s CPU limit (hull's ~15000 rows: the
-# default 300 s was not enough). CPU by /usr/bin/time, pinned to one core.
-FD="$OUT/trajectory_formulations"
-mkdir -p "$FD"
-for spec in ${TF_SPECS:-continuous-min:1 sampled:2 sampled:4 hull:1}; do
-  form=${spec%:*}; samples=${spec#*:}
-  v=$form; [ "$form" = sampled ] && v=sampled-$samples
-  sed -e "s|\.\./data/|$ROOT/data/|g" -e "s|^  friction: cone|  friction: cone\n  formulation: $form\n  samples_per_interval: $samples|" \
-    -e "s|^solver:|solver:\n  time_limit: 1800|" \
-    "$ROOT/examples/hrp2_squat_trajopt.yaml" > "$FD/hrp2_squat_$v.yaml"
-  set +e
-  /usr/bin/time -f "%U %S %e" -o "$FD/$v.time" taskset -c 1 "$CLI" solve "$FD/hrp2_squat_$v.yaml" --out "$FD/$v" --quiet \
-    > "$FD/$v.solve.txt" 2>&1
-  echo "exit $?" >> "$FD/$v.solve.txt"
-  set -e
-done
+formulation_variants hrp2_squat_trajopt "$OUT/trajectory_formulations" "${TF_SPECS:-continuous-min:1 sampled:2 sampled:4 hull:1}"
 stage trajectory_formulations
+fi
+
+if want trajectory_formulations_free; then
+echo "== trajectory formulations, duration free: the HRP-2 fast squat with continuous-min, sampled (S = 2, 4) and hull"
+formulation_variants hrp2_fast_squat_trajopt "$OUT/trajectory_formulations_free" "${TF_SPECS:-continuous-min:1 sampled:2 sampled:4 hull:1}"
+stage trajectory_formulations_free
 fi
 
 IFS=,
