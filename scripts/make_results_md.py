@@ -260,7 +260,7 @@ def trajectory_section(res):
              "(`contacto check` prints them as an information row).\n")
     L.append("Formulations: these runs hold the semi-infinite families (friction, torque, drift, exact joint "
              "position and velocity) through the exchange on continuous-min Taylor models; section 6b compares "
-             "sampled and hull (fixed rows in one NLP) on the squat. The sway repair (examples/hrp2_sway_repair.yaml) "
+             "sampled and hull (fixed rows in one NLP) on the squat, 6c the same with the duration free. The sway repair (examples/hrp2_sway_repair.yaml) "
              "repairs examples/hrp2_sway_wide_infeasible.yaml, which `contacto diagnose` reports infeasible "
              "(%s).\n" % diagnose_line(tdir))
     return L
