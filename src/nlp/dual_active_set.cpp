@@ -32,16 +32,17 @@ double DualActiveSetQp::normalDot(int k, const Eigen::VectorXd& v) const {
   return r.sign * s;
 }
 
-void DualActiveSetQp::scatterNormal(int k, Eigen::VectorXd& dense) const {
+Eigen::Index DualActiveSetQp::addNormal(int k, double scale, Eigen::VectorXd& dense) const {
   const Row& r = rows_[static_cast<std::size_t>(k)];
   const auto row = static_cast<std::size_t>(r.row);
-  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e)
-    dense[row_columns_[static_cast<std::size_t>(e)]] += r.sign * row_values_[static_cast<std::size_t>(e)];  // dense is 0 here
-}
-
-void DualActiveSetQp::clearNormal(int k, Eigen::VectorXd& dense) const {
-  const auto row = static_cast<std::size_t>(rows_[static_cast<std::size_t>(k)].row);
-  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e) dense[row_columns_[static_cast<std::size_t>(e)]] = 0.0;
+  const double f = r.sign * scale;
+  Eigen::Index first = n_;
+  for (Eigen::Index e = row_start_[row]; e < row_start_[row + 1]; ++e) {
+    const Eigen::Index col = row_columns_[static_cast<std::size_t>(e)];
+    dense[col] += f * row_values_[static_cast<std::size_t>(e)];
+    first = std::min(first, col);
+  }
+  return first;
 }
 
 void DualActiveSetQp::coldStart() {
@@ -173,11 +174,61 @@ void DualActiveSetQp::load(Problem& problem, std::span<const Eigen::Index> previ
 }
 
 void DualActiveSetQp::factor() {
-  llt_.compute(H_);
+  // H = L L^T in envelope form (row-oriented: L's row i from column env_first_[i], where H's row i
+  // starts; no fill outside the envelope).
+  const Eigen::Index n = H_.rows();
+  env_first_.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) env_first_[static_cast<std::size_t>(i)] = i;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(H_, j); it; ++it)
+      if (it.row() > j && it.value() != 0.0)
+        env_first_[static_cast<std::size_t>(it.row())] = std::min(env_first_[static_cast<std::size_t>(it.row())], j);
+  env_start_.resize(static_cast<std::size_t>(n) + 1);
+  env_start_[0] = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    env_start_[static_cast<std::size_t>(i) + 1] = env_start_[static_cast<std::size_t>(i)] + i - env_first_[static_cast<std::size_t>(i)] + 1;
+  env_L_.assign(static_cast<std::size_t>(env_start_.back()), 0.0);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(H_, j); it; ++it)
+      if (it.row() >= j) {
+        const auto i = static_cast<std::size_t>(it.row());
+        env_L_[static_cast<std::size_t>(env_start_[i] + j - env_first_[i])] += it.value();
+      }
+  using Map = Eigen::Map<const Eigen::VectorXd>;
+  have_factor_ = true;
+  for (Eigen::Index i = 0; i < n && have_factor_; ++i) {
+    const Eigen::Index fi = env_first_[static_cast<std::size_t>(i)];
+    double* Li = env_L_.data() + env_start_[static_cast<std::size_t>(i)] - fi;  // Li[k] = L(i, k)
+    for (Eigen::Index j = fi; j < i; ++j) {
+      const Eigen::Index fj = env_first_[static_cast<std::size_t>(j)];
+      const double* Lj = env_L_.data() + env_start_[static_cast<std::size_t>(j)] - fj;
+      const Eigen::Index k0 = std::max(fi, fj);
+      Li[j] = (Li[j] - Map(Li + k0, j - k0).dot(Map(Lj + k0, j - k0))) / Lj[j];
+    }
+    const double d = Li[i] - Map(Li + fi, i - fi).squaredNorm();
+    have_factor_ = d > 0.0 && std::isfinite(d);
+    Li[i] = std::sqrt(d);
+  }
   ++factorizations_;
-  have_factor_ = llt_.info() == Eigen::Success;
   if (!have_factor_) throw LogicError("DualActiveSetQp: the objective's Hessian is not positive definite");
-  x_free_ = -llt_.solve(c_);
+  x_free_ = -c_;
+  solveH(x_free_);
+}
+
+void DualActiveSetQp::solveH(Eigen::VectorXd& v, Eigen::Index first) const {
+  const Eigen::Index n = v.size();
+  using Map = Eigen::Map<const Eigen::VectorXd>;
+  for (Eigen::Index i = std::max<Eigen::Index>(first, 0); i < n; ++i) {  // L y = v (y = 0 before `first`)
+    const Eigen::Index fi = env_first_[static_cast<std::size_t>(i)];
+    const double* Li = env_L_.data() + env_start_[static_cast<std::size_t>(i)] - fi;
+    v[i] = (v[i] - Map(Li + fi, i - fi).dot(v.segment(fi, i - fi))) / Li[i];
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T x = y, by columns of L^T (rows of L)
+    const Eigen::Index fi = env_first_[static_cast<std::size_t>(i)];
+    const double* Li = env_L_.data() + env_start_[static_cast<std::size_t>(i)] - fi;
+    v[i] /= Li[i];
+    v.segment(fi, i - fi) -= v[i] * Map(Li + fi, i - fi);
+  }
 }
 
 void DualActiveSetQp::resizeScratch() {
@@ -256,17 +307,14 @@ void DualActiveSetQp::appendRows(std::span<const Eigen::Index> start, std::span<
   resizeScratch();
 }
 
-void DualActiveSetQp::appendActive(int k, double multiplier, const Eigen::VectorXd& w, const Eigen::VectorXd& s,
-                                   double d) {
+void DualActiveSetQp::appendActive(int k, double multiplier, const Eigen::VectorXd& s, double d) {
   const Eigen::Index q = static_cast<Eigen::Index>(active_.size());
-  if (q == R_.cols() || V_.rows() != n_) {  // grows by doubling: no allocation in most rounds
+  if (q == R_.cols()) {  // grows by doubling: no allocation in most rounds
     const Eigen::Index capacity = std::max<Eigen::Index>(2 * q, 32);
-    V_.conservativeResize(n_, capacity);
     R_.conservativeResize(capacity, capacity);
     y_.conservativeResize(capacity);
     r_.conservativeResize(capacity);
   }
-  V_.col(q) = w;
   R_.col(q).head(q) = s.head(q);
   R_(q, q) = d;
   active_.push_back(k);
@@ -274,27 +322,48 @@ void DualActiveSetQp::appendActive(int k, double multiplier, const Eigen::Vector
   u_[q] = multiplier;
 }
 
-void DualActiveSetQp::dropActive(Eigen::Index position) {
+void DualActiveSetQp::dropActive(Eigen::Index position, double* s) {
   const Eigen::Index q = static_cast<Eigen::Index>(active_.size());
-  for (Eigen::Index j = position; j + 1 < q; ++j) {
-    V_.col(j) = V_.col(j + 1);
-    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
-    u_[j] = u_[j + 1];
+  for (Eigen::Index j = position; j + 1 < q; ++j) u_[j] = u_[j + 1];
+  // R without column `position` is upper Hessenberg from there: rotations G_j of rows j, j + 1
+  // zero the subdiagonal (R^T R = S is unchanged by an orthogonal transformation from the left).
+  // Column by column (each column of the column-major R is contiguous; the rotation by rows
+  // strode across q columns per rotation and was 37 % of the 20 s sway's CPU time): the new
+  // column `col` is the old column col + 1, rotated by G_position .. G_col-1, then defines G_col.
+  // Same arithmetic, element by element, as applying each rotation to all columns in turn.
+  if (static_cast<Eigen::Index>(givens_c_.size()) < q) {
+    givens_c_.resize(static_cast<std::size_t>(R_.cols()));
+    givens_s_.resize(static_cast<std::size_t>(R_.cols()));
   }
-  // R without column `position` is upper Hessenberg from there: rotate rows j, j + 1 to zero the
-  // subdiagonal (R^T R = S is unchanged by an orthogonal transformation from the left).
-  for (Eigen::Index j = position; j + 1 < q; ++j) {
-    const double a = R_(j, j), b = R_(j + 1, j);
-    const double rho = std::hypot(a, b);
-    if (rho == 0.0) continue;
-    const double cs = a / rho, sn = b / rho;
-    for (Eigen::Index col = j; col + 1 < q; ++col) {
-      const double p = R_(j, col), r = R_(j + 1, col);
-      R_(j, col) = cs * p + sn * r;
-      R_(j + 1, col) = -sn * p + cs * r;
+  for (Eigen::Index col = position; col + 1 < q; ++col) {
+    double* c = &R_(0, col);
+    const double* next = &R_(0, col + 1);
+    std::copy(next, next + col + 2, c);
+    for (Eigen::Index j = position; j < col; ++j) {
+      const double cs = givens_c_[static_cast<std::size_t>(j)], sn = givens_s_[static_cast<std::size_t>(j)];
+      const double p = c[j], r = c[j + 1];
+      c[j] = cs * p + sn * r;
+      c[j + 1] = -sn * p + cs * r;
     }
-    R_(j + 1, j) = 0.0;
+    const double a = c[col], b = c[col + 1];
+    const double rho = std::sqrt(a * a + b * b);  // R's entries are moderate: no overflow guard needed
+    double cs = 1.0, sn = 0.0;
+    if (rho != 0.0) {
+      cs = a / rho;
+      sn = b / rho;
+      c[col] = cs * a + sn * b;
+      c[col + 1] = 0.0;
+    }
+    givens_c_[static_cast<std::size_t>(col)] = cs;
+    givens_s_[static_cast<std::size_t>(col)] = sn;
+    if (s != nullptr) {
+      const double p = s[col], r = s[col + 1];
+      s[col] = cs * p + sn * r;
+      s[col + 1] = -sn * p + cs * r;
+    }
   }
+  // Why s may follow: R^T s = y, and dropping y's entry `position` leaves R~^T s = y' for
+  // R~ = R without that column; G R~ = [R'; 0] (G the rotations) gives R'^T (G s).head(q - 1) = y'.
   active_.erase(active_.begin() + position);
   u_.conservativeResize(q - 1);
 }
@@ -315,8 +384,10 @@ void DualActiveSetQp::refresh() {
   R.triangularView<Eigen::Upper>().transpose().solveInPlace(u);
   R.triangularView<Eigen::Upper>().solveInPlace(u);
   u_ = u;
-  x_ = x_free_;
-  x_.noalias() += V_.leftCols(q) * u_;
+  x_.setZero();  // x = x_free + H^-1 N u
+  for (Eigen::Index j = 0; j < q; ++j) addNormal(active_[static_cast<std::size_t>(j)], u_[j], x_);
+  solveH(x_);
+  x_ += x_free_;
 }
 
 SolverResults DualActiveSetQp::solve(const Problem& problem, const QpSettings& settings) {
@@ -395,30 +466,34 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
       break;
     }
 
-    // Add row p: w = H^-1 a_p; primal direction z = w - V r, dual direction r = S^-1 N^T w.
-    scatterNormal(p, a_dense_);
-    w_ = llt_.solve(a_dense_);
-    clearNormal(p, a_dense_);
+    // Add row p: w = H^-1 a_p, s = R^-T N^T w, dual direction r = S^-1 N^T w = R^-1 s, primal
+    // direction z = H^-1 (a_p - N r) with a_p^T z = a_p^T w - s^T s (the Schur complement of S
+    // in the active set with p: also R's new diagonal squared). The primal steps of the partial
+    // (dropping) steps and the full one are summed in their right-hand sides and solved once
+    // (one banded solve per added row, O(n b); the product with a dense H^-1 N was O(n q)).
+    w_.setZero();
+    const Eigen::Index first_p = addNormal(p, 1.0, w_);
+    solveH(w_, first_p);
     const double aw = normalDot(p, w_);
-    const double b_p = rows_[static_cast<std::size_t>(p)].b;
+    double slack_p = normalDot(p, x_) - rows_[static_cast<std::size_t>(p)].b;  // a_p^T x - b_p, tracked
     double u_p = 0.0;
-    bool infeasible = false;
+    bool infeasible = false, moved = false;
+    Eigen::Index first_step = first_p;  // first nonzero of the summed right-hand side
+    z_.setZero();
+    Eigen::Index q = static_cast<Eigen::Index>(active_.size());
+    if (y_.size() < q + 1) {
+      y_.conservativeResize(q + 1);
+      r_.conservativeResize(q + 1);
+    }
+    for (Eigen::Index j = 0; j < q; ++j) y_[j] = normalDot(active_[static_cast<std::size_t>(j)], w_);
+    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y_.head(q));  // s
     for (;;) {
-      const Eigen::Index q = static_cast<Eigen::Index>(active_.size());
-      if (y_.size() < q + 1) {
-        y_.conservativeResize(q + 1);
-        r_.conservativeResize(q + 1);
-      }
-      for (Eigen::Index j = 0; j < q; ++j) y_[j] = normalDot(active_[static_cast<std::size_t>(j)], w_);
-      const auto R = R_.topLeftCorner(q, q);
+      q = static_cast<Eigen::Index>(active_.size());
       Eigen::Ref<Eigen::VectorXd> s = y_.head(q);
-      R.triangularView<Eigen::Upper>().transpose().solveInPlace(s);  // s = R^-T N^T w
       Eigen::Ref<Eigen::VectorXd> r = r_.head(q);
       r = s;
-      R.triangularView<Eigen::Upper>().solveInPlace(r);  // r = S^-1 N^T w
-      z_ = w_;
-      if (q > 0) z_.noalias() -= V_.leftCols(q) * r;
-      const double zn = normalDot(p, z_);
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);  // r = S^-1 N^T w
+      const double zn = aw - s.squaredNorm();
       const bool dependent = !(zn > settings.dependence_tolerance * aw);
       // Largest dual step that keeps the active multipliers >= 0 (row `drop` reaches 0).
       double t_dual = kInf;
@@ -428,7 +503,7 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
           t_dual = u_[j] / r[j];
           drop = j;
         }
-      const double t_primal = dependent ? kInf : -(normalDot(p, x_) - b_p) / zn;
+      const double t_primal = dependent ? kInf : -slack_p / zn;
       const double t = std::min(t_dual, t_primal);
       if (!std::isfinite(t)) {
         infeasible = true;
@@ -437,13 +512,23 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
       ++iterations;
       if (q > 0) u_.head(q) -= t * r;
       u_p += t;
-      if (!dependent) x_ += t * z_;
+      if (!dependent) {  // x += t z: its right-hand side t (a_p - N r)
+        slack_p += t * zn;
+        addNormal(p, t, z_);
+        for (Eigen::Index j = 0; j < q; ++j)
+          first_step = std::min(first_step, addNormal(active_[static_cast<std::size_t>(j)], -t * r[j], z_));
+        moved = true;
+      }
       if (t_primal <= t_dual) {
-        appendActive(p, u_p, w_, y_, std::sqrt(zn));
+        appendActive(p, u_p, y_, std::sqrt(zn));
         break;
       }
-      dropActive(drop);
+      dropActive(drop, y_.data());  // s follows R's rotations (no new N^T w, no new R^-T solve)
       if (iterations >= settings.max_iterations) break;
+    }
+    if (moved) {
+      solveH(z_, first_step);
+      x_ += z_;
     }
     if (infeasible) {
       refresh();  // x back to the optimum of the active rows (the dual steps moved it)

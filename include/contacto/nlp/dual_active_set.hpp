@@ -5,9 +5,11 @@
 ///     min 1/2 x^T H x + c^T x   s.t.   g_l <= C x + g_0 <= g_u     (H positive definite)
 ///
 /// by the dual active-set method of Goldfarb and Idnani (Math. Programming 27, 1983), in
-/// range-space form: H is factored ONCE (sparse Cholesky), and the active rows N enter only
-/// through V = H^-1 N and the Cholesky factor R of S = N^T H^-1 N, updated by one column per
-/// added row and by Givens rotations per dropped row. The method starts from the unconstrained
+/// range-space form: H is factored ONCE (envelope Cholesky: H is banded), and the active rows N
+/// enter only through the Cholesky factor R of S = N^T H^-1 N, updated by one column per added
+/// row and by Givens rotations per dropped row. The primal direction H^-1 (a - N r) is one more
+/// banded solve (O(n b)) rather than a product with a dense H^-1 N (O(n q)): every row acts on
+/// a few columns and H is banded, so the banded solve is the cheaper of the two. The method starts from the unconstrained
 /// minimizer and adds violated rows one at a time, keeping the multipliers of the active rows
 /// non-negative; every iterate is the optimum of the rows active so far.
 ///
@@ -24,8 +26,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "contacto/nlp/problem.hpp"
@@ -95,12 +95,15 @@ class DualActiveSetQp {
   };
   void coldStart();
   double normalDot(int k, const Eigen::VectorXd& v) const;
-  void scatterNormal(int k, Eigen::VectorXd& dense) const;
-  void clearNormal(int k, Eigen::VectorXd& dense) const;
-  void appendActive(int k, double multiplier, const Eigen::VectorXd& w, const Eigen::VectorXd& s, double d);
-  void dropActive(Eigen::Index position);
+  // dense += scale a_k; returns a_k's first column (n if none)
+  Eigen::Index addNormal(int k, double scale, Eigen::VectorXd& dense) const;
+  void appendActive(int k, double multiplier, const Eigen::VectorXd& s, double d);
+  // Drops active row `position`; s (if given, q entries with R^T s = y) follows R's rotations.
+  void dropActive(Eigen::Index position, double* s = nullptr);
   void refresh();  // x and u from the active set, exactly (removes the updates' drift)
-  void factor();   // H_ -> llt_, x_free_ (LogicError if H is not positive definite)
+  void factor();   // H_ -> the envelope factor, x_free_ (LogicError if H is not positive definite)
+  // v <- H^-1 v by the envelope factor; v's entries before `first` are zero
+  void solveH(Eigen::VectorXd& v, Eigen::Index first = 0) const;
   void resizeScratch();
 
   Eigen::Index n_ = 0, m_ = 0;
@@ -112,10 +115,14 @@ class DualActiveSetQp {
   Eigen::SparseMatrix<double> H_;                    // lower triangle
   Eigen::VectorXd hess_values_;                      // the problem's Hessian entries, as read
   std::vector<MatrixEntry> hess_structure_;
-  // Natural ordering: the force problems' H is banded (a control point acts on neighbouring
-  // intervals only), where it makes no fill outside the band; AMD's ordering cost more than the
-  // whole factorization (measured: 27 % of the flagship's CPU time, docs/benchmarks.md).
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
+  // H = L L^T in envelope (profile) form, natural ordering: row i of L is stored densely from
+  // column env_first_[i] (H's first nonzero in row i) to the diagonal, at env_start_[i]. The
+  // Cholesky factor has no fill outside H's envelope, and the force problems' H is banded (a
+  // control point acts on neighbouring intervals only), so this is the sparse factor without
+  // index arithmetic in the solves (AMD's ordering cost more than the whole factorization:
+  // 27 % of the flagship's CPU time, docs/benchmarks.md).
+  std::vector<Eigen::Index> env_first_, env_start_;
+  std::vector<double> env_L_;
   Eigen::VectorXd c_;       // gradient at 0
   double f0_ = 0.0;         // objective at 0
   Eigen::VectorXd x_free_;  // -H^-1 c
@@ -124,10 +131,11 @@ class DualActiveSetQp {
   bool have_factor_ = false;
   int factorizations_ = 0, warm_loads_ = 0;
 
-  // State of the method: active internal rows, their multipliers, V = H^-1 N and R (R^T R = S).
+  // State of the method: active internal rows, their multipliers and R (R^T R = S = N^T H^-1 N).
   std::vector<int> active_;
   Eigen::VectorXd u_;
-  Eigen::MatrixXd V_, R_;
+  Eigen::MatrixXd R_;
+  std::vector<double> givens_c_, givens_s_;  // the rotations of one drop
   Eigen::VectorXd x_;
   // Scratch (sized at load, grown with the active set).
   Eigen::VectorXd a_dense_, w_, y_, r_, z_, slack_;
