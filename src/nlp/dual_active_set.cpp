@@ -232,6 +232,7 @@ void DualActiveSetQp::solveH(Eigen::VectorXd& v, Eigen::Index first) const {
 }
 
 void DualActiveSetQp::resizeScratch() {
+  step_coefficient_.resize(rows_.size(), 0.0);
   if (a_dense_.size() != n_) a_dense_ = Eigen::VectorXd::Zero(n_);
   w_.resize(n_);
   z_.resize(n_);
@@ -335,31 +336,51 @@ void DualActiveSetQp::dropActive(Eigen::Index position, double* s) {
     givens_c_.resize(static_cast<std::size_t>(R_.cols()));
     givens_s_.resize(static_cast<std::size_t>(R_.cols()));
   }
-  for (Eigen::Index col = position; col + 1 < q; ++col) {
-    double* c = &R_(0, col);
-    const double* next = &R_(0, col + 1);
-    std::copy(next, next + col + 2, c);
-    for (Eigen::Index j = position; j < col; ++j) {
+  // Four columns at a time: the rotations G_position .. G_c0-1 reach them in turn, and the four
+  // independent dependency chains interleave (one column's chain is latency-bound).
+  constexpr Eigen::Index kBlock = 4;
+  const Eigen::Index end = q - 1;  // the new R's columns position .. q - 2 change
+  for (Eigen::Index c0 = position; c0 < end; c0 += kBlock) {
+    const Eigen::Index width = std::min(kBlock, end - c0);
+    double* c[kBlock];
+    for (Eigen::Index b = 0; b < width; ++b) {
+      c[b] = &R_(0, c0 + b);
+      const double* next = &R_(0, c0 + b + 1);
+      std::copy(next, next + c0 + b + 2, c[b]);
+    }
+    for (Eigen::Index j = position; j < c0; ++j) {
       const double cs = givens_c_[static_cast<std::size_t>(j)], sn = givens_s_[static_cast<std::size_t>(j)];
-      const double p = c[j], r = c[j + 1];
-      c[j] = cs * p + sn * r;
-      c[j + 1] = -sn * p + cs * r;
+      for (Eigen::Index b = 0; b < width; ++b) {
+        const double p = c[b][j], r = c[b][j + 1];
+        c[b][j] = cs * p + sn * r;
+        c[b][j + 1] = -sn * p + cs * r;
+      }
     }
-    const double a = c[col], b = c[col + 1];
-    const double rho = std::sqrt(a * a + b * b);  // R's entries are moderate: no overflow guard needed
-    double cs = 1.0, sn = 0.0;
-    if (rho != 0.0) {
-      cs = a / rho;
-      sn = b / rho;
-      c[col] = cs * a + sn * b;
-      c[col + 1] = 0.0;
-    }
-    givens_c_[static_cast<std::size_t>(col)] = cs;
-    givens_s_[static_cast<std::size_t>(col)] = sn;
-    if (s != nullptr) {
-      const double p = s[col], r = s[col + 1];
-      s[col] = cs * p + sn * r;
-      s[col + 1] = -sn * p + cs * r;
+    for (Eigen::Index b = 0; b < width; ++b) {
+      const Eigen::Index col = c0 + b;
+      double* cc = c[b];
+      for (Eigen::Index j = c0; j < col; ++j) {
+        const double cs = givens_c_[static_cast<std::size_t>(j)], sn = givens_s_[static_cast<std::size_t>(j)];
+        const double p = cc[j], r = cc[j + 1];
+        cc[j] = cs * p + sn * r;
+        cc[j + 1] = -sn * p + cs * r;
+      }
+      const double a = cc[col], bb = cc[col + 1];
+      const double rho = std::sqrt(a * a + bb * bb);  // R's entries are moderate: no overflow guard needed
+      double cs = 1.0, sn = 0.0;
+      if (rho != 0.0) {
+        cs = a / rho;
+        sn = bb / rho;
+        cc[col] = cs * a + sn * bb;
+        cc[col + 1] = 0.0;
+      }
+      givens_c_[static_cast<std::size_t>(col)] = cs;
+      givens_s_[static_cast<std::size_t>(col)] = sn;
+      if (s != nullptr) {
+        const double p = s[col], r = s[col + 1];
+        s[col] = cs * p + sn * r;
+        s[col + 1] = -sn * p + cs * r;
+      }
     }
   }
   // Why s may follow: R^T s = y, and dropping y's entry `position` leaves R~^T s = y' for
@@ -478,7 +499,7 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
     double slack_p = normalDot(p, x_) - rows_[static_cast<std::size_t>(p)].b;  // a_p^T x - b_p, tracked
     double u_p = 0.0;
     bool infeasible = false, moved = false;
-    Eigen::Index first_step = first_p;  // first nonzero of the summed right-hand side
+    double step_p = 0.0;  // the summed primal steps' right-hand side: step_p a_p + sum_k coefficient_k a_k
     z_.setZero();
     Eigen::Index q = static_cast<Eigen::Index>(active_.size());
     if (y_.size() < q + 1) {
@@ -512,11 +533,14 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
       ++iterations;
       if (q > 0) u_.head(q) -= t * r;
       u_p += t;
-      if (!dependent) {  // x += t z: its right-hand side t (a_p - N r)
+      if (!dependent) {  // x += t z: its right-hand side t (a_p - N r), summed per row
         slack_p += t * zn;
-        addNormal(p, t, z_);
-        for (Eigen::Index j = 0; j < q; ++j)
-          first_step = std::min(first_step, addNormal(active_[static_cast<std::size_t>(j)], -t * r[j], z_));
+        step_p += t;
+        for (Eigen::Index j = 0; j < q; ++j) {
+          const auto k = static_cast<std::size_t>(active_[static_cast<std::size_t>(j)]);
+          if (step_coefficient_[k] == 0.0) step_rows_.push_back(static_cast<int>(k));
+          step_coefficient_[k] -= t * r[j];
+        }
         moved = true;
       }
       if (t_primal <= t_dual) {
@@ -527,6 +551,12 @@ SolverResults DualActiveSetQp::solve(const QpSettings& settings) {
       if (iterations >= settings.max_iterations) break;
     }
     if (moved) {
+      Eigen::Index first_step = addNormal(p, step_p, z_);
+      for (const int k : step_rows_) {
+        first_step = std::min(first_step, addNormal(k, step_coefficient_[static_cast<std::size_t>(k)], z_));
+        step_coefficient_[static_cast<std::size_t>(k)] = 0.0;
+      }
+      step_rows_.clear();
       solveH(z_, first_step);
       x_ += z_;
     }

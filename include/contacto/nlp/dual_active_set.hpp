@@ -140,6 +140,8 @@ class DualActiveSetQp {
   // Scratch (sized at load, grown with the active set).
   Eigen::VectorXd a_dense_, w_, y_, r_, z_, slack_;
   std::vector<int> candidates_;   // internal rows priced every iteration (partial pricing)
+  std::vector<double> step_coefficient_;  // per internal row: its part in one added row's primal step (0 else)
+  std::vector<int> step_rows_;            // the rows with a nonzero step_coefficient_
   std::size_t priced_rows_ = 0;   // internal rows that a previous solve has priced
 };
 
