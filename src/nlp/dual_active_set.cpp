@@ -395,7 +395,7 @@ void DualActiveSetQp::refresh() {
     x_ = x_free_;
     return;
   }
-  // N^T (x_free + V u) = b_A  <=>  S u = b_A - N^T x_free.
+  // N^T (x_free + H^-1 N u) = b_A  <=>  S u = b_A - N^T x_free.
   Eigen::Ref<Eigen::VectorXd> u = y_.head(q);
   for (Eigen::Index j = 0; j < q; ++j) {
     const int k = active_[static_cast<std::size_t>(j)];

@@ -285,3 +285,70 @@ TEST(DualActiveSet, RefusesWhatIsNotAStrictlyConvexInequalityQp) {
     EXPECT_THROW(qp.load(p), contacto::LogicError);
   }
 }
+
+TEST(DualActiveSet, IrregularEnvelopeHessianMeetsDenseKktWithManyDrops) {
+  // H with an irregular profile (rows reaching back 0 .. 12 columns, three rows reaching column
+  // 0: the envelope factor's general case, not a band) and more rows than the band, appended in
+  // two batches; the optimum checked by the KKT conditions assembled densely from H, c and the
+  // rows (stationarity H x + c = sum_i lambda_i a_i, lambda >= 0, complementarity), and the
+  // unconstrained minimizer by a dense LDL^T. Drops must happen (the dual steps' rotations).
+  const Eigen::Index n = 120, m = 100;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<Eigen::Index> reach(0, 12), column(0, n - 1);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const Eigen::Index j = std::max<Eigen::Index>(0, i - reach(rng));
+    if (j < i) dense(i, j) = dense(j, i) = normal(rng);
+    if (i % 40 == 30) dense(i, 0) = dense(0, i) = normal(rng);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) dense(i, i) = 0.5 + dense.row(i).cwiseAbs().sum();  // diagonally dominant: SPD
+  const Eigen::SparseMatrix<double> lower = dense.triangularView<Eigen::Lower>().toDenseMatrix().sparseView();
+  Eigen::VectorXd c(n);
+  for (auto& v : c) v = 2 * normal(rng);
+  DualActiveSetQp qp;
+  qp.setCost(lower, c, 0.0);
+  const Eigen::VectorXd x_free = -dense.ldlt().solve(c);
+  EXPECT_LT((qp.unconstrainedMinimizer() - x_free).cwiseAbs().maxCoeff(), 1e-12 * (1 + x_free.cwiseAbs().maxCoeff()));
+
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n);  // g_i = A_i x + offset_i >= lower_i
+  Eigen::VectorXd offset(m), bound(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (int k = 0; k < 6; ++k) A(i, column(rng)) += normal(rng);
+    offset[i] = normal(rng);
+    bound[i] = A.row(i).dot(x_free) + offset[i] + 0.3 + normal(rng);  // most violated at x_free
+  }
+  auto append = [&](Eigen::Index from, Eigen::Index to) {
+    std::vector<Eigen::Index> start{0}, columns;
+    std::vector<double> values, off, low;
+    for (Eigen::Index i = from; i < to; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (A(i, j) != 0.0) {
+          columns.push_back(j);
+          values.push_back(A(i, j));
+        }
+      start.push_back(static_cast<Eigen::Index>(columns.size()));
+      off.push_back(offset[i]);
+      low.push_back(bound[i]);
+    }
+    qp.appendRows(start, columns, values, off, low);
+  };
+  append(0, m / 2);
+  const SolverResults r1 = qp.solve(QpSettings{});
+  ASSERT_EQ(r1.status, SolverStatus::Solved) << r1.message;
+  append(m / 2, m);
+  const SolverResults r = qp.solve(QpSettings{});
+  ASSERT_EQ(r.status, SolverStatus::Solved) << r.message;
+  const Eigen::VectorXd lambda = -r.lambda;  // IPOPT's sign at a lower bound: lambda_i <= 0
+  const Eigen::VectorXd slack = A * r.x + offset - bound;
+  EXPECT_GT(slack.minCoeff(), -1e-9);
+  EXPECT_GT(lambda.minCoeff(), -1e-12);
+  EXPECT_LT(lambda.cwiseProduct(slack).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((dense * r.x + c - A.transpose() * lambda).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(r.objective, 0.5 * r.x.dot(dense * r.x) + c.dot(r.x), 1e-12 * (1 + std::abs(r.objective)));
+  const auto active = static_cast<int>(qp.activeRows().size());
+  EXPECT_GT(active, 20);
+  // Changes beyond the active rows are adds and drops in pairs (a row is added before it drops):
+  // at least 5 drops (measured: 49 active rows, 27 + 36 changes, 7 drops).
+  EXPECT_GE(r1.iterations + r.iterations, active + 10);
+}
