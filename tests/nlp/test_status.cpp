@@ -1,5 +1,5 @@
 // Outcomes other than "solved": each IPOPT outcome reaches its SolverStatus, never reported solved.
-#include <ctime>
+#include <sys/resource.h>
 
 #include <gtest/gtest.h>
 
@@ -31,11 +31,18 @@ TEST(SolverOutcome, CpuTimeLimit) {
   buildHs071(p);
   SolverSettings s;
   s.max_cpu_time = 1e-3;
-  // The process CPU clock ticks coarsely (often 1-10 ms): HS071 can converge before a tick is
-  // recorded, so each iteration burns 5 ms of CPU to make the limit certain to be crossed.
-  const auto burn = [](const IterationInfo&) {
-    const std::clock_t start = std::clock();
-    while (std::clock() - start < CLOCKS_PER_SEC / 200) {
+  // IPOPT 3.11 measures max_cpu_time as the process's USER time (getrusage ru_utime), which the
+  // kernel splits from the total by tick sampling: a burn timed by std::clock (user + system,
+  // exact) could leave ru_utime behind on a loaded machine (1 failure in 100 runs, measured). Each
+  // iteration therefore burns until IPOPT's own clock has moved by 5 ms.
+  const auto user_seconds = [] {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_utime.tv_sec) + 1e-6 * static_cast<double>(usage.ru_utime.tv_usec);
+  };
+  const auto burn = [&user_seconds](const IterationInfo&) {
+    const double start = user_seconds();
+    while (user_seconds() - start < 5e-3) {
     }
     return true;
   };
