@@ -54,6 +54,8 @@ void validate(const SolverSettings& s) {
   if (s.print_level < 0 || s.print_level > 12) fail("print_level", "an integer in 0..12");
   if (!(s.warm_start_mu_init > 0.0)) fail("warm_start_mu_init", "a number > 0");
   if (s.mu_init && !(*s.mu_init > 0.0 && std::isfinite(*s.mu_init))) fail("mu_init", "a finite number > 0");
+  if (s.warm_start_bound_push && !(*s.warm_start_bound_push > 0.0 && *s.warm_start_bound_push < 0.5))
+    fail("warm_start_bound_push", "a number in (0, 0.5)");
   if (s.mumps_mem_percent && *s.mumps_mem_percent < 0) fail("mumps_mem_percent", "an integer >= 0");
   if (s.derivative_test != "none" && s.derivative_test != "first-order" && s.derivative_test != "second-order" &&
       s.derivative_test != "only-second-order")
@@ -175,11 +177,11 @@ SolverResults solve(Problem& problem, const SolverSettings& settings, const Solv
     // Start close to the previous primal-dual point: do not push it into the interior, and start
     // the barrier parameter small (a large mu_init would undo the warm start).
     set.str("warm_start_init_point", "yes", "warm_start");
-    set.number("warm_start_bound_push", 1e-9, "warm_start");
-    set.number("warm_start_bound_frac", 1e-9, "warm_start");
-    set.number("warm_start_slack_bound_push", 1e-9, "warm_start");
-    set.number("warm_start_slack_bound_frac", 1e-9, "warm_start");
-    set.number("warm_start_mult_bound_push", 1e-9, "warm_start");
+    const double push = settings.warm_start_bound_push.value_or(1e-9);
+    const char* field = settings.warm_start_bound_push ? "warm_start_bound_push" : "warm_start";
+    for (const char* option : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                               "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+      set.number(option, push, field);
     set.number("mu_init", settings.warm_start_mu_init, "warm_start_mu_init");
   } else if (settings.mu_init) {
     set.number("mu_init", *settings.mu_init, "mu_init");

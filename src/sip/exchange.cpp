@@ -1,3 +1,4 @@
+#include <cmath>
 #include "contacto/sip/exchange.hpp"
 
 #include <algorithm>
@@ -157,6 +158,10 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
                                const ExchangeStart& start) {
   if (settings.max_rounds < 1)
     throw InputError("exchange: max_rounds = " + std::to_string(settings.max_rounds) + ": expected >= 1");
+  if (settings.intermediate_tolerance &&
+      !(*settings.intermediate_tolerance > 0.0 && std::isfinite(*settings.intermediate_tolerance)))
+    throw InputError("exchange: intermediate_tolerance = " + std::to_string(*settings.intermediate_tolerance) +
+                     ": expected a finite number > 0");
   if (settings.max_active_set_changes < 0)
     throw InputError("exchange: max_active_set_changes = " + std::to_string(settings.max_active_set_changes) +
                      ": expected >= 0");
@@ -182,6 +187,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   } else {
     std::vector<Cut> initial;
     for (std::size_t f = 0; f < families.size(); ++f) {
+      if (!families[f]->seedsInitialCuts()) continue;  // rows only where a scan finds a violation
       families[f]->initialCuts(out.x, initial);
       if (initial.size() != families[f]->slotCount())
         throw LogicError("exchange: family '" + std::string(families[f]->name()) + "' gave " +
@@ -199,6 +205,10 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   std::size_t total_slots = 0;
   for (std::size_t f = 0; f < families.size(); ++f) total_slots += out.cuts.slotCount(f);
   std::vector<std::size_t> in_qp(total_slots, 0), pool_slot, pool_position;
+  // Inexact early rounds (settings.intermediate_tolerance): loose until a round leaves nothing violated.
+  bool tight = !settings.intermediate_tolerance || settings.round_solver != RoundSolver::Ipopt;
+  nlp::SolverSettings loose = solver;
+  if (!tight) loose.tolerance = std::max(solver.tolerance, *settings.intermediate_tolerance);
   for (int round = 0; round < settings.max_rounds; ++round) {
     nlp::Problem* problem = nullptr;
     Eigen::Index rows = 0;
@@ -245,7 +255,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
         res.message = "exchange: max_cpu_time reached after round " + std::to_string(round + 1);
       }
     } else {
-      res = solveRoundByIpopt(*problem, solver, iterations, secondsSince(solve_start), round, out, solved_cuts,
+      res = solveRoundByIpopt(*problem, tight ? solver : loose, iterations, secondsSince(solve_start), round, out, solved_cuts,
                               settings.warm_start, start, progress);
     }
     out.solve_time_s += secondsSince(a);
@@ -259,7 +269,18 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
     if (!nlp::isSolved(out.solver.status)) break;  // infeasible, limits, errors: reported as such
     const int added = addViolatedCuts(families, out.x, settings.rule, out.cuts, worst);
     out.worst_margins = worst;
-    if (!anyViolation(families, worst)) break;  // no model violated
+    const bool violated = anyViolation(families, worst);
+    if (!tight && (!violated || added == 0)) {
+      // A loose round: solve it again to solver.tolerance (same rows, warm start) before deciding.
+      tight = true;
+      if (round + 1 == settings.max_rounds) {
+        out.solver.status = nlp::SolverStatus::IterationLimit;
+        out.solver.message = "exchange: " + std::to_string(settings.max_rounds) +
+                             " rounds, the last one solved to the intermediate tolerance only";
+      }
+      continue;
+    }
+    if (!violated) break;  // no model violated
     double lowest = std::numeric_limits<double>::infinity();
     for (const double w : worst) lowest = std::min(lowest, w);
     if (added == 0) {

@@ -154,6 +154,9 @@ TEST(Hs071, BadSettingsThrowInputErrorNamingTheField) {
   s = quiet();
   s.warm_start = true;  // without previous results
   expectError(s, "SolverSettings.warm_start");
+  s = quiet();
+  s.warm_start_bound_push = 0.5;
+  expectError(s, "SolverSettings.warm_start_bound_push");
 }
 
 TEST(Hs071, WarmStartFromANeighbouringSolutionNeedsFewerIterations) {
@@ -177,6 +180,14 @@ TEST(Hs071, WarmStartFromANeighbouringSolutionNeedsFewerIterations) {
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_LT((warm.x - cold.x).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_NEAR(warm.g[0], 25.5, 1e-6);  // the perturbed constraint is active at the new optimum
+  // A larger warm-start bound push (the trajectory problem's 1e-5) reaches the same optimum.
+  s.warm_start_bound_push = 1e-5;
+  Problem pushed_problem;
+  buildHs071(pushed_problem, 25.5);
+  const SolverResults pushed = solve(pushed_problem, s, &previous);
+  ASSERT_EQ(pushed.status, SolverStatus::Solved);
+  EXPECT_LT((pushed.x - cold.x).cwiseAbs().maxCoeff(), 1e-6);
+  s.warm_start_bound_push.reset();
   // The warm-start results must fit the problem.
   SolverResults wrong = previous;
   wrong.x.resize(3);

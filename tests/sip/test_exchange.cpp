@@ -26,21 +26,26 @@ constexpr int kSlots = 8;
 constexpr double kHalfWidth = std::numbers::pi / kSlots;  // each slot covers 2 pi / 8
 double slotCentre(std::size_t s) { return (2.0 * static_cast<double>(s) + 1.0) * kHalfWidth; }
 
-// Reads the variable set "disc" wherever the layout put it.
+// Reads the variable set "disc" wherever the layout put it. Family f is the disc of radius
+// radii[f]: rows radius - cos(t) x_1 - sin(t) x_2 >= 0.
 class DiscRows final : public nlp::ConstraintSet {
  public:
-  explicit DiscRows(const sip::CutSet& cuts)
+  DiscRows(const sip::CutSet& cuts, const std::vector<double>& radii)
       : nlp::ConstraintSet("disc_rows", Eigen::VectorXd::Zero(cuts.rows()),
                            Eigen::VectorXd::Constant(cuts.rows(), INFINITY)) {
-    for (std::size_t s = 0; s < cuts.slotCount(0); ++s)
-      for (const sip::Cut& c : cuts.cuts(0, s)) angle_.push_back(slotCentre(s) + c.tau);
+    for (std::size_t f = 0; f < cuts.familyCount(); ++f)
+      for (std::size_t s = 0; s < cuts.slotCount(f); ++s)
+        for (const sip::Cut& c : cuts.cuts(f, s)) {
+          angle_.push_back(slotCentre(s) + c.tau);
+          radius_.push_back(radii[f]);
+        }
     g_.resize(size());
   }
   void linkWithVariables(const nlp::VariableLayout& vars) override { offset_ = vars.offset("disc"); }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override {
     for (Eigen::Index r = 0; r < size(); ++r) {
       const double t = angle_[static_cast<std::size_t>(r)];
-      g_[r] = 1.0 - std::cos(t) * x[offset_] - std::sin(t) * x[offset_ + 1];
+      g_[r] = radius_[static_cast<std::size_t>(r)] - std::cos(t) * x[offset_] - std::sin(t) * x[offset_ + 1];
     }
   }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override { g = g_; }
@@ -58,7 +63,7 @@ class DiscRows final : public nlp::ConstraintSet {
   }
 
  private:
-  std::vector<double> angle_;
+  std::vector<double> angle_, radius_;
   Eigen::Index offset_ = 0;
   Eigen::VectorXd g_;
 };
@@ -100,7 +105,9 @@ class LinearCost final : public nlp::CostTerm {
 
 class DiscFamily final : public sip::SemiInfiniteFamily {
  public:
-  explicit DiscFamily(Eigen::Index offset) : offset_(offset) {}
+  explicit DiscFamily(Eigen::Index offset, double radius = 1.0, bool seeds = true)
+      : offset_(offset), radius_(radius), seeds_(seeds) {}
+  bool seedsInitialCuts() const override { return seeds_; }
   std::string_view name() const override { return "disc"; }
   std::size_t slotCount() const override { return kSlots; }
   double halfWidth(std::size_t) const override { return kHalfWidth; }
@@ -112,7 +119,7 @@ class DiscFamily final : public sip::SemiInfiniteFamily {
   void scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, const CandidateVisitor& visit) const override {
     const double r = std::hypot(x[offset_], x[offset_ + 1]);
     const double phi = std::atan2(x[offset_ + 1], x[offset_]);
-    auto margin = [&](std::size_t s, double tau) { return 1.0 - r * std::cos(slotCentre(s) + tau - phi); };
+    auto margin = [&](std::size_t s, double tau) { return radius_ - r * std::cos(slotCentre(s) + tau - phi); };
     for (std::size_t s = 0; s < kSlots; ++s) {
       const double d = std::remainder(phi - slotCentre(s), 2.0 * std::numbers::pi);
       const double tau = std::clamp(d, -kHalfWidth, kHalfWidth);
@@ -125,19 +132,23 @@ class DiscFamily final : public sip::SemiInfiniteFamily {
 
  private:
   Eigen::Index offset_;
+  double radius_;
+  bool seeds_;
 };
 
 // The NLP of a round: a dummy variable set first, so that every component must find "disc".
 class DiscSubproblem final : public sip::ExchangeSubproblem {
  public:
-  DiscSubproblem(Eigen::Vector2d c, std::optional<double> cap) : c_(c), cap_(cap) {}
+  DiscSubproblem(Eigen::Vector2d c, std::optional<double> cap, std::vector<double> radii = {1.0})
+      : c_(c), cap_(cap), radii_(std::move(radii)) {}
   nlp::Problem& assemble(const sip::CutSet& cuts, const Eigen::VectorXd& x) override {
     problem_ = std::make_unique<nlp::Problem>();
     problem_->addVariableSet(nlp::VariableSet("dummy", Eigen::VectorXd::Constant(3, 0.25),
                                               Eigen::VectorXd::Constant(3, 0.25), Eigen::VectorXd::Constant(3, 0.25)));
     problem_->addVariableSet(nlp::VariableSet("disc", Eigen::VectorXd::Constant(2, -INFINITY),
                                               Eigen::VectorXd::Constant(2, INFINITY), x.tail<2>()));
-    problem_->addConstraintSet(std::make_unique<DiscRows>(cuts));
+    problem_->addConstraintSet(std::make_unique<DiscRows>(cuts, radii_));
+    rows_per_round.push_back(cuts.rows());
     if (cap_) problem_->addConstraintSet(std::make_unique<CapRow>(*cap_));
     problem_->addCostTerm(std::make_unique<LinearCost>(c_));
     problem_->finalize();
@@ -145,10 +156,12 @@ class DiscSubproblem final : public sip::ExchangeSubproblem {
     return *problem_;
   }
   int assembled = 0;
+  std::vector<Eigen::Index> rows_per_round;
 
  private:
   Eigen::Vector2d c_;
   std::optional<double> cap_;
+  std::vector<double> radii_;
   std::unique_ptr<nlp::Problem> problem_;
 };
 
@@ -239,6 +252,62 @@ TEST(SipExchange, RoundLimitIsAnIterationLimitAndAnInfeasibleRoundStops) {
   const sip::ExchangeResult infeasible = solveDisc({1.0, 0.5}, -2.0, {});
   EXPECT_EQ(infeasible.solver.status, nlp::SolverStatus::Infeasible) << infeasible.solver.message;
   EXPECT_EQ(infeasible.rounds, 1);
+}
+
+// A family that starts without rows (seedsInitialCuts false) is still held: the scans add its rows
+// where a round violates it. Inside the unit disc, a disc of radius 0.8 that is not seeded is the
+// binding one (x = 0.8 c / |c|); one of radius 2 is never violated and never gets a row.
+TEST(SipExchange, AnUnseededFamilyGainsRowsOnlyWhereViolated) {
+  const Eigen::Vector2d c(1.0, 0.5);
+  for (const double radius : {0.8, 2.0}) {
+    DiscFamily seeded(3), unseeded(3, radius, false);
+    const sip::SemiInfiniteFamily* families[] = {&seeded, &unseeded};
+    DiscSubproblem sub(c, std::nullopt, {1.0, radius});
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
+    x0.head<3>().setConstant(0.25);
+    const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, {}, tightSolver());
+    ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+    ASSERT_FALSE(sub.rows_per_round.empty());
+    EXPECT_EQ(sub.rows_per_round.front(), static_cast<Eigen::Index>(kSlots));  // only the seeded family's
+    const double bound = std::min(radius, 1.0);
+    EXPECT_NEAR(r.solver.objective, -bound * c.norm(), 2e-7);
+    EXPECT_LT((r.x.tail<2>() - bound * c / c.norm()).norm(), 1e-3);
+    if (radius > 1.0) EXPECT_EQ(r.cuts.rows(1), 0);
+    else EXPECT_GT(r.cuts.rows(1), 0);
+    EXPECT_GE(r.worst_margins[1], -1e-7);
+  }
+}
+
+// intermediate_tolerance: rounds are solved loosely until one leaves nothing violated, which is
+// then solved again to solver.tolerance with the same rows (later rounds stay tight).
+TEST(SipExchange, IntermediateToleranceEndsWithATightRoundOnTheSameRows) {
+  const Eigen::Vector2d c(1.0, 0.5);
+  sip::ExchangeSettings loose;
+  loose.intermediate_tolerance = 1e-2;
+  DiscFamily family(3);
+  const sip::SemiInfiniteFamily* families[] = {&family};
+  DiscSubproblem sub(c, std::nullopt);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
+  x0.head<3>().setConstant(0.25);
+  const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, loose, tightSolver());
+  ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+  EXPECT_NEAR(r.solver.objective, -c.norm(), 2e-7);
+  // Exactly one round repeats its predecessor's rows (the tight re-solve of the first loose round
+  // that left nothing violated); every other round adds rows (added == 0 would end the loop).
+  int repeats = 0, first_clean = 0;
+  for (std::size_t k = 0; k + 1 < sub.rows_per_round.size(); ++k) {
+    EXPECT_LE(sub.rows_per_round[k], sub.rows_per_round[k + 1]);
+    if (sub.rows_per_round[k] == sub.rows_per_round[k + 1]) ++repeats, first_clean = static_cast<int>(k) + 1;
+  }
+  ASSERT_EQ(repeats, 1);
+  // The round limit falling on the tight re-solve is an iteration limit, not a loose "solved".
+  loose.max_rounds = first_clean;  // ends right after the loose round that found nothing violated
+  DiscSubproblem sub2(c, std::nullopt);
+  const sip::ExchangeResult limited = sip::solveByExchange(families, sub2, x0, loose, tightSolver());
+  EXPECT_EQ(limited.solver.status, nlp::SolverStatus::IterationLimit) << limited.solver.message;
+  EXPECT_NE(limited.solver.message.find("intermediate"), std::string::npos) << limited.solver.message;
+  loose.intermediate_tolerance = -1.0;
+  EXPECT_THROW(sip::solveByExchange(families, sub2, x0, loose, tightSolver()), InputError);
 }
 
 TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {

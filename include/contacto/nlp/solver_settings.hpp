@@ -22,6 +22,12 @@ struct SolverSettings {
   /// warm_start_init_point = yes, small bound pushes and mu_init = warm_start_mu_init.
   bool warm_start = false;
   double warm_start_mu_init = 1e-6;
+  /// IPOPT warm_start_{bound,slack_bound,mult_bound}_push and warm_start_{bound,slack_bound}_frac
+  /// of a warm start (in (0, 0.5)). Empty: 1e-9 (the start kept as it is). The trajectory problem
+  /// uses TrajectorySettings::default_warm_start_bound_push: its rounds add rows violated at the
+  /// start, whose slacks and multipliers 1e-9 puts so close to their bounds that IPOPT needs a
+  /// restoration phase (measured in docs/benchmarks.md "Whole trajectory solves").
+  std::optional<double> warm_start_bound_push;
   /// IPOPT mu_init of a cold start (warm starts use warm_start_mu_init). Empty: the caller's
   /// default (IPOPT's 0.1 for nlp::solve; ForceOptimizationInput::default_mu_init for the force problem).
   std::optional<double> mu_init;

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,10 @@ class SemiInfiniteFamily {
   virtual double tolerance() const = 0;
   /// The cut every slot starts with at x (one per slot, in slot order).
   virtual void initialCuts(const Eigen::VectorXd& x, std::vector<Cut>& cuts) const = 0;
+  /// Whether the first round holds initialCuts()' rows. False: the family's slots start without
+  /// rows and gain one only where a scan finds them violated (a family that is rarely active
+  /// then costs no rows in the rounds where it holds anyway).
+  virtual bool seedsInitialCuts() const { return true; }
   /// Calls visit once per slot, in slot order, with the candidates of its model at x: at least
   /// its lowest point; with EveryCriticalPoint also every end and critical point.
   virtual void scan(const Eigen::VectorXd& x, ExchangeRule rule, const CandidateVisitor& visit) const = 0;
@@ -107,6 +112,13 @@ struct ExchangeSettings {
   int max_active_set_changes = 100000;
   int max_rounds = 40;      ///< at most this many solves (then IterationLimit)
   bool warm_start = true;   ///< rounds after the first start from the previous primal-dual point
+  /// IPOPT tol of the rounds whose rows may still change (RoundSolver::Ipopt; empty: solver.tolerance
+  /// for every round). A round solved to this looser optimality tolerance (feasibility keeps
+  /// constr_viol_tol) that leaves no model violated is solved again to solver.tolerance from its
+  /// primal-dual point with the same rows, and every later round is solved tightly: the result is
+  /// always a solver.tolerance solve whose scan found no violation. Rows placed from an inexact
+  /// round are still valid cuts; it only saves the linearly converging tail of the early rounds.
+  std::optional<double> intermediate_tolerance;
 };
 
 /// Optional start of the loop (a previous exchange result of the same problem).
