@@ -392,6 +392,11 @@ void TrajectoryFamily::initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cu
   }
 }
 
+bool TrajectoryFamily::seedsInitialCuts() const {
+  return kind_ == TrajectoryFamilyKind::Friction || kind_ == TrajectoryFamilyKind::Drift ||
+         evaluation_.setup().settings.seed_limit_cuts;
+}
+
 void TrajectoryFamily::scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const {
   const Slot& slot = slots_[s];
   const double h = halfWidth(s);
@@ -758,6 +763,8 @@ class EffortCost final : public nlp::CostTerm {
     local_.resize(n);
     H_.resize(n, n);
     G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
+    G2_.resize(n - qc, G_.cols());
+    valid_.reserve(static_cast<std::size_t>(n));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(n);
@@ -871,8 +878,11 @@ class EffortCost final : public nlp::CostTerm {
         }
       }
       // H = sum_g 2 w_g of g_g g_g^T = G G^T with the columns sqrt(2 w of) g_g: one symmetric
-      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve).
-      Eigen::Index k = 0;
+      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve). The
+      // integrands without joint columns (the moving points' forces are f~ itself, FED eq. (11))
+      // go to a second update of the force (and T) block only: 48 of the 216 columns on the HRP-2
+      // squat, which the full n x n update spent ~22 % of its flops on.
+      Eigen::Index k = 0, k2 = 0;
       const double of = std::max(objective_factor, 0.0);
       const bool freeT = e_.tColumn() >= 0;
       const double T = e_.duration();
@@ -882,18 +892,25 @@ class EffortCost final : public nlp::CostTerm {
         pw[0] = 1.0;
         for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
         const double c = std::sqrt(2.0 * w * of);
-        G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
-        G_.col(k).segment(qc, Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
+        const bool joints = !Jq.middleRows(row0, R).isZero(0.0);
+        Eigen::Ref<Eigen::VectorXd> col = joints ? Eigen::Ref<Eigen::VectorXd>(G_.col(k).tail(G_.rows() - qc))
+                                                 : Eigen::Ref<Eigen::VectorXd>(G2_.col(k2));
+        if (joints) G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
+        col.head(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
         // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
-        if (freeT) G_(G_.rows() - 1, k) = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
-        ++k;
+        if (freeT) col[col.size() - 1] = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
+        ++(joints ? k : k2);
       });
       H_.setZero();
       if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
+      if (k2 > 0) H_.bottomRightCorner(G2_.rows(), G2_.rows()).selfadjointView<Eigen::Lower>().rankUpdate(G2_.leftCols(k2));
+      // The interval's columns that are variables, once (not per entry: qColumn was 2.5 % of the solve).
+      valid_.clear();
       for (Eigen::Index a = 0; a < local_.size(); ++a)
-        for (Eigen::Index b = 0; b <= a; ++b) {
-          const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
-          if (ga < 0 || gb < 0) continue;
+        if (localColumn(i, a) >= 0) valid_.push_back(a);
+      for (std::size_t ia = 0; ia < valid_.size(); ++ia)
+        for (std::size_t ib = 0; ib <= ia; ++ib) {
+          const Eigen::Index a = valid_[ia], b = valid_[ib];
           if (probe_ && b < qc)
             values[n++] = objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b));
           else
@@ -910,7 +927,8 @@ class EffortCost final : public nlp::CostTerm {
   Eigen::VectorXd nodes_, weights_, torque_weight_;
   double force_factor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
-  mutable Eigen::MatrixXd H_, G_;  // scratch
+  mutable Eigen::MatrixXd H_, G_, G2_;  // scratch
+  mutable std::vector<Eigen::Index> valid_;  // scratch: local columns that are variables
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
@@ -1032,6 +1050,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // MUMPS's default 1000 % workspace is a large zeroed allocation per factorization (measured:
   // a quarter of the time of an iteration in memset and page faults).
   if (!solver.mumps_mem_percent) solver.mumps_mem_percent = setup->settings.default_mumps_mem_percent;
+  if (!solver.warm_start_bound_push) solver.warm_start_bound_push = setup->settings.default_warm_start_bound_push;
   // IPOPT's constr_viol_tol (1e-4, unscaled) would accept rows violated beyond the exchange's
   // tolerance (measured on JVRC-1: a drift row at -3.4e-6 ended the exchange with "violated at its
   // own rows"): ask for a tenth of it.
@@ -1044,12 +1063,21 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
   // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
   if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
+  // MUMPS's scaling: the automatic choice computed a weighted matching (dmumps_mtransw, 11 % of the
+  // HRP-2 squat's CPU) and a scaling at every factorization. A cardinality matching
+  // (mumps_permuting_scaling 1) without scaling (mumps_scaling 0) gave the same iterations and
+  // objectives (to 1e-11) with less CPU: HRP-2 squat 3.22 -> 2.97 s, JVRC-1 4.17 -> 3.47 s, fast
+  // squat 2.92 -> 2.36 s (taskset -c 1, user time; docs/benchmarks.md).
+  if (!solver.extra_options.count("mumps_permuting_scaling")) solver.extra_options["mumps_permuting_scaling"] = "1";
+  if (!solver.extra_options.count("mumps_scaling")) solver.extra_options["mumps_scaling"] = "0";
+  sip::ExchangeSettings exchange = setup->settings.exchange;
+  if (!exchange.intermediate_tolerance) exchange.intermediate_tolerance = setup->settings.default_intermediate_tolerance;
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (usesFixedRows(setup->settings.formulation)) {
     result.exchange = solveFixedRows(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
   } else {
-    result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+    result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, exchange, solver, progress);
   }
   evaluation.update(result.exchange.x);
   result.q = evaluation.jointSpline();

@@ -124,6 +124,25 @@ struct TrajectorySettings {
   /// workspace is a large zeroed allocation per factorization (measured: a quarter of the time of
   /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks.
   int default_mumps_mem_percent = 10;
+  /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
+  /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
+  /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
+  /// IPOPT went into restoration (HRP-2 squat, round 2: 46 iterations). Measured with 1e-3 / 1e-4 /
+  /// 1e-5 / 1e-6 on three squats: 1e-5 the fewest iterations (docs/benchmarks.md).
+  double default_warm_start_bound_push = 1e-5;
+  /// Whether the torque, joint position and joint velocity families start with one row per slot
+  /// (true) or without rows (false: a row joins where a round's solution violates the slot). Their
+  /// slots are most of round 1's rows (HRP-2 squat: 1980 of 2357, the torque rows dense in the
+  /// joint columns) and rarely active; friction and drift always start with their rows.
+  /// Measured (HRP-2 squat): 7.4 -> 5.4 s CPU, same objective to 2e-11.
+  bool seed_limit_cuts = false;
+  /// sip::ExchangeSettings::intermediate_tolerance where exchange.intermediate_tolerance is empty:
+  /// the IPOPT tol of the rounds whose rows may still change (the last round is always solved to
+  /// solver.tolerance). Gauss–Newton converges linearly at the end of every round (the rows'
+  /// curvature is neglected): the early rounds' tails to solver.tolerance were wasted. Measured
+  /// (iterations, tight / 1e-5 / 1e-3): HRP-2 squat 105 / 83 / 94, JVRC-1 116 / 90 / 93, fast
+  /// squat 115 / 104 / 83 (docs/benchmarks.md).
+  double default_intermediate_tolerance = 1e-3;
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
   /// How the families are held: continuous-min / continuous-critical through the exchange
   /// (exchange.rule), sampled / hull by fixed rows in one NLP (trajectory_formulation.hpp).
@@ -244,6 +263,8 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   double tolerance() const override { return evaluation_.setup().settings.exchange_tolerance; }
   void initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cut>& cuts) const override;
   void scan(const Eigen::VectorXd& x, sip::ExchangeRule rule, const CandidateVisitor& visit) const override;
+  /// Friction and drift always; torque and joint limits only with settings.seed_limit_cuts.
+  bool seedsInitialCuts() const override;
   const std::vector<Slot>& slots() const { return slots_; }
 
   /// The linear form of a row: value = offset + sum_a weights[a] * (jet a of the quantity)(tau),
