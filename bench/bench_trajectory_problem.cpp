@@ -8,6 +8,9 @@
 //  - BM_TrajNlp_RoundEvaluation: one round's problem (the first round: one cut per slot of every
 //    family, plus the fixed rows and the costs) at a new x: update + constraints + Jacobian values
 //    + cost + gradient, as one IPOPT iteration asks for them (Hessian excluded).
+//  - BM_TrajNlp_Hessian: the same problem's Gauss–Newton Hessian values at one x (the effort
+//    cost's per-interval rank-k updates, the jerk's Gram entries; the rows add none), what IPOPT
+//    asks once per iteration besides the evaluations above.
 // Arguments: robot (0 HRP-2, 1 JVRC-1), intervals, joint degree. Both alternate between two
 // points so that the cache never hits. Counters: per_interval (CPU s per interval), rows, nnz.
 #include <benchmark/benchmark.h>
@@ -111,6 +114,34 @@ void BM_TrajNlp_RoundEvaluation(benchmark::State& state) {
   state.counters["vars"] = static_cast<double>(problem.numVariables());
 }
 
+void BM_TrajNlp_Hessian(benchmark::State& state) {
+  const auto setup = squat(robot(static_cast<int>(state.range(0))), static_cast<int>(state.range(1)),
+                           static_cast<int>(state.range(2)));
+  TrajectoryEvaluation e(setup);
+  const auto families = makeTrajectoryFamilies(e);
+  std::vector<const TrajectoryFamily*> fam;
+  std::vector<std::size_t> slots;
+  for (const auto& f : families) fam.push_back(f.get()), slots.push_back(f->slotCount());
+  const auto xs = points(e);
+  sip::CutSet cuts(slots);
+  std::vector<sip::Cut> initial;
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    families[f]->initialCuts(xs[0], initial);
+    for (std::size_t s = 0; s < initial.size(); ++s) cuts.add(f, s, initial[s], families[f]->halfWidth(s));
+  }
+  TrajectorySubproblem sub(e, fam);
+  nlp::Problem& problem = sub.assemble(cuts, xs[0]);
+  problem.setVariables(xs[0]);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
+  Eigen::VectorXd h(problem.hessianNonZeros());
+  for (auto _ : state) {
+    problem.hessianValues(1.0, lambda, h);
+    benchmark::ClobberMemory();
+  }
+  setCounters(state, setup->intervalCount());
+  state.counters["hess_nnz"] = static_cast<double>(problem.hessianNonZeros());
+}
+
 void arguments(benchmark::internal::Benchmark* b) {
   b->ArgNames({"robot", "intervals", "degree"});
   for (int r : {0, 1}) b->Args({r, 11, 5});            // joints: HRP-2 vs JVRC-1
@@ -121,5 +152,6 @@ void arguments(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_TrajNlp_Update)->Apply(arguments);
 BENCHMARK(BM_TrajNlp_RoundEvaluation)->Apply(arguments);
+BENCHMARK(BM_TrajNlp_Hessian)->Apply(arguments);
 
 }  // namespace

@@ -60,9 +60,10 @@ TEST(SwayRepair, TheImposedSwayIsInfeasibleAndTheRepairedOneHoldsDensely) {
   const double imposedAmplitude =
       lateralAmplitude(*pb.input.model, root, pb.input.motion, denseTimes(pb.input.motion.t0(), pb.input.motion.t1(), 200.0));
 
-  // The repair, as shipped (~120 s CPU, 16 exchange rounds). No reduced variant: with 12 intervals
+  // The repair, as shipped (~18 s CPU, 21 exchange rounds; 119 s before the session-6 exchange
+  // settings, docs/benchmarks.md "Whole trajectory solves"). No reduced variant: with 12 intervals
   // instead of 16 the solve hit the 300 s CPU limit, and without velocity / torque limits it still
-  // took 86 s (measured; docs/trajectory.md "Sway repair").
+  // took 86 s (measured before those settings; docs/trajectory.md "Sway repair").
   const io::Scenario sc = io::loadScenario(examplesDir() / "hrp2_sway_repair.yaml");
   ASSERT_EQ(sc.motion.source, io::MotionSource::Optimized);
   const io::TrajectoryRun run = io::solveOptimizedMotion(sc);
