@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <span>
@@ -765,6 +766,11 @@ class EffortCost final : public nlp::CostTerm {
     G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
     G2_.resize(n - qc, G_.cols());
     valid_.reserve(static_cast<std::size_t>(n));
+    C_.resize(n, nodes_.size() * s.nq);
+    Hc_.resize(n, n);
+    support_.reserve(static_cast<std::size_t>(n));
+    group_mask_.reserve(static_cast<std::size_t>(s.nq));
+    group_of_.resize(static_cast<std::size_t>(s.nq));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(n);
@@ -886,8 +892,10 @@ class EffortCost final : public nlp::CostTerm {
       const double of = std::max(objective_factor, 0.0);
       const bool freeT = e_.tColumn() >= 0;
       const double T = e_.duration();
+      const Eigen::MatrixXd& torque_x = e_.kin(i).torque_x;
       forEachIntegrand(e_, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
                                   const Eigen::VectorXd& JT, Eigen::Index row0) {
+        if (&Jq == &torque_x) return;  // the torques below, grouped by the joints they depend on
         Eigen::Matrix<double, R, 1> pw;
         pw[0] = 1.0;
         for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
@@ -904,6 +912,7 @@ class EffortCost final : public nlp::CostTerm {
       H_.setZero();
       if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
       if (k2 > 0) H_.bottomRightCorner(G2_.rows(), G2_.rows()).selfadjointView<Eigen::Lower>().rankUpdate(G2_.leftCols(k2));
+      torqueHessian(i, of, qc);
       // The interval's columns that are variables, once (not per entry: qColumn was 2.5 % of the solve).
       valid_.clear();
       for (Eigen::Index a = 0; a < local_.size(); ++a)
@@ -920,6 +929,68 @@ class EffortCost final : public nlp::CostTerm {
   }
 
  private:
+  /// The torque integrands' Gauss–Newton terms added to H_. The torque of joint c depends only on
+  /// the joints on its path to the root body and beyond it (jointTorques' backward pass): on the
+  /// HRP-2 squat an arm's torque has half the joint columns. Torques with the same joint support
+  /// share one rank-k update on those columns (and the force and T columns), scattered into H_.
+  void torqueHessian(int i, double of, Eigen::Index qc) const {
+    const TrajectorySetup& s = e_.setup();
+    const auto& kin = e_.kin(i);
+    const auto& F = e_.forces(i);
+    const int nq = s.nq;
+    const Eigen::Index n = H_.rows();
+    const bool freeT = e_.tColumn() >= 0;
+    const double T = e_.duration(), h = kin.basis.half_width;
+    // Joint support of each torque (bit j: a column of joint j is nonzero in its Jacobian rows).
+    group_mask_.clear();
+    for (int c = 0; c < nq; ++c) {
+      group_of_[static_cast<std::size_t>(c)] = -1;
+      if (!(torque_weight_[c] > 0.0)) continue;
+      std::uint64_t mask = ~std::uint64_t{0};  // more than 64 coordinates: one group, every column
+      if (nq <= 64) {
+        mask = 0;
+        for (Eigen::Index col = 0; col < qc; ++col)
+          if (!kin.torque_x.block(c * R, col, R, 1).isZero(0.0)) mask |= std::uint64_t{1} << (col % nq);
+      }
+      int g = 0;
+      while (g < static_cast<int>(group_mask_.size()) && group_mask_[static_cast<std::size_t>(g)] != mask) ++g;
+      if (g == static_cast<int>(group_mask_.size())) group_mask_.push_back(mask);
+      group_of_[static_cast<std::size_t>(c)] = g;
+    }
+    for (std::size_t g = 0; g < group_mask_.size(); ++g) {
+      support_.clear();  // local rows of the group: its joints' columns, then every force (and T) column
+      for (Eigen::Index col = 0; col < qc; ++col)
+        if (nq > 64 || (group_mask_[g] >> (col % nq) & 1U)) support_.push_back(col);
+      for (Eigen::Index col = qc; col < n; ++col) support_.push_back(col);
+      const Eigen::Index m = static_cast<Eigen::Index>(support_.size()), nqs = m - (n - qc);
+      Eigen::Index k = 0;
+      for (int c = 0; c < nq; ++c) {
+        if (group_of_[static_cast<std::size_t>(c)] != static_cast<int>(g)) continue;
+        for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
+          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * torque_weight_[c];
+          Eigen::Matrix<double, R, 1> pw;
+          pw[0] = 1.0;
+          for (int mm = 1; mm <= K; ++mm) pw[mm] = pw[mm - 1] * sig;
+          const double cf = std::sqrt(2.0 * w * of);
+          const Eigen::Matrix<double, R, 1> cp = cf * pw;
+          for (Eigen::Index r = 0; r < nqs; ++r)
+            C_(r, k) = kin.torque_x.block(c * R, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
+          C_.col(k).segment(nqs, F.torque_f.cols()).noalias() =
+              F.torque_f.middleRows(c * R, R).transpose() * (cp * s.force_scale);
+          if (freeT) C_(m - 1, k) = cf * (pw.dot(kin.torque_T.segment(c * R, R)) + 0.5 * kin.torque[c].eval(sig) / T);
+          ++k;
+        }
+      }
+      if (k == 0) continue;
+      auto Hc = Hc_.topLeftCorner(m, m);
+      Hc.setZero();
+      Hc.selfadjointView<Eigen::Lower>().rankUpdate(C_.topLeftCorner(m, k));
+      for (Eigen::Index a = 0; a < m; ++a)
+        for (Eigen::Index b = 0; b <= a; ++b)
+          H_(support_[static_cast<std::size_t>(a)], support_[static_cast<std::size_t>(b)]) += Hc(a, b);
+    }
+  }
+
   TrajectoryEvaluation& e_;
   std::unique_ptr<TrajectoryEvaluation> probe_;  // ExactByDifferences only
   mutable Eigen::VectorXd g0_, g1_;              // scratch
@@ -929,6 +1000,10 @@ class EffortCost final : public nlp::CostTerm {
   mutable Eigen::VectorXd local_;  // scratch
   mutable Eigen::MatrixXd H_, G_, G2_;  // scratch
   mutable std::vector<Eigen::Index> valid_;  // scratch: local columns that are variables
+  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one torque group's columns and its block
+  mutable std::vector<Eigen::Index> support_; // scratch: the group's local rows
+  mutable std::vector<std::uint64_t> group_mask_;  // scratch: joint support of each group
+  mutable std::vector<int> group_of_;              // scratch: group of each joint's torque (-1: none)
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).

@@ -21,6 +21,7 @@
 #include "contacto/model/posture.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/nlp/derivative_check.hpp"
+#include "contacto/spline/gauss_legendre.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 #include "testing/data.hpp"
 #include "testing/standing_robot.hpp"
@@ -71,6 +72,94 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
                 r.gradient.max_abs, r.gradient.max_rel);
     EXPECT_LT(r.jacobian.max_rel, 1e-5) << family->name();
     EXPECT_LT(r.gradient.max_rel, 1e-5) << family->name();
+  }
+}
+
+// The cost's Gauss–Newton Hessian (what IPOPT gets) against a plain reference sum over the
+// quadrature nodes, 2 w g g^T with g each integrand's gradient from the interval models (world
+// forces of every point, torques of every limited joint), accumulated densely in global columns.
+// The implementation groups the terms (joint-free force integrands in a force-block update, torques
+// by their joint support); this reference does none of that. Jerk off, so the effort cost is the
+// only Hessian term; free T as well, so the T row is covered.
+TEST(TrajectoryProblem, GaussNewtonHessianEqualsTheSumOverQuadratureNodes) {
+  const Robot hrp2("hrp2");
+  for (const bool freeT : {false, true}) {
+    TrajectorySettings s = squatSettings();
+    s.intervals = 3;
+    s.weight_jerk = 0.0;
+    if (freeT) s.duration_free = true, s.duration_min = 1.0, s.duration_max = 3.0;
+    const auto setup = hrp2.setup(s);
+    TrajectoryEvaluation e(setup);
+    const auto families = makeTrajectoryFamilies(e);
+    std::vector<const TrajectoryFamily*> fam;
+    std::vector<std::size_t> slots;
+    for (const auto& f : families) fam.push_back(f.get()), slots.push_back(f->slotCount());
+    const Eigen::VectorXd x = contacto::testing::perturbedStart(e);
+    sip::CutSet cuts(slots);
+    std::vector<sip::Cut> initial;
+    for (std::size_t f = 0; f < families.size(); ++f) {  // rows have no Gauss–Newton Hessian
+      families[f]->initialCuts(x, initial);
+      for (std::size_t k = 0; k < initial.size(); ++k) cuts.add(f, k, initial[k], families[f]->halfWidth(k));
+    }
+    TrajectorySubproblem sub(e, fam);
+    nlp::Problem& problem = sub.assemble(cuts, x);
+    problem.setVariables(x);
+    Eigen::VectorXd values(problem.hessianNonZeros());
+    problem.hessianValues(1.0, Eigen::VectorXd::Zero(problem.numConstraints()), values);
+
+    const Eigen::Index n = problem.numVariables();
+    Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd nodes, weights;
+    gaussLegendre(4, nodes, weights);
+    const int R = kTrajectoryOrder + 1, nq = setup->nq;
+    const double W = setup->force_scale, T = e.duration();
+    const double force_factor = s.weight_force / (W * W * static_cast<double>(setup->contacts.points.size()));
+    for (int i = 0; i < setup->intervalCount(); ++i) {
+      const auto& kin = e.kin(i);
+      const auto& F = e.forces(i);
+      const Eigen::Index qc = kin.torque_x.cols(), fc = F.torque_f.cols();
+      std::vector<Eigen::Index> global(static_cast<std::size_t>(qc + fc + 1));
+      for (Eigen::Index l = 0; l < qc; ++l) global[static_cast<std::size_t>(l)] = e.qColumn(i, static_cast<int>(l));
+      for (Eigen::Index l = 0; l < fc; ++l) global[static_cast<std::size_t>(qc + l)] = e.fColumn(i, static_cast<int>(l));
+      global.back() = e.tColumn();
+      const double h = kin.basis.half_width;
+      for (Eigen::Index g = 0; g < nodes.size(); ++g) {
+        const double sig = h * nodes[g], dt = weights[g] * h * T;
+        Eigen::VectorXd pw(R);
+        for (int m = 0; m < R; ++m) pw[m] = std::pow(sig, m);
+        auto add = [&](double w, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf, const Eigen::VectorXd& JT,
+                       Eigen::Index row0, double y) {
+          Eigen::VectorXd grad(qc + fc + 1);
+          grad.head(qc) = Jq.middleRows(row0, R).transpose() * pw;
+          grad.segment(qc, fc) = W * (Jf.middleRows(row0, R).transpose() * pw);
+          grad[qc + fc] = pw.dot(JT.segment(row0, R)) + 0.5 * y / T;  // d(sqrt(w) y)/dT / sqrt(w), w ~ T
+          for (Eigen::Index a = 0; a < grad.size(); ++a)
+            for (Eigen::Index b = 0; b < grad.size(); ++b) {
+              const Eigen::Index ga = global[static_cast<std::size_t>(a)], gb = global[static_cast<std::size_t>(b)];
+              if (ga >= 0 && gb >= 0) ref(ga, gb) += 2.0 * w * grad[a] * grad[b];
+            }
+        };
+        for (std::size_t p = 0; p < F.world.size(); ++p)
+          for (int a = 0; a < 3; ++a)
+            add(dt * force_factor, F.world_q[p], F.world_f[p], F.world_T[p], a * R, F.world[p][a].eval(sig));
+        for (int c : setup->torque_joints) {
+          const double lim = setup->model.effortLimits()[c];
+          const double wt = s.weight_torque / (lim * lim * static_cast<double>(setup->torque_joints.size()));
+          add(dt * wt, kin.torque_x, F.torque_f, kin.torque_T, c * R, kin.torque[c].eval(sig));
+        }
+      }
+      (void)nq;
+    }
+    const auto& structure = problem.hessianStructure();
+    double worst = 0.0, scale = ref.cwiseAbs().maxCoeff();
+    Eigen::MatrixXd got = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t k = 0; k < structure.size(); ++k) got(structure[k].row, structure[k].col) = values[static_cast<Eigen::Index>(k)];
+    for (Eigen::Index r = 0; r < n; ++r)
+      for (Eigen::Index c = 0; c <= r; ++c) worst = std::max(worst, std::abs(got(r, c) - ref(r, c)));
+    std::printf("free T %d: %ld variables, %zu Hessian entries, max |H - reference| %.3g of max |H| %.3g\n",
+                freeT ? 1 : 0, static_cast<long>(n), structure.size(), worst, scale);
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LT(worst, 1e-12 * scale);
   }
 }
 
