@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <span>
@@ -389,6 +390,11 @@ void TrajectoryFamily::initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cu
   }
 }
 
+bool TrajectoryFamily::seedsInitialCuts() const {
+  return kind_ == TrajectoryFamilyKind::Friction || kind_ == TrajectoryFamilyKind::Drift ||
+         evaluation_.setup().settings.seed_limit_cuts;
+}
+
 void TrajectoryFamily::scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const {
   const Slot& slot = slots_[s];
   const double h = halfWidth(s);
@@ -758,6 +764,13 @@ class EffortCost final : public nlp::CostTerm {
     local_.resize(n);
     H_.resize(n, n);
     G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
+    G2_.resize(n - qc, G_.cols());
+    valid_.reserve(static_cast<std::size_t>(n));
+    C_.resize(n, nodes_.size() * s.nq);
+    Hc_.resize(n, n);
+    support_.reserve(static_cast<std::size_t>(n));
+    group_mask_.reserve(static_cast<std::size_t>(s.nq));
+    group_of_.resize(static_cast<std::size_t>(s.nq));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(n);
@@ -871,29 +884,42 @@ class EffortCost final : public nlp::CostTerm {
         }
       }
       // H = sum_g 2 w_g of g_g g_g^T = G G^T with the columns sqrt(2 w of) g_g: one symmetric
-      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve).
-      Eigen::Index k = 0;
+      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve). The
+      // integrands without joint columns (the moving points' forces are f~ itself, FED eq. (11))
+      // go to a second update of the force (and T) block only: 48 of the 216 columns on the HRP-2
+      // squat, which the full n x n update spent ~22 % of its flops on.
+      Eigen::Index k = 0, k2 = 0;
       const double of = std::max(objective_factor, 0.0);
       const bool freeT = e_.tColumn() >= 0;
       const double T = e_.duration();
+      const Eigen::MatrixXd& torque_x = e_.kin(i).torque_x;
       forEachIntegrand(e_, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
                                   const Eigen::VectorXd& JT, Eigen::Index row0) {
+        if (&Jq == &torque_x) return;  // the torques below, grouped by the joints they depend on
         Eigen::Matrix<double, R, 1> pw;
         pw[0] = 1.0;
         for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
         const double c = std::sqrt(2.0 * w * of);
-        G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
-        G_.col(k).segment(qc, Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
+        const bool joints = !Jq.middleRows(row0, R).isZero(0.0);
+        Eigen::Ref<Eigen::VectorXd> col = joints ? Eigen::Ref<Eigen::VectorXd>(G_.col(k).tail(G_.rows() - qc))
+                                                 : Eigen::Ref<Eigen::VectorXd>(G2_.col(k2));
+        if (joints) G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
+        col.head(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
         // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
-        if (freeT) G_(G_.rows() - 1, k) = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
-        ++k;
+        if (freeT) col[col.size() - 1] = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
+        ++(joints ? k : k2);
       });
       H_.setZero();
       if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
+      if (k2 > 0) H_.bottomRightCorner(G2_.rows(), G2_.rows()).selfadjointView<Eigen::Lower>().rankUpdate(G2_.leftCols(k2));
+      torqueHessian(i, of, qc);
+      // The interval's columns that are variables, once (not per entry: qColumn was 2.5 % of the solve).
+      valid_.clear();
       for (Eigen::Index a = 0; a < local_.size(); ++a)
-        for (Eigen::Index b = 0; b <= a; ++b) {
-          const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
-          if (ga < 0 || gb < 0) continue;
+        if (localColumn(i, a) >= 0) valid_.push_back(a);
+      for (std::size_t ia = 0; ia < valid_.size(); ++ia)
+        for (std::size_t ib = 0; ib <= ia; ++ib) {
+          const Eigen::Index a = valid_[ia], b = valid_[ib];
           if (probe_ && b < qc)
             values[n++] = objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b));
           else
@@ -903,6 +929,68 @@ class EffortCost final : public nlp::CostTerm {
   }
 
  private:
+  /// The torque integrands' Gauss–Newton terms added to H_. The torque of joint c depends only on
+  /// the joints on its path to the root body and beyond it (jointTorques' backward pass): on the
+  /// HRP-2 squat an arm's torque has half the joint columns. Torques with the same joint support
+  /// share one rank-k update on those columns (and the force and T columns), scattered into H_.
+  void torqueHessian(int i, double of, Eigen::Index qc) const {
+    const TrajectorySetup& s = e_.setup();
+    const auto& kin = e_.kin(i);
+    const auto& F = e_.forces(i);
+    const int nq = s.nq;
+    const Eigen::Index n = H_.rows();
+    const bool freeT = e_.tColumn() >= 0;
+    const double T = e_.duration(), h = kin.basis.half_width;
+    // Joint support of each torque (bit j: a column of joint j is nonzero in its Jacobian rows).
+    group_mask_.clear();
+    for (int c = 0; c < nq; ++c) {
+      group_of_[static_cast<std::size_t>(c)] = -1;
+      if (!(torque_weight_[c] > 0.0)) continue;
+      std::uint64_t mask = ~std::uint64_t{0};  // more than 64 coordinates: one group, every column
+      if (nq <= 64) {
+        mask = 0;
+        for (Eigen::Index col = 0; col < qc; ++col)
+          if (!kin.torque_x.block(c * R, col, R, 1).isZero(0.0)) mask |= std::uint64_t{1} << (col % nq);
+      }
+      int g = 0;
+      while (g < static_cast<int>(group_mask_.size()) && group_mask_[static_cast<std::size_t>(g)] != mask) ++g;
+      if (g == static_cast<int>(group_mask_.size())) group_mask_.push_back(mask);
+      group_of_[static_cast<std::size_t>(c)] = g;
+    }
+    for (std::size_t g = 0; g < group_mask_.size(); ++g) {
+      support_.clear();  // local rows of the group: its joints' columns, then every force (and T) column
+      for (Eigen::Index col = 0; col < qc; ++col)
+        if (nq > 64 || (group_mask_[g] >> (col % nq) & 1U)) support_.push_back(col);
+      for (Eigen::Index col = qc; col < n; ++col) support_.push_back(col);
+      const Eigen::Index m = static_cast<Eigen::Index>(support_.size()), nqs = m - (n - qc);
+      Eigen::Index k = 0;
+      for (int c = 0; c < nq; ++c) {
+        if (group_of_[static_cast<std::size_t>(c)] != static_cast<int>(g)) continue;
+        for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
+          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * torque_weight_[c];
+          Eigen::Matrix<double, R, 1> pw;
+          pw[0] = 1.0;
+          for (int mm = 1; mm <= K; ++mm) pw[mm] = pw[mm - 1] * sig;
+          const double cf = std::sqrt(2.0 * w * of);
+          const Eigen::Matrix<double, R, 1> cp = cf * pw;
+          for (Eigen::Index r = 0; r < nqs; ++r)
+            C_(r, k) = kin.torque_x.block(c * R, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
+          C_.col(k).segment(nqs, F.torque_f.cols()).noalias() =
+              F.torque_f.middleRows(c * R, R).transpose() * (cp * s.force_scale);
+          if (freeT) C_(m - 1, k) = cf * (pw.dot(kin.torque_T.segment(c * R, R)) + 0.5 * kin.torque[c].eval(sig) / T);
+          ++k;
+        }
+      }
+      if (k == 0) continue;
+      auto Hc = Hc_.topLeftCorner(m, m);
+      Hc.setZero();
+      Hc.selfadjointView<Eigen::Lower>().rankUpdate(C_.topLeftCorner(m, k));
+      for (Eigen::Index a = 0; a < m; ++a)
+        for (Eigen::Index b = 0; b <= a; ++b)
+          H_(support_[static_cast<std::size_t>(a)], support_[static_cast<std::size_t>(b)]) += Hc(a, b);
+    }
+  }
+
   TrajectoryEvaluation& e_;
   std::unique_ptr<TrajectoryEvaluation> probe_;  // ExactByDifferences only
   mutable Eigen::VectorXd g0_, g1_;              // scratch
@@ -910,7 +998,12 @@ class EffortCost final : public nlp::CostTerm {
   Eigen::VectorXd nodes_, weights_, torque_weight_;
   double force_factor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
-  mutable Eigen::MatrixXd H_, G_;  // scratch
+  mutable Eigen::MatrixXd H_, G_, G2_;  // scratch
+  mutable std::vector<Eigen::Index> valid_;  // scratch: local columns that are variables
+  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one torque group's columns and its block
+  mutable std::vector<Eigen::Index> support_; // scratch: the group's local rows
+  mutable std::vector<std::uint64_t> group_mask_;  // scratch: joint support of each group
+  mutable std::vector<int> group_of_;              // scratch: group of each joint's torque (-1: none)
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
@@ -1034,6 +1127,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // MUMPS's default 1000 % workspace is a large zeroed allocation per factorization (measured:
   // a quarter of the time of an iteration in memset and page faults).
   if (!solver.mumps_mem_percent) solver.mumps_mem_percent = setup->settings.default_mumps_mem_percent;
+  if (!solver.warm_start_bound_push) solver.warm_start_bound_push = setup->settings.default_warm_start_bound_push;
   // IPOPT's constr_viol_tol (1e-4, unscaled) would accept rows violated beyond the exchange's
   // tolerance (measured on JVRC-1: a drift row at -3.4e-6 ended the exchange with "violated at its
   // own rows"): ask for a tenth of it.
@@ -1046,12 +1140,21 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
   // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
   if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
+  // MUMPS's scaling: the automatic choice computed a weighted matching (dmumps_mtransw, 11 % of the
+  // HRP-2 squat's CPU) and a scaling at every factorization. A cardinality matching
+  // (mumps_permuting_scaling 1) without scaling (mumps_scaling 0) gave the same iterations and
+  // objectives (to 1e-11) with less CPU: HRP-2 squat 3.22 -> 2.97 s, JVRC-1 4.17 -> 3.47 s, fast
+  // squat 2.92 -> 2.36 s (taskset -c 1, user time; docs/benchmarks.md).
+  if (!solver.extra_options.count("mumps_permuting_scaling")) solver.extra_options["mumps_permuting_scaling"] = "1";
+  if (!solver.extra_options.count("mumps_scaling")) solver.extra_options["mumps_scaling"] = "0";
+  sip::ExchangeSettings exchange = setup->settings.exchange;
+  if (!exchange.intermediate_tolerance) exchange.intermediate_tolerance = setup->settings.default_intermediate_tolerance;
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (usesFixedRows(setup->settings.formulation)) {
     result.exchange = solveFixedRows(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
   } else {
-    result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, setup->settings.exchange, solver, progress);
+    result.exchange = sip::solveByExchange(sipFamilies, subproblem, x0, exchange, solver, progress);
   }
   evaluation.update(result.exchange.x);
   result.q = evaluation.jointSpline();
