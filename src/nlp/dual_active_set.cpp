@@ -188,9 +188,12 @@ void DualActiveSetQp::factor() {
   for (Eigen::Index i = 0; i < n; ++i)
     env_start_[static_cast<std::size_t>(i) + 1] = env_start_[static_cast<std::size_t>(i)] + i - env_first_[static_cast<std::size_t>(i)] + 1;
   env_L_.assign(static_cast<std::size_t>(env_start_.back()), 0.0);
+  // The same entries as the envelope above: a stored zero left of row i's first nonzero (H from
+  // setCost() may keep explicit zeros, or setFromTriplets may cancel entries) has no slot in row i
+  // and would be added at an offset into row i - 1's storage.
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::SparseMatrix<double>::InnerIterator it(H_, j); it; ++it)
-      if (it.row() >= j) {
+      if (it.row() == j || (it.row() > j && it.value() != 0.0)) {
         const auto i = static_cast<std::size_t>(it.row());
         env_L_[static_cast<std::size_t>(env_start_[i] + j - env_first_[i])] += it.value();
       }

@@ -352,3 +352,46 @@ TEST(DualActiveSet, IrregularEnvelopeHessianMeetsDenseKktWithManyDrops) {
   // at least 5 drops (measured: 49 active rows, 27 + 36 changes, 7 drops).
   EXPECT_GE(r1.iterations + r.iterations, active + 10);
 }
+
+TEST(DualActiveSet, StoredZerosOutsideTheProfileDoNotEnterTheEnvelopeFactor) {
+  // A tridiagonal H given with explicitly stored zeros far left of each row's profile (as a
+  // caller's pattern may hold): they must neither widen the envelope nor land in another row's
+  // storage. The unconstrained minimizer against a dense LDL^T of H, and one active row against
+  // its closed form x = x_free + H^-1 a (b - a^T x_free) / (a^T H^-1 a).
+  const Eigen::Index n = 40;
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  std::vector<Eigen::Triplet<double>> trip;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    dense(i, i) = 3.0 + 0.1 * static_cast<double>(i % 7);
+    trip.emplace_back(i, i, dense(i, i));
+    if (i > 0) {
+      dense(i, i - 1) = dense(i - 1, i) = -1.0 + 0.05 * static_cast<double>(i % 5);
+      trip.emplace_back(i, i - 1, dense(i, i - 1));
+    }
+  }
+  Eigen::SparseMatrix<double> lower(n, n);
+  lower.setFromTriplets(trip.begin(), trip.end());
+  for (Eigen::Index i = 5; i < n; i += 3) lower.coeffRef(i, i - 5) = 0.0;  // stored zeros
+  ASSERT_GT(lower.nonZeros(), static_cast<Eigen::Index>(trip.size()));
+  Eigen::VectorXd c(n);
+  for (Eigen::Index i = 0; i < n; ++i) c[i] = std::sin(0.7 * static_cast<double>(i)) - 0.2;
+  DualActiveSetQp qp;
+  qp.setCost(lower, c, 0.0);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt = dense.ldlt();
+  const Eigen::VectorXd x_free = -ldlt.solve(c);
+  EXPECT_LT((qp.unconstrainedMinimizer() - x_free).cwiseAbs().maxCoeff(), 1e-13 * (1 + x_free.cwiseAbs().maxCoeff()));
+  // One row a^T x >= b violated at x_free: the optimum is its projection in the H metric.
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(n);
+  a[3] = 1.0;
+  a[17] = -2.0;
+  a[31] = 0.5;
+  const double b = a.dot(x_free) + 1.0;
+  const std::vector<Eigen::Index> start{0, 3}, columns{3, 17, 31};
+  const std::vector<double> values{1.0, -2.0, 0.5}, offset{0.0}, low{b};
+  qp.appendRows(start, columns, values, offset, low);
+  const SolverResults r = qp.solve(QpSettings{});
+  ASSERT_EQ(r.status, SolverStatus::Solved) << r.message;
+  const Eigen::VectorXd Ha = ldlt.solve(a);
+  const Eigen::VectorXd x = x_free + Ha * ((b - a.dot(x_free)) / a.dot(Ha));
+  EXPECT_LT((r.x - x).cwiseAbs().maxCoeff(), 1e-12 * (1 + x.cwiseAbs().maxCoeff()));
+}
