@@ -1,9 +1,8 @@
-#include <cmath>
 #include "contacto/sip/exchange.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
+#include <cmath>
 #include <string>
 
 #include "contacto/core/cpu_time.hpp"
