@@ -61,6 +61,12 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   if (!(s.friction_margin >= 0.0) || !std::isfinite(s.friction_margin)) throw InputError("trajectory: friction margin must be >= 0");
   if (s.formulation == ConstraintFormulation::Sampled && !(s.samples_per_interval >= 1 && s.samples_per_interval <= 64))
     throw InputError("trajectory: samples per interval must be in 1..64");
+  // The solve's defaults, checked here so that the error names them (SolverSettings and
+  // ExchangeSettings would name their own fields, which the caller did not set).
+  if (!(s.default_warm_start_bound_push > 0.0 && s.default_warm_start_bound_push < 0.5))
+    throw InputError("trajectory: default_warm_start_bound_push must be in (0, 0.5)");
+  if (!(s.default_intermediate_tolerance > 0.0 && std::isfinite(s.default_intermediate_tolerance)))
+    throw InputError("trajectory: default_intermediate_tolerance must be a finite number > 0");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
   joint_control_points = s.intervals + s.joint_degree;
   force_control_points = s.intervals + s.force_degree;

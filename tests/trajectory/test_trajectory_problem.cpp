@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "contacto/contact/contacts_yaml.hpp"
+#include "contacto/core/error.hpp"
 #include "contacto/model/data.hpp"
 #include "contacto/model/dynamics.hpp"
 #include "contacto/model/kinematics.hpp"
@@ -73,6 +75,33 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
     EXPECT_LT(r.jacobian.max_rel, 1e-5) << family->name();
     EXPECT_LT(r.gradient.max_rel, 1e-5) << family->name();
   }
+}
+
+// The solve's defaults that TrajectorySettings passes to IPOPT and the exchange: a bad value is an
+// InputError at setup naming the TrajectorySettings field (not the SolverSettings / ExchangeSettings
+// field the caller never set, and not only once a round runs).
+TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
+  const Robot hrp2("hrp2");
+  auto expectError = [&](const TrajectorySettings& s, const std::string& field) {
+    try {
+      hrp2.setup(s);
+      ADD_FAILURE() << "no error for " << field;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  for (const double bad : {0.0, -1e-5, 0.5, std::nan("")}) {
+    TrajectorySettings s = squatSettings();
+    s.default_warm_start_bound_push = bad;
+    expectError(s, "default_warm_start_bound_push");
+  }
+  for (const double bad : {0.0, -1e-3, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    TrajectorySettings s = squatSettings();
+    s.default_intermediate_tolerance = bad;
+    expectError(s, "default_intermediate_tolerance");
+  }
+  TrajectorySettings s = squatSettings();  // the shipped defaults pass
+  EXPECT_NO_THROW(hrp2.setup(s));
 }
 
 // The cost's Gauss–Newton Hessian (what IPOPT gets) against a plain reference sum over the
