@@ -53,6 +53,14 @@ TrajectorySettings freeSquat() {
   return s;
 }
 
+// The drift family's rows, one cut at the centre of each slot: T-independent rows for a round
+// whose T column comes from the cost alone (the drift does not depend on T).
+sip::CutSet driftCuts(const TrajectoryFamily& drift) {
+  sip::CutSet cuts({drift.slotCount()});
+  for (std::size_t slot = 0; slot < drift.slotCount(); ++slot) cuts.add(0, slot, sip::Cut{0.0}, drift.halfWidth(slot));
+  return cuts;
+}
+
 Eigen::VectorXd perturbed(const TrajectoryEvaluation& e) {
   Eigen::VectorXd x = e.initialPoint();
   const Eigen::Index nQ = e.setup().jointVariables();
@@ -135,8 +143,7 @@ TEST(FreeDuration, CostTermsHaveTheirExactDurationDerivative) {
   for (const auto& f : families)
     if (f->kind() == TrajectoryFamilyKind::Drift) drift = f.get();
   ASSERT_NE(drift, nullptr);
-  sip::CutSet cuts({drift->slotCount()});
-  for (std::size_t slot = 0; slot < drift->slotCount(); ++slot) cuts.add(0, slot, sip::Cut{0.0}, drift->halfWidth(slot));
+  const sip::CutSet cuts = driftCuts(*drift);
   TrajectorySubproblem sub(e, {drift});
   nlp::Problem& problem = sub.assemble(cuts, x);
   const nlp::DerivativeCheckResult r =
@@ -261,8 +268,7 @@ TEST(FreeDuration, HullLimitsHoldTheLimitLessTheMargin) {
   for (const auto& f : families)
     if (f->kind() == TrajectoryFamilyKind::Drift) drift = f.get();
   ASSERT_NE(drift, nullptr);
-  sip::CutSet cuts({drift->slotCount()});
-  for (std::size_t slot = 0; slot < drift->slotCount(); ++slot) cuts.add(0, slot, sip::Cut{0.0}, drift->halfWidth(slot));
+  const sip::CutSet cuts = driftCuts(*drift);
   TrajectorySubproblem sub(e, {drift});
   const Eigen::VectorXd x0 = e.initialPoint();
   nlp::Problem& problem = sub.assemble(cuts, x0);

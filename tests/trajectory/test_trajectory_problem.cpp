@@ -140,7 +140,7 @@ TEST(TrajectoryProblem, GaussNewtonHessianEqualsTheSumOverQuadratureNodes) {
     Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd nodes, weights;
     gaussLegendre(4, nodes, weights);
-    const int R = kTrajectoryOrder + 1, nq = setup->nq;
+    const int R = kTrajectoryOrder + 1;
     const double W = setup->force_scale, T = e.duration();
     const double force_factor = s.weight_force / (W * W * static_cast<double>(setup->contacts.points.size()));
     for (int i = 0; i < setup->intervalCount(); ++i) {
@@ -177,7 +177,6 @@ TEST(TrajectoryProblem, GaussNewtonHessianEqualsTheSumOverQuadratureNodes) {
           add(dt * wt, kin.torque_x, F.torque_f, kin.torque_T, c * R, kin.torque[c].eval(sig));
         }
       }
-      (void)nq;
     }
     const auto& structure = problem.hessianStructure();
     double worst = 0.0, scale = ref.cwiseAbs().maxCoeff();
