@@ -101,6 +101,18 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   for (std::size_t h = 0; h < held_points.size(); ++h)
     held_start.col(static_cast<Eigen::Index>(h)) =
         pointPosition(model, d, contacts.points[static_cast<std::size_t>(held_points[h])]);
+  // Both position methods hold [q_min + m, q_max - m] (m = limit_margin): a narrower range leaves
+  // no feasible posture, which IPOPT would only report as an invalid problem or infeasibility.
+  if (s.limits.positions)
+    for (int c = 0; c < nq; ++c) {
+      const double lo = model.lowerLimits()[c], hi = model.upperLimits()[c];
+      if (std::isfinite(lo) && std::isfinite(hi) && !(hi - lo > 2.0 * s.limit_margin))
+        throw InputError("trajectory: joint " + model.jointNames()[static_cast<std::size_t>(c)] + ": its range [" +
+                         std::to_string(lo) + ", " + std::to_string(hi) +
+                         "] is not wider than twice the joint limit margin (" + std::to_string(s.limit_margin) +
+                         " rad or m each side): the position limits cannot hold; widen it in the URDF or turn "
+                         "the position limits off (limits.positions: false)");
+    }
   if (s.limit_method == TrajectoryLimitMethod::Exact)
     for (int c = 0; c < nq; ++c) {
       if (s.limits.positions && (std::isfinite(model.lowerLimits()[c]) || std::isfinite(model.upperLimits()[c])))

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <memory>
 #include <span>
@@ -102,6 +104,33 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
   }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
+}
+
+// A joint whose URDF range is narrower than the limit margin on both sides: no posture can hold the
+// position rows (exact) or the control-point bounds (hull), so setup names the joint.
+TEST(TrajectoryProblem, AJointRangeNarrowerThanTwiceTheLimitMarginIsAnInputErrorNamingTheJoint) {
+  const Robot hrp2("hrp2");
+  std::ifstream in(robotFile("hrp2", "hrp2.urdf"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string limit = R"(<limit lower="-0.7853981634" upper="0.7853981634" effort="10" velocity="3"/>)";
+  const std::size_t at = urdf.find(limit, urdf.find(R"(name="HEAD_JOINT0")"));
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, limit.size(), R"(<limit lower="0" upper="1e-6" effort="10" velocity="3"/>)");  // half-sitting: 0
+  const Model narrow = Model::fromUrdfString(urdf);
+  for (const TrajectoryLimitMethod method : {TrajectoryLimitMethod::Exact, TrajectoryLimitMethod::ConvexHull}) {
+    TrajectorySettings s = squatSettings();
+    s.limit_method = method;
+    try {
+      TrajectorySetup(narrow, FixedRoot(narrow, hrp2.root_link, hrp2.root_pose), *hrp2.contacts, hrp2.q0, s);
+      ADD_FAILURE() << "no error for a 1e-6 rad range";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("HEAD_JOINT0"), std::string::npos) << e.what();
+    }
+    s.limits.positions = false;  // without position limits the same model is accepted
+    EXPECT_NO_THROW(TrajectorySetup(narrow, FixedRoot(narrow, hrp2.root_link, hrp2.root_pose), *hrp2.contacts, hrp2.q0, s));
+  }
 }
 
 // The cost's Gauss–Newton Hessian (what IPOPT gets) against a plain reference sum over the
