@@ -333,14 +333,20 @@ def trajectory_formulations_section(res, free=False):
     L.extend(rows)
     L.append("")
     ref = found.get("continuous-min", {}).get("objective")
-    notes = []
+    notes, against = [], []
     for v, r in found.items():
         o = r.get("objective")
         if v != "continuous-min" and ref is not None and o is not None and solved(r.get("status", "")):
             notes.append("%s %+.3g %%" % (v, 100.0 * (o - ref) / abs(ref)))
+            # The order the formulations imply (hull conservative, sampled a relaxation), stated only
+            # where the measured objectives show it.
+            if (v.startswith("hull") and o < ref) or (v.startswith("sampled") and o > ref):
+                against.append(v)
     if notes:
-        L.append("Objective relative to continuous-min: " + ", ".join(notes) + " (hull >= continuous-min: "
-                 "conservative; sampled <= it: a relaxation).\n")
+        order = ("hull >= continuous-min: conservative; sampled <= it: a relaxation" if not against else
+                 "NOT the order the formulations imply (hull >= continuous-min, sampled <= it) for %s"
+                 % ", ".join(against))
+        L.append("Objective relative to continuous-min: " + ", ".join(notes) + " (" + order + ").\n")
     tref = found.get("continuous-min", {}).get("motion", {}).get("optimized_duration_s")
     tnotes = []
     for v, r in found.items():
