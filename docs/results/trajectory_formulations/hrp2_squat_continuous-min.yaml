@@ -7,13 +7,13 @@
 name: hrp2_squat_trajopt
 description: HRP-2 squat (CoM -10 cm in 2.2 s), motion and forces optimized together
 robot:
-  urdf: /work/wt/sway/data/robots/hrp2/hrp2.urdf
-  posture: /work/wt/sway/data/robots/hrp2/halfsitting.yaml
+  urdf: /work/wt/results6/data/robots/hrp2/hrp2.urdf
+  posture: /work/wt/results6/data/robots/hrp2/halfsitting.yaml
   base_pose:
     position: [0.0, 0.0, 0.648702]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/sway/data/robots/hrp2/contacts.yaml
+  file: /work/wt/results6/data/robots/hrp2/contacts.yaml
   surfaces: [RightFoot, LeftFoot]
   root: RightFoot
   mu: 0.7
@@ -36,6 +36,7 @@ constraints:
   formulation: continuous-min
   samples_per_interval: 1
 solver:
+  time_limit: 1800
   tolerance: 1.0e-6
   acceptable_tolerance: 1.0e-4
   max_iterations: 3000
