@@ -154,6 +154,11 @@ int runSolve(const SolveOptions& o) {
     std::printf(" (exchange: %d rounds", result.exchange_rounds);
     if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
     std::printf(")");
+  } else if (result.solve_path != ForceSolvePath::Ipopt) {
+    std::printf(" (%s", toString(result.solve_path).c_str());
+    if (result.solve_path == ForceSolvePath::FixedRowQpThenIpopt)
+      std::printf(": %d active-set changes, then IPOPT", result.fixed_row_qp_changes);
+    std::printf(")");
   }
   std::printf("\n");
   if (problem.csv_fit) {

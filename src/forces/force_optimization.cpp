@@ -1,5 +1,6 @@
-// optimizeForces: the direct rows in one IPOPT solve, or the continuous formulations by the
-// exchange driver (sip/exchange.hpp) over the friction family (force_exchange.hpp).
+// optimizeForces: the direct rows in one IPOPT solve, the continuous formulations by the exchange
+// driver (sip/exchange.hpp) over the friction family (force_exchange.hpp), sampled and hull by the
+// dual active-set QP on their fixed rows (fixed_row_solve.hpp), IPOPT where that is inconclusive.
 #include "contacto/forces/force_optimization.hpp"
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_exchange.hpp"
 #include "contacto/forces/force_expansion.hpp"
+#include "contacto/forces/fixed_row_solve.hpp"
 #include "contacto/forces/force_nlp.hpp"
 #include "contacto/nlp/solve.hpp"
 
@@ -44,16 +46,19 @@ ForceOptimizationResult resultShell(const ForceProblemSetup& setup, const Eigen:
   return out;
 }
 
-// The direct rows (sampled, hull, or the continuous formulations with strategy: direct).
+// The active-set changes the fixed-row QP may take (a change adds or drops one row; the sways'
+// sampled / hull pyramids need a few thousand).
+constexpr int kFixedRowMaxChanges = 100000;
+
+// The direct rows (sampled, hull, or the continuous formulations with strategy: direct). start:
+// IPOPT's initial point (and, with solver.warm_start, multipliers); null: the unconstrained minimizer.
 ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetup>& setup,
-                                    const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
+                                    const ForceOptimizationInput& input, const SolverResults* start,
                                     const ProgressCallback& progress, Clock::time_point t0, double cpu0) {
-  ForceNlp nlp(setup);
-  if (warm) nlp.problem().setInitialValues(setup->variablesOf(warm->force_spline));
+  ForceNlp nlp(setup, start ? &start->x : nullptr);
   const auto t1 = Clock::now();
   const double cpu1 = threadCpuSeconds();
-  SolverResults res = nlp::solve(nlp.problem(), forceSolverSettings(input), warm ? &warm->solver : nullptr,
-                                 progress);
+  SolverResults res = nlp::solve(nlp.problem(), forceSolverSettings(input), start, progress);
   const auto t2 = Clock::now();
   const double cpu2 = threadCpuSeconds();
   res.objective *= nlp.cost().scale();  // report the integral itself, not IPOPT's scaled objective
@@ -66,6 +71,66 @@ ForceOptimizationResult solveDirect(const std::shared_ptr<const ForceProblemSetu
   out.setup_cpu_time_s = cpu1 - cpu0;
   out.solve_cpu_time_s = cpu2 - cpu1;
   out.taylor_min_margin = FrictionFamily(*setup, input.settings.exchange_tolerance).lowestMargin(x);
+  return out;
+}
+
+// Sampled and hull (docs/forces.md "Sampled and hull"): the dual active-set QP on their linear rows
+// decides the problem when every row is linear or every cone row holds at its optimum (or it is
+// infeasible); otherwise IPOPT solves the direct rows from that optimum. solve_path says which.
+ForceOptimizationResult solveFixedRows(const std::shared_ptr<const ForceProblemSetup>& setup,
+                                       const ForceOptimizationInput& input, const ForceOptimizationResult* warm,
+                                       const ProgressCallback& progress, Clock::time_point t0, double cpu0) {
+  // The QP ignores IPOPT's settings; a bad one is reported all the same (as by the exchange).
+  const nlp::SolverSettings solver = forceSolverSettings(input);
+  nlp::validateSettings(solver);
+  if (solver.warm_start && !warm)
+    throw InputError("SolverSettings.warm_start: set but no previous results were given to solve()");
+  const auto t1 = Clock::now();
+  const double cpu1 = threadCpuSeconds();
+  FixedRowQpSolve qp = solveFixedRowsByQp(setup, kFixedRowMaxChanges);
+  const auto rows = static_cast<int>(qp.solver.g.size());
+  bool stopped = false;
+  if (progress) {
+    nlp::IterationInfo info;
+    info.iteration = qp.solver.iterations;
+    info.objective = qp.solver.objective;
+    info.inf_pr = qp.solver.max_constraint_violation;
+    info.constraints = rows;
+    stopped = !progress(info);
+  }
+  if (qp.conclusive() || stopped) {
+    if (stopped && nlp::isSolved(qp.solver.status)) {
+      qp.solver.status = SolverStatus::UserStop;
+      qp.solver.message = "fixed-row QP: stopped by the progress callback";
+    }
+    const auto t2 = Clock::now();
+    const double cpu2 = threadCpuSeconds();
+    ForceOptimizationResult out = resultShell(*setup, qp.solver.x);
+    out.solver = std::move(qp.solver);
+    out.constraints = rows;
+    out.solve_path = ForceSolvePath::FixedRowQp;
+    out.fixed_row_qp_changes = out.solver.iterations;
+    out.setup_time_s = seconds(t0, t1);
+    out.solve_time_s = seconds(t1, t2);
+    out.setup_cpu_time_s = cpu1 - cpu0;
+    out.solve_cpu_time_s = cpu2 - cpu1;
+    out.taylor_min_margin = FrictionFamily(*setup, input.settings.exchange_tolerance).lowestMargin(out.solver.x);
+    return out;
+  }
+  // A cone row violated at the QP's optimum (or the QP stopped at its limit): IPOPT on the direct
+  // rows exactly as with fixed_rows_by_ipopt (from the unconstrained minimizer or the warm start).
+  // Started at the QP's optimum instead, IPOPT was 5-6x faster on hrp2_sway but reached another
+  // KKT point of the (nonconvex) hull problem, 7.6e-6 relative higher (docs/benchmarks.md).
+  ForceOptimizationResult out = solveDirect(setup, input, warm ? &warm->solver : nullptr, progress, t0, cpu0);
+  const auto t2 = Clock::now();
+  const double cpu2 = threadCpuSeconds();
+  out.solve_path = ForceSolvePath::FixedRowQpThenIpopt;
+  out.fixed_row_qp_changes = qp.solver.iterations;
+  // The QP and IPOPT's problem assembly count as solve time here.
+  out.setup_time_s = seconds(t0, t1);
+  out.solve_time_s = seconds(t1, t2);
+  out.setup_cpu_time_s = cpu1 - cpu0;
+  out.solve_cpu_time_s = cpu2 - cpu1;
   return out;
 }
 
@@ -111,6 +176,7 @@ ForceOptimizationResult solveByExchange(const std::shared_ptr<const ForceProblem
   out.solver = std::move(run.solver);
   out.constraints = static_cast<int>(run.constraints);
   out.strategy = ContinuousStrategy::Exchange;
+  out.solve_path = settings.exchange_by_ipopt ? ForceSolvePath::ExchangeIpopt : ForceSolvePath::ExchangeQp;
   out.exchange_rounds = run.rounds;
   out.exchange_cuts = std::move(run.cuts);
   out.taylor_min_margin = run.worst_margins.front();
@@ -136,10 +202,23 @@ ForceOptimizationResult run(const ForceOptimizationInput& input, const ForceOpti
                      std::to_string(setup->numVariables()));
   if (isContinuous(input.settings.formulation) && input.settings.strategy == ContinuousStrategy::Exchange)
     return solveByExchange(setup, input, warm, progress, t0, cpu0);
-  return solveDirect(setup, input, warm, progress, t0, cpu0);
+  if (!isContinuous(input.settings.formulation) && !input.settings.fixed_rows_by_ipopt)
+    return solveFixedRows(setup, input, warm, progress, t0, cpu0);
+  return solveDirect(setup, input, warm ? &warm->solver : nullptr, progress, t0, cpu0);
 }
 
 }  // namespace
+
+std::string toString(ForceSolvePath path) {
+  switch (path) {
+    case ForceSolvePath::Ipopt: return "ipopt";
+    case ForceSolvePath::ExchangeIpopt: return "exchange-ipopt";
+    case ForceSolvePath::ExchangeQp: return "exchange-qp";
+    case ForceSolvePath::FixedRowQp: return "fixed-row-qp";
+    case ForceSolvePath::FixedRowQpThenIpopt: return "fixed-row-qp-then-ipopt";
+  }
+  return "unknown";
+}
 
 ForceOptimizationResult optimizeForces(const ForceOptimizationInput& input, const ProgressCallback& progress) {
   return run(input, nullptr, progress);

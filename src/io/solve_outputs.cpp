@@ -238,6 +238,10 @@ nlohmann::json makeReport(const SolveRun& run, const OutputTables& tables) {
   j["objective"] = number(r.solver.objective);
   j["strategy"] = toString(r.strategy);
   j["exchange_rounds"] = r.exchange_rounds;
+  // What solved it (sampled / hull: the fixed-row QP, or IPOPT after it where a cone row was
+  // violated at the QP's optimum; docs/forces.md "Sampled and hull").
+  j["solve_path"] = toString(r.solve_path);
+  j["fixed_row_qp_changes"] = r.fixed_row_qp_changes;
   j["constraint_margin"] = in.settings.constraint_margin;
   j["taylor_min_margin"] = number(r.taylor_min_margin);
 

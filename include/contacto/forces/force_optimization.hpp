@@ -40,6 +40,22 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 class ForceExpansion;  // force_expansion.hpp: the motion's Taylor expansion, shareable
 
+/// What solved a force problem (ForceOptimizationResult::solve_path).
+enum class ForceSolvePath {
+  Ipopt,          ///< IPOPT on the direct rows (one NLP)
+  ExchangeIpopt,  ///< the exchange loop, rounds by IPOPT (settings.exchange_by_ipopt)
+  ExchangeQp,     ///< the exchange loop, rounds by the dual active-set QP
+  /// Sampled / hull: the dual active-set QP on the linear rows decided the problem (every row
+  /// linear, or every quadratic cone row holding at its optimum, or the QP infeasible).
+  FixedRowQp,
+  /// Sampled / hull with the exact cone: a cone row was violated at the QP's optimum (the QP on
+  /// the linear rows is only a relaxation then), so IPOPT solved the direct rows (as Ipopt).
+  FixedRowQpThenIpopt,
+};
+
+/// "ipopt", "exchange-ipopt", "exchange-qp", "fixed-row-qp", "fixed-row-qp-then-ipopt".
+std::string toString(ForceSolvePath path);
+
 /// Everything the optimization needs (no file I/O).
 struct ForceOptimizationInput {
   std::shared_ptr<const Model> model;
@@ -74,6 +90,10 @@ struct ForceOptimizationResult {
   ContinuousStrategy strategy = ContinuousStrategy::Direct;
   /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all).
   int exchange_rounds = 1;
+  /// What solved it. With FixedRowQpThenIpopt, solver.iterations are IPOPT's and
+  /// fixed_row_qp_changes the QP's active-set changes before it.
+  ForceSolvePath solve_path = ForceSolvePath::Ipopt;
+  int fixed_row_qp_changes = 0;
   /// Exchange strategy: the rows of the last round, one family whose slots are the friction
   /// slots (friction_slots.hpp); a cut's tau is t - t_mid, its direction the tangent-plane angle
   /// of a cone row (NaN for the other functions). No family otherwise.

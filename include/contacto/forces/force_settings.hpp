@@ -64,6 +64,12 @@ struct ForceProblemSettings {
   /// (nlp::DualActiveSetQp), each round continuing from the previous one's optimum and active
   /// set; Ipopt: nlp::solve per round (the earlier path, kept as a second method).
   bool exchange_by_ipopt = false;
+  /// Sampled and hull: what solves their fixed rows. Default (false): the dual active-set QP on
+  /// the linear rows, the exact cone's quadratic rows checked at its optimum, and, only where a
+  /// cone row is violated there, IPOPT on the direct rows as with true
+  /// (fixed_row_solve.hpp; ForceOptimizationResult::solve_path says which). True: IPOPT on the
+  /// direct rows from the unconstrained minimizer (the earlier path, kept as a second method).
+  bool fixed_rows_by_ipopt = false;
   /// Safety margin delta [N]: the constraints ask mu f_n - |f_t| >= delta (and f_n >= delta / mu)
   /// instead of >= 0, by shifting u_n by delta / mu in every constraint function. It absorbs
   /// the Taylor model's error (order h^(K+1)) and IPOPT's feasibility tolerance, so that the
