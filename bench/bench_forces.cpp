@@ -167,6 +167,39 @@ void BM_ForceSway(benchmark::State& state) {
   state.counters["solved"] = static_cast<double>(solved) / runs;
 }
 BENCHMARK(BM_ForceSway)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+// hrp2_sway with the fixed-row formulations (rows active): arg 0: sampled (S = 3) / hull, arg 1:
+// pyramid / exact cone, arg 2: the default path (the dual active-set QP on the fixed rows, IPOPT
+// after it where a cone row is violated) / IPOPT on the direct rows (settings.fixed_rows_by_ipopt).
+// The exact cone's IPOPT solves take 8-15 s each.
+void BM_ForceSwayFixedRows(benchmark::State& state) {
+  ForceOptimizationInput in = swayInput(0);
+  in.settings.formulation = state.range(0) == 0 ? ConstraintFormulation::Sampled : ConstraintFormulation::Hull;
+  in.settings.samples_per_interval = 3;
+  in.settings.friction = state.range(1) == 0 ? FrictionModel::Pyramid : FrictionModel::ExactCone;
+  in.settings.fixed_rows_by_ipopt = state.range(2) != 0;
+  double setup = 0, solve = 0;
+  int iterations = 0, changes = 0, solved = 0, runs = 0, by_qp = 0;
+  for (auto _ : state) {
+    const ForceOptimizationResult r = optimizeForces(in);
+    setup += r.setup_time_s;
+    solve += r.solve_time_s;
+    iterations += r.solve_path == ForceSolvePath::FixedRowQp ? 0 : r.solver.iterations;
+    changes += r.fixed_row_qp_changes;
+    solved += nlp::isSolved(r.solver.status) ? 1 : 0;
+    by_qp += r.solve_path == ForceSolvePath::FixedRowQp ? 1 : 0;
+    ++runs;
+  }
+  state.SetLabel(std::string("hrp2_sway ") + toString(in.settings.formulation) + " " + toString(in.settings.friction) +
+                 (state.range(2) ? " ipopt" : " fixed-row qp"));
+  state.counters["ipopt_iterations"] = static_cast<double>(iterations) / runs;
+  state.counters["qp_changes"] = static_cast<double>(changes) / runs;
+  state.counters["qp_decided"] = static_cast<double>(by_qp) / runs;
+  state.counters["setup_ms"] = 1e3 * setup / runs;
+  state.counters["solve_ms"] = 1e3 * solve / runs;
+  state.counters["solved"] = static_cast<double>(solved) / runs;
+}
+BENCHMARK(BM_ForceSwayFixedRows)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 // The per-instant friction diagnosis (forces/friction_diagnosis.hpp) of the same motion at 1 kHz:
 // d_f and the contact points at every sample and interval end (the exact evaluator), mu*(t) by
 // the LP solver warm-started along the motion, the golden-section refinement of interior maxima.

@@ -138,6 +138,8 @@ FixedRowQpSolve solveFixedRowsByQp(const std::shared_ptr<const ForceProblemSetup
   res.g = std::move(g);
   res.lambda = std::move(lambda);
   res.objective *= ForceNlp::objectiveScale(setup);  // the integral itself, as the other paths report
+  // The QP numbers its rows among the linear ones only.
+  if (res.status != nlp::SolverStatus::Solved) res.message = "fixed-row QP on the linear rows: " + res.message;
   if (res.status == nlp::SolverStatus::Solved && out.violated_rows > 0)
     res.message = "dual active set on the linear rows: " + std::to_string(out.violated_rows) + " of " +
                   std::to_string(out.quadratic_rows) + " cone rows violated at its optimum (lowest " +
