@@ -46,7 +46,8 @@ enum class ForceSolvePath {
   ExchangeIpopt,  ///< the exchange loop, rounds by IPOPT (settings.exchange_by_ipopt)
   ExchangeQp,     ///< the exchange loop, rounds by the dual active-set QP
   /// Sampled / hull: the dual active-set QP on the linear rows decided the problem (every row
-  /// linear, or every quadratic cone row holding at its optimum, or the QP infeasible).
+  /// linear, or every quadratic cone row holding at its optimum, or the QP infeasible);
+  /// solver.iterations are its active-set changes.
   FixedRowQp,
   /// Sampled / hull with the exact cone: a cone row was violated at the QP's optimum (the QP on
   /// the linear rows is only a relaxation then), so IPOPT solved the direct rows (as Ipopt).
