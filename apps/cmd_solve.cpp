@@ -156,6 +156,8 @@ int runSolve(const SolveOptions& o) {
     std::printf(")");
   } else if (result.solve_path != ForceSolvePath::Ipopt) {
     std::printf(" (%s", toString(result.solve_path).c_str());
+    if (result.solve_path == ForceSolvePath::FixedRowQp && result.exchange_rounds > 1)
+      std::printf(": %d QP rounds with tangent planes", result.exchange_rounds);
     if (result.solve_path == ForceSolvePath::FixedRowQpThenIpopt)
       std::printf(": %d active-set changes, then IPOPT", result.fixed_row_qp_changes);
     std::printf(")");

@@ -168,14 +168,15 @@ void BM_ForceSway(benchmark::State& state) {
 }
 BENCHMARK(BM_ForceSway)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
-// hrp2_sway with the fixed-row formulations (rows active): arg 0: sampled (S = 3) / hull, arg 1:
+// hrp2_sway with the fixed-row formulations (rows active): arg 0: sampled (S = 3) / hull / sampled
+// (S = 1: the exact cone at the midpoints, solved by tangent planes in the QP), arg 1:
 // pyramid / exact cone, arg 2: the default path (the dual active-set QP on the fixed rows, IPOPT
 // after it where a cone row is violated) / IPOPT on the direct rows (settings.fixed_rows_by_ipopt).
 // The exact cone's IPOPT solves take 8-15 s each.
 void BM_ForceSwayFixedRows(benchmark::State& state) {
   ForceOptimizationInput in = swayInput(0);
-  in.settings.formulation = state.range(0) == 0 ? ConstraintFormulation::Sampled : ConstraintFormulation::Hull;
-  in.settings.samples_per_interval = 3;
+  in.settings.formulation = state.range(0) == 1 ? ConstraintFormulation::Hull : ConstraintFormulation::Sampled;
+  in.settings.samples_per_interval = state.range(0) == 2 ? 1 : 3;
   in.settings.friction = state.range(1) == 0 ? FrictionModel::Pyramid : FrictionModel::ExactCone;
   in.settings.fixed_rows_by_ipopt = state.range(2) != 0;
   double setup = 0, solve = 0;
@@ -190,7 +191,9 @@ void BM_ForceSwayFixedRows(benchmark::State& state) {
     by_qp += r.solve_path == ForceSolvePath::FixedRowQp ? 1 : 0;
     ++runs;
   }
-  state.SetLabel(std::string("hrp2_sway ") + toString(in.settings.formulation) + " " + toString(in.settings.friction) +
+  state.SetLabel(std::string("hrp2_sway ") + toString(in.settings.formulation) +
+                 (state.range(0) == 1 ? "" : " S=" + std::to_string(in.settings.samples_per_interval)) + " " +
+                 toString(in.settings.friction) +
                  (state.range(2) ? " ipopt" : " fixed-row qp"));
   state.counters["ipopt_iterations"] = static_cast<double>(iterations) / runs;
   state.counters["qp_changes"] = static_cast<double>(changes) / runs;
@@ -199,7 +202,7 @@ void BM_ForceSwayFixedRows(benchmark::State& state) {
   state.counters["solve_ms"] = 1e3 * solve / runs;
   state.counters["solved"] = static_cast<double>(solved) / runs;
 }
-BENCHMARK(BM_ForceSwayFixedRows)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForceSwayFixedRows)->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 // The per-instant friction diagnosis (forces/friction_diagnosis.hpp) of the same motion at 1 kHz:
 // d_f and the contact points at every sample and interval end (the exact evaluator), mu*(t) by
 // the LP solver warm-started along the motion, the golden-section refinement of interior maxima.

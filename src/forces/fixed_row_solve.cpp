@@ -3,6 +3,8 @@
 #include "contacto/forces/fixed_row_solve.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,6 +18,13 @@
 #include "contacto/nlp/dual_active_set.hpp"
 
 namespace contacto {
+namespace {
+
+// Rounds of tangent planes at the midpoint cone rows (each a QP continued from the previous one);
+// the exchange's bound (max_exchange_rounds' default).
+constexpr int kMaxTangentPlaneRounds = 40;
+
+}  // namespace
 
 FixedRowQpSolve solveFixedRowsByQp(const std::shared_ptr<const ForceProblemSetup>& setup_ptr, int max_changes) {
   const ForceProblemSetup& setup = *setup_ptr;
@@ -94,51 +103,120 @@ FixedRowQpSolve solveFixedRowsByQp(const std::shared_ptr<const ForceProblemSetup
   }
   qp.appendRows(start, columns, coefficients, offset, lower);
   nlp::QpSettings qp_settings;
-  qp_settings.max_iterations = max_changes;
-  nlp::SolverResults res = qp.solve(qp_settings);
   out.linear_rows = static_cast<Eigen::Index>(direct_of.size());
   out.quadratic_rows = static_cast<Eigen::Index>(quadratic_of.size());
 
-  // The QP's rows back in the direct order; the quadratic rows evaluated at x as
-  // FrictionConstraints does (the truncated product g~ through the same weights).
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(direct_rows), lambda = Eigen::VectorXd::Zero(direct_rows);
-  for (std::size_t i = 0; i < direct_of.size(); ++i) {
-    g[direct_of[i]] = res.g[static_cast<Eigen::Index>(i)];
-    lambda[direct_of[i]] = res.lambda[static_cast<Eigen::Index>(i)];
-  }
-  if (res.x.size() == setup.numVariables() && !quadratic_of.empty()) {
-    Eigen::MatrixXd u(3, n);
+  // A cone row whose weights are (1, 0, ..., 0) (a sample at tau = 0: sampled with S odd) is
+  // g~_0 = mu^2 u_n(0)^2 - |u_t(0)|^2 itself, the exact cone at the midpoint: with the normal row
+  // at the same instant it is the convex set mu u_n(0) >= |u_t(0)|, whose tangent planes
+  // (coneTangentPlaneWeights) are valid rows. Where such a row is violated, the plane facing u_t(0)
+  // joins the QP (still a relaxation) and the QP continues, as the exchange does with tau fixed
+  // (semi-infinite in theta only). Every other cone row is only checked.
+  auto isMidpointRow = [&](int r) {
+    if (weights.value(r, 0) != 1.0) return false;
+    for (int m = 1; m < n; ++m)
+      if (weights.value(r, m) != 0.0) return false;
+    return true;
+  };
+  const ForceExchangeSubproblem planes(setup_ptr);
+  std::vector<std::size_t> plane_slot;        // per tangent-plane row: its cone slot
+  std::vector<Eigen::Index> plane_direct_row;  // ... and the direct row it stands for
+  std::vector<double> last_direction(setup.slots().size(), std::numeric_limits<double>::quiet_NaN());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(direct_rows);
+  nlp::SolverResults res;
+  int changes = 0;
+  Eigen::MatrixXd u(3, n);
+  // The cone rows at x as FrictionConstraints evaluates them (the truncated product g~ through the
+  // same weights) into g, and, with `planes_round` >= 0, the planes of the violated midpoint rows
+  // appended to the CSR buffers (cleared first).
+  auto evaluateConeRows = [&](const Eigen::VectorXd& x, int planes_round) {
+    start.assign(1, 0);
+    columns.clear();
+    coefficients.clear();
+    offset.clear();
+    lower.clear();
+    const int round = planes_round;
+    const bool add_planes = planes_round >= 0;
+    out.violated_rows = 0;
+    out.lowest_quadratic_row = std::numeric_limits<double>::infinity();
     double coef[kMaxTaylorOrder + 1];
-    std::size_t next = 0;  // quadratic_of is in slot order
     slot = 0;
     for (const IntervalTaylorModel& iv : setup.intervals()) {
       formulation->evaluateValues(-iv.h, iv.h, zero, values, weights);
       for (const PointTaylorModel& point_model : iv.points) {
         bool have_u = false;
         for (const FrictionFunction fn : functions) {
-          const Eigen::Index first = static_cast<Eigen::Index>(slot++) * per_slot;
+          const std::size_t this_slot = slot++;
+          const Eigen::Index first = static_cast<Eigen::Index>(this_slot) * per_slot;
           if (!isQuadratic(fn)) continue;
-          if (!have_u) setup.constraintForceCoefficients(iv, point_model, res.x, u);
+          if (!have_u) setup.constraintForceCoefficients(iv, point_model, x, u);
           have_u = true;
           frictionCoefficients(fn, setup.mu(point_model.point), u, std::span<double>(coef, static_cast<std::size_t>(n)));
           const double inv = 1.0 / setup.functionScale(fn);
-          for (int r = 0; r < per_slot; ++r, ++next) {
+          for (int r = 0; r < per_slot; ++r) {
             double v = 0.0;
             for (int m = 0; m < n; ++m) v += weights.value(r, m) * coef[m];
             v *= inv;
             g[first + r] = v;
             out.lowest_quadratic_row = std::min(out.lowest_quadratic_row, v);
-            if (v < -kQuadraticRowTolerance) ++out.violated_rows;
+            if (!(v < -kQuadraticRowTolerance)) continue;
+            ++out.violated_rows;
+            if (!add_planes || !isMidpointRow(r) || round + 1 >= kMaxTangentPlaneRounds) continue;
+            const double theta = std::atan2(u(1, 0), u(0, 0));  // u_t at tau = 0
+            // The same plane again: violated at its own row (the QP's tolerance), not a missing row.
+            if (std::abs(theta - last_direction[this_slot]) <= 1e-12) continue;
+            last_direction[this_slot] = theta;
+            double o = 0.0, l = 0.0;
+            planes.linearRow(0, this_slot, sip::Cut{0.0, theta}, columns, coefficients, o, l);
+            start.push_back(static_cast<Eigen::Index>(columns.size()));
+            offset.push_back(o);
+            lower.push_back(l);
+            plane_slot.push_back(this_slot);
+            plane_direct_row.push_back(first + r);
           }
         }
       }
     }
-    if (next != quadratic_of.size()) throw LogicError("solveFixedRowsByQp: quadratic rows miscounted");
+  };
+  for (int round = 0;; ++round) {
+    qp_settings.max_iterations = std::max(0, max_changes - changes);  // a budget over all rounds
+    res = qp.solve(qp_settings);
+    changes += res.iterations;
+    ++out.rounds;
+    if (res.status != nlp::SolverStatus::Solved || quadratic_of.empty()) break;
+    evaluateConeRows(res.x, round);
+    if (offset.empty()) break;  // every cone row holds, or none can gain a plane
+    out.tangent_planes += static_cast<Eigen::Index>(offset.size());
+    qp.appendRows(start, columns, coefficients, offset, lower);
   }
+
+  // A QP that stopped unsolved after planes were added: the cone rows at its last iterate.
+  if (res.status != nlp::SolverStatus::Solved && res.x.size() == setup.numVariables() && !quadratic_of.empty())
+    evaluateConeRows(res.x, -1);
+  // The QP's rows back in the direct order (the linear rows' multipliers as they are; a midpoint
+  // cone row's from its planes': at the boundary mu u_n = |u_t|, d(g~_0 / W^2) = (2 |u_t| / W)
+  // d(plane / W), so lambda_cone = sum lambda_plane W / (2 |u_t(0)|)).
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(direct_rows);
+  if (res.g.size() == qp.rowCount()) {
+    for (std::size_t i = 0; i < direct_of.size(); ++i) {
+      g[direct_of[i]] = res.g[static_cast<Eigen::Index>(i)];
+      lambda[direct_of[i]] = res.lambda[static_cast<Eigen::Index>(i)];
+    }
+    for (std::size_t p = 0; p < plane_slot.size(); ++p) {
+      const double l = res.lambda[static_cast<Eigen::Index>(direct_of.size() + p)];
+      if (l == 0.0) continue;
+      const FrictionSlot where = setup.slots()[plane_slot[p]];
+      const IntervalTaylorModel& iv = setup.intervals()[static_cast<std::size_t>(where.interval)];
+      setup.constraintForceCoefficients(iv, iv.points[static_cast<std::size_t>(where.point)], res.x, u);
+      const double tangential = std::hypot(u(0, 0), u(1, 0));
+      if (tangential > 0.0) lambda[plane_direct_row[p]] += l * setup.referenceForce() / (2.0 * tangential);
+    }
+  }
+  res.iterations = changes;
   res.g = std::move(g);
   res.lambda = std::move(lambda);
   res.objective *= ForceNlp::objectiveScale(setup);  // the integral itself, as the other paths report
-  // The QP numbers its rows among the linear ones only.
+  // The QP numbers its rows among the linear ones (and the planes) only.
   if (res.status != nlp::SolverStatus::Solved) res.message = "fixed-row QP on the linear rows: " + res.message;
   if (res.status == nlp::SolverStatus::Solved && out.violated_rows > 0)
     res.message = "dual active set on the linear rows: " + std::to_string(out.violated_rows) + " of " +

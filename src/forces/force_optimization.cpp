@@ -3,6 +3,7 @@
 // dual active-set QP on their fixed rows (fixed_row_solve.hpp), IPOPT where that is inconclusive.
 #include "contacto/forces/force_optimization.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <string>
@@ -46,9 +47,13 @@ ForceOptimizationResult resultShell(const ForceProblemSetup& setup, const Eigen:
   return out;
 }
 
-// The active-set changes the fixed-row QP may take (a change adds or drops one row; the sways'
-// sampled / hull pyramids need a few thousand).
-constexpr int kFixedRowMaxChanges = 100000;
+// The active-set changes the fixed-row QP may take over all its rounds: kFixedRowChangesPerVariable
+// per variable, at least kFixedRowMinChanges (a change adds or drops one row). Measured: the
+// shipped cases need 0-413 (hrp2_sway at its frontier with S = 1, 19 rounds of planes: 2397);
+// hrp2_sway at mu 0.01 (infeasible, S = 1) ran 100000 without deciding. Reaching the budget is
+// inconclusive: IPOPT solves the direct rows then.
+constexpr int kFixedRowChangesPerVariable = 20;
+constexpr int kFixedRowMinChanges = 2000;
 
 // The direct rows (sampled, hull, or the continuous formulations with strategy: direct). start:
 // IPOPT's initial point (and, with solver.warm_start, multipliers); null: the unconstrained minimizer.
@@ -87,7 +92,9 @@ ForceOptimizationResult solveFixedRows(const std::shared_ptr<const ForceProblemS
     throw InputError("SolverSettings.warm_start: set but no previous results were given to solve()");
   const auto t1 = Clock::now();
   const double cpu1 = threadCpuSeconds();
-  FixedRowQpSolve qp = solveFixedRowsByQp(setup, kFixedRowMaxChanges);
+  const int budget =
+      std::max(kFixedRowMinChanges, kFixedRowChangesPerVariable * static_cast<int>(setup->numVariables()));
+  FixedRowQpSolve qp = solveFixedRowsByQp(setup, budget);
   const auto rows = static_cast<int>(qp.solver.g.size());
   bool stopped = false;
   if (progress) {
@@ -110,6 +117,7 @@ ForceOptimizationResult solveFixedRows(const std::shared_ptr<const ForceProblemS
     out.constraints = rows;
     out.solve_path = ForceSolvePath::FixedRowQp;
     out.fixed_row_qp_changes = out.solver.iterations;
+    out.exchange_rounds = qp.rounds;
     out.setup_time_s = seconds(t0, t1);
     out.solve_time_s = seconds(t1, t2);
     out.setup_cpu_time_s = cpu1 - cpu0;

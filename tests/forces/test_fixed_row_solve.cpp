@@ -3,6 +3,7 @@
 // rows (settings.fixed_rows_by_ipopt): same status, objectives within 1e-6 relative, with rows
 // active, with cone rows violated at the QP's optimum (IPOPT then finishes) and infeasible.
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -56,7 +57,7 @@ ForceOptimizationResult expectSameAsIpopt(const ForceOptimizationInput& in, cons
   ForceOptimizationInput by_ipopt = in;
   by_ipopt.settings.fixed_rows_by_ipopt = true;
   const ForceOptimizationResult a = optimizeForces(in), b = optimizeForces(by_ipopt);
-  std::cout << "[ " << what << " ] " << toString(a.solve_path) << ": " << nlp::toString(a.solver.status) << ", "
+  std::cout << std::setprecision(12) << "[ " << what << " ] " << toString(a.solve_path) << ": " << nlp::toString(a.solver.status) << ", "
             << a.fixed_row_qp_changes << " active-set changes, " << a.solver.iterations << " iterations, objective "
             << a.solver.objective << ", solve CPU " << a.solve_cpu_time_s * 1e3 << " ms; IPOPT: "
             << nlp::toString(b.solver.status) << ", " << b.solver.iterations << " iterations, objective "
@@ -65,8 +66,9 @@ ForceOptimizationResult expectSameAsIpopt(const ForceOptimizationInput& in, cons
   EXPECT_NE(a.solve_path, ForceSolvePath::Ipopt) << what;
   EXPECT_EQ(a.solver.status, b.solver.status) << what << ": " << a.solver.message << " / " << b.solver.message;
   EXPECT_EQ(a.constraints, b.constraints) << what;
-  if (nlp::isSolved(b.solver.status))
+  if (nlp::isSolved(b.solver.status)) {
     EXPECT_NEAR(a.solver.objective, b.solver.objective, 1e-6 * std::abs(b.solver.objective)) << what;
+  }
   return a;
 }
 
@@ -98,7 +100,9 @@ TEST(FixedRowSolve, RowsAreTheDirectRows) {
     // A solved QP's active rows hold with equality (to its tolerance).
     if (qp.solver.status == nlp::SolverStatus::Solved)
       for (Eigen::Index r = 0; r < g.size(); ++r)
-        if (qp.solver.lambda[r] != 0.0) EXPECT_LE(std::abs(qp.solver.g[r]), 1e-8) << "active row " << r;
+        if (qp.solver.lambda[r] != 0.0) {
+          EXPECT_LE(std::abs(qp.solver.g[r]), 1e-8) << "active row " << r;
+        }
   }
 }
 
@@ -115,15 +119,27 @@ TEST(FixedRowSolve, AgreesWithIpoptOnTheFlagshipAndNearItsFrontier) {
       SCOPED_TRACE(what);
       const ForceOptimizationInput in = withCase(withMu(base, mu), c);
       const ForceOptimizationResult a = expectSameAsIpopt(in, what);
-      if (mu > 0.015) EXPECT_EQ(a.solve_path, ForceSolvePath::FixedRowQp);
+      if (mu > 0.015) {
+        EXPECT_EQ(a.solve_path, ForceSolvePath::FixedRowQp);
+      }
       // At mu 0.0151 the inscribed pyramid (0.0107) is close to the necessary 0.0101: rows active.
-      if (mu > 0.015 && mu < 0.02 && c.friction == FrictionModel::Pyramid) EXPECT_GT(a.fixed_row_qp_changes, 0);
+      if (mu > 0.015 && mu < 0.02 && c.friction == FrictionModel::Pyramid) {
+        EXPECT_GT(a.fixed_row_qp_changes, 0);
+      }
       if (mu < 0.012 && c.friction == FrictionModel::Pyramid) {
         EXPECT_EQ(a.solver.status, nlp::SolverStatus::Infeasible);
         EXPECT_EQ(a.solve_path, ForceSolvePath::FixedRowQp);
       }
-      if (mu < 0.012 && c.friction == FrictionModel::ExactCone)
-        EXPECT_EQ(a.solve_path, ForceSolvePath::FixedRowQpThenIpopt);  // the cones are really active
+      // The cones are really active: S = 1 is the exact cone at the midpoints, convex, solved by
+      // tangent planes there; with S = 3 the end samples' truncated rows stay violated.
+      if (mu < 0.012 && c.friction == FrictionModel::ExactCone) {
+        EXPECT_EQ(a.solve_path, c.samples == 1 && c.formulation == ConstraintFormulation::Sampled
+                                    ? ForceSolvePath::FixedRowQp
+                                    : ForceSolvePath::FixedRowQpThenIpopt);
+        if (c.formulation == ConstraintFormulation::Sampled) {
+          EXPECT_GT(a.fixed_row_qp_changes, 0);  // the midpoint planes
+        }
+      }
       if (nlp::isSolved(a.solver.status)) {
         // The rows hold at the solution as the direct rows define them.
         EXPECT_GE(a.solver.g.minCoeff(), -1e-8);

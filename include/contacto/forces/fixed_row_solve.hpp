@@ -12,7 +12,13 @@
 ///    over the linear rows alone is a relaxation of the direct problem (a superset of its feasible
 ///    set, the same convex cost), so: QP infeasible => the direct problem is infeasible; the QP's
 ///    optimum satisfying every cone row => it is the direct problem's (global) optimum. Otherwise
-///    the result is inconclusive and the caller solves the direct rows (IPOPT), started there.
+///    the result is inconclusive and the caller solves the direct rows (IPOPT).
+///    One exception: a cone row at a sample tau = 0 (sampled, S odd; S = 1 has only that one) is
+///    the exact cone at the midpoint, mu^2 u_n(0)^2 >= |u_t(0)|^2 with u_n(0) >= 0: convex. Where
+///    it is violated, its tangent plane facing u_t(0) joins the QP (a valid row: still a
+///    relaxation) and the QP continues, until no such row is violated (the exchange of
+///    docs/forces.md with tau fixed: semi-infinite in theta only). With S = 1 the result is then
+///    always conclusive.
 /// Nothing here changes the problem solved: the rows are FrictionConstraints' direct rows, value
 /// for value (test FixedRowSolve.*).
 #include <limits>
@@ -29,12 +35,16 @@ namespace contacto {
 struct FixedRowQpSolve {
   /// The QP's results in the DIRECT rows' order (FrictionConstraints(setup): slot by slot, the
   /// formulation's rows of each): x, objective (the force integral [N^2 s]), g of every row (the
-  /// quadratic rows' values computed at x), lambda (0 for the quadratic rows), iterations =
-  /// active-set changes. Status Solved also when a quadratic row is violated (see conclusive()).
+  /// quadratic rows' values computed at x), lambda (0 for the quadratic rows but the midpoint
+  /// rows, whose multipliers come from their tangent planes'), iterations = active-set changes
+  /// over all rounds. Status Solved also when a quadratic row is violated (see conclusive()).
   nlp::SolverResults solver;
   Eigen::Index linear_rows = 0;     ///< rows in the QP
   Eigen::Index quadratic_rows = 0;  ///< cone rows checked at the QP's optimum
-  Eigen::Index violated_rows = 0;   ///< of them, below -kQuadraticRowTolerance
+  Eigen::Index violated_rows = 0;   ///< of them, below -kQuadraticRowTolerance at the end
+  /// Tangent planes added at the midpoint cone rows (sampled, S odd), and the QP solves.
+  Eigen::Index tangent_planes = 0;
+  int rounds = 0;
   /// Lowest value of a quadratic row at x (scaled as the direct rows: g~ / W^2); +inf if none.
   double lowest_quadratic_row = std::numeric_limits<double>::infinity();
   /// The QP decides the direct problem: infeasible, or solved with every quadratic row holding.
@@ -52,7 +62,7 @@ inline constexpr double kQuadraticRowTolerance = 1e-9;
 /// The setup's sampled or hull rows (LogicError for another formulation): the linear ones into one
 /// nlp::DualActiveSetQp on the cost (ForceExchangeSubproblem::quadraticCost), solved from the
 /// cost's unconstrained minimizer; the quadratic ones checked at its optimum. max_changes bounds
-/// the active-set changes (status IterationLimit).
+/// the active-set changes over all rounds (status IterationLimit: inconclusive).
 FixedRowQpSolve solveFixedRowsByQp(const std::shared_ptr<const ForceProblemSetup>& setup, int max_changes);
 
 }  // namespace contacto

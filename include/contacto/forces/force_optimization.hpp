@@ -89,7 +89,8 @@ struct ForceOptimizationResult {
   double setup_cpu_time_s = 0, solve_cpu_time_s = 0;
   /// How the rows were built: Exchange only for a continuous formulation with that strategy.
   ContinuousStrategy strategy = ContinuousStrategy::Direct;
-  /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all).
+  /// IPOPT solves (1 unless the exchange strategy ran; solver.iterations sums them all); with
+  /// solve_path FixedRowQp the QP's solves (more than 1 where tangent planes were added).
   int exchange_rounds = 1;
   /// What solved it. With FixedRowQpThenIpopt, solver.iterations are IPOPT's and
   /// fixed_row_qp_changes the QP's active-set changes before it.
