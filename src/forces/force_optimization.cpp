@@ -110,6 +110,11 @@ ForceOptimizationResult solveFixedRows(const std::shared_ptr<const ForceProblemS
       qp.solver.status = SolverStatus::UserStop;
       qp.solver.message = "fixed-row QP: stopped by the progress callback";
     }
+    // The budget is checked after the QP, as the exchange checks it after each round.
+    if (nlp::isSolved(qp.solver.status) && threadCpuSeconds() - cpu1 > solver.max_cpu_time) {
+      qp.solver.status = SolverStatus::TimeLimit;
+      qp.solver.message = "fixed-row QP: max_cpu_time (" + std::to_string(solver.max_cpu_time) + " s of CPU time) spent";
+    }
     const auto t2 = Clock::now();
     const double cpu2 = threadCpuSeconds();
     ForceOptimizationResult out = resultShell(*setup, qp.solver.x);
@@ -129,7 +134,10 @@ ForceOptimizationResult solveFixedRows(const std::shared_ptr<const ForceProblemS
   // rows exactly as with fixed_rows_by_ipopt (from the unconstrained minimizer or the warm start).
   // Started at the QP's optimum instead, IPOPT was 5-6x faster on hrp2_sway but reached another
   // KKT point of the (nonconvex) hull problem, 7.6e-6 relative higher (docs/benchmarks.md).
-  ForceOptimizationResult out = solveDirect(setup, input, warm ? &warm->solver : nullptr, progress, t0, cpu0);
+  // solver.max_cpu_time covers the QP and IPOPT together (IPOPT's floor as the exchange's rounds).
+  ForceOptimizationInput remaining = input;
+  remaining.solver.max_cpu_time = std::max(1e-3, input.solver.max_cpu_time - (threadCpuSeconds() - cpu1));
+  ForceOptimizationResult out = solveDirect(setup, remaining, warm ? &warm->solver : nullptr, progress, t0, cpu0);
   const auto t2 = Clock::now();
   const double cpu2 = threadCpuSeconds();
   out.solve_path = ForceSolvePath::FixedRowQpThenIpopt;

@@ -150,3 +150,16 @@ TEST(FixedRowSolve, AgreesWithIpoptOnTheFlagshipAndNearItsFrontier) {
       }
     }
 }
+
+// solver.max_cpu_time covers the QP and IPOPT after it: a budget far below what either needs
+// (1 ns) ends both paths with time_limit, never solved.
+TEST(FixedRowSolve, CpuBudgetCoversTheQpAndIpoptAfterIt) {
+  ForceOptimizationInput in = withCase(makeInput(hrp2Spec()), kCases[0]);  // sampled S = 3, exact cone
+  in.solver.max_cpu_time = 1e-9;
+  const ForceOptimizationResult decided = optimizeForces(in);
+  EXPECT_EQ(decided.solve_path, ForceSolvePath::FixedRowQp);
+  EXPECT_EQ(decided.solver.status, nlp::SolverStatus::TimeLimit) << decided.solver.message;
+  const ForceOptimizationResult fallback = optimizeForces(withMu(in, 0.0111));  // cone rows violated
+  EXPECT_EQ(fallback.solve_path, ForceSolvePath::FixedRowQpThenIpopt);
+  EXPECT_EQ(fallback.solver.status, nlp::SolverStatus::TimeLimit) << fallback.solver.message;
+}
