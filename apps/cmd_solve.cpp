@@ -154,6 +154,13 @@ int runSolve(const SolveOptions& o) {
     std::printf(" (exchange: %d rounds", result.exchange_rounds);
     if (std::isfinite(result.taylor_min_margin)) std::printf(", Taylor-model margin %.3g N", result.taylor_min_margin);
     std::printf(")");
+  } else if (result.solve_path != ForceSolvePath::Ipopt) {
+    std::printf(" (%s", toString(result.solve_path).c_str());
+    if (result.solve_path == ForceSolvePath::FixedRowQp && result.exchange_rounds > 1)
+      std::printf(": %d QP rounds with tangent planes", result.exchange_rounds);
+    if (result.solve_path == ForceSolvePath::FixedRowQpThenIpopt)
+      std::printf(": %d active-set changes, then IPOPT", result.fixed_row_qp_changes);
+    std::printf(")");
   }
   std::printf("\n");
   if (problem.csv_fit) {
