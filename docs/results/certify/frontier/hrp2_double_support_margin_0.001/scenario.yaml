@@ -5,13 +5,13 @@
 name: hrp2_double_support
 description: HRP-2 lowers its CoM by 10 cm in double support from half-sitting
 robot:
-  urdf: /work/wt/rest12/data/robots/hrp2/hrp2.urdf
-  posture: /work/wt/rest12/data/robots/hrp2/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/hrp2/hrp2.urdf
+  posture: /work/wt/integ/data/robots/hrp2/halfsitting.yaml
   base_pose:                    # world pose of the URDF root link (BODY) in the reference posture
     position: [0.0, 0.0, 0.648702]
     orientation: [1.0, 0.0, 0.0, 0.0]   # quaternion w, x, y, z
 contacts:
-  file: /work/wt/rest12/data/robots/hrp2/contacts.yaml
+  file: /work/wt/integ/data/robots/hrp2/contacts.yaml
   surfaces: [RightFoot, LeftFoot]
   root: RightFoot               # the fixed root body of the kinematics
   mu: 0.0005

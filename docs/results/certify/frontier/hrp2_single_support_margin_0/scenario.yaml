@@ -5,13 +5,13 @@
 name: hrp2_single_support
 description: HRP-2 on its right foot lowers its CoM by 10 cm, right wrist orientation held
 robot:
-  urdf: /work/wt/rest12/data/robots/hrp2/hrp2.urdf
-  posture: /work/wt/rest12/data/robots/hrp2/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/hrp2/hrp2.urdf
+  posture: /work/wt/integ/data/robots/hrp2/halfsitting.yaml
   base_pose:
     position: [0.0, 0.0, 0.648702]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/rest12/data/robots/hrp2/contacts.yaml
+  file: /work/wt/integ/data/robots/hrp2/contacts.yaml
   surfaces: [RightFoot]
   root: RightFoot
   mu: 0.002117082094

@@ -3,13 +3,13 @@
 name: hrp2_sway
 description: HRP-2 sways its CoM by +-2.5 cm at 1 Hz in double support
 robot:
-  urdf: /work/wt/rest12/data/robots/hrp2/hrp2.urdf
-  posture: /work/wt/rest12/data/robots/hrp2/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/hrp2/hrp2.urdf
+  posture: /work/wt/integ/data/robots/hrp2/halfsitting.yaml
   base_pose:
     position: [0.0, 0.0, 0.648702]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/rest12/data/robots/hrp2/contacts.yaml
+  file: /work/wt/integ/data/robots/hrp2/contacts.yaml
   surfaces: [RightFoot, LeftFoot]
   root: RightFoot
   mu: 0.1476291417

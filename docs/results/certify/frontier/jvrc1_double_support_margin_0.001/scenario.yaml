@@ -2,13 +2,13 @@
 name: jvrc1_double_support
 description: JVRC-1 lowers its CoM by 10 cm in double support from half-sitting
 robot:
-  urdf: /work/wt/rest12/data/robots/jvrc1/jvrc1.urdf
-  posture: /work/wt/rest12/data/robots/jvrc1/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/jvrc1/jvrc1.urdf
+  posture: /work/wt/integ/data/robots/jvrc1/halfsitting.yaml
   base_pose:                    # URDF root link base_link (= PELVIS_S) in half-sitting (mc_rtc)
     position: [0.0, 0.0, 0.8275]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/rest12/data/robots/jvrc1/contacts.yaml
+  file: /work/wt/integ/data/robots/jvrc1/contacts.yaml
   surfaces: [RightFoot, LeftFoot]
   root: RightFoot
   mu: 0.0137040468

@@ -2,13 +2,13 @@
 name: jvrc1_single_support
 description: JVRC-1 on its right foot lowers its CoM by 10 cm, right wrist orientation held
 robot:
-  urdf: /work/wt/rest12/data/robots/jvrc1/jvrc1.urdf
-  posture: /work/wt/rest12/data/robots/jvrc1/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/jvrc1/jvrc1.urdf
+  posture: /work/wt/integ/data/robots/jvrc1/halfsitting.yaml
   base_pose:
     position: [0.0, 0.0, 0.8275]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/rest12/data/robots/jvrc1/contacts.yaml
+  file: /work/wt/integ/data/robots/jvrc1/contacts.yaml
   surfaces: [RightFoot]
   root: RightFoot
   mu: 0.02217029123
