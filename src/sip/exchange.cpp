@@ -69,7 +69,7 @@ bool anyViolation(std::span<const SemiInfiniteFamily* const> families, const std
 nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSettings& solver, int iterations,
                                      double elapsed_cpu_s, int round, const ExchangeResult& out,
                                      const CutSet& solved_cuts, bool warm_start, const ExchangeStart& start,
-                                     const nlp::ProgressCallback& progress) {
+                                     const nlp::ProgressCallback& progress, const std::optional<double>& tail_mu) {
   nlp::SolverSettings round_solver = solver;
   round_solver.max_iterations = std::max(0, solver.max_iterations - iterations);
   round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - elapsed_cpu_s);
@@ -85,6 +85,11 @@ nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSet
     warm = &previous;
   }
   round_solver.warm_start = warm != nullptr;
+  if (tail_mu && round > 0 && warm != nullptr) {
+    // A tail round (ExchangeSettings::tail_mu): its start is near the optimum, keep mu small.
+    round_solver.mu_strategy = nlp::MuStrategy::Monotone;
+    round_solver.warm_start_mu_init = *tail_mu;
+  }
   const long rows = static_cast<long>(problem.numConstraints());
   nlp::ProgressCallback shifted;
   if (progress)
@@ -167,6 +172,14 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
       !(*settings.intermediate_tolerance > 0.0 && std::isfinite(*settings.intermediate_tolerance)))
     throw InputError("exchange: intermediate_tolerance = " + std::to_string(*settings.intermediate_tolerance) +
                      ": expected a finite number > 0");
+  if (settings.tail_mu && !(*settings.tail_mu > 0.0 && std::isfinite(*settings.tail_mu)))
+    throw InputError("exchange: tail_mu = " + std::to_string(*settings.tail_mu) + ": expected a finite number > 0");
+  if (settings.tail_max_iterations < 1)
+    throw InputError("exchange: tail_max_iterations = " + std::to_string(settings.tail_max_iterations) +
+                     ": expected >= 1");
+  if (!(settings.tail_violation > 0.0 && std::isfinite(settings.tail_violation)))
+    throw InputError("exchange: tail_violation = " + std::to_string(settings.tail_violation) +
+                     ": expected a finite number > 0");
   if (settings.max_active_set_changes < 0)
     throw InputError("exchange: max_active_set_changes = " + std::to_string(settings.max_active_set_changes) +
                      ": expected >= 0");
@@ -213,6 +226,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
   bool tight = !settings.intermediate_tolerance || settings.round_solver != RoundSolver::Ipopt;
   nlp::SolverSettings loose = solver;
   if (!tight) loose.tolerance = std::max(solver.tolerance, *settings.intermediate_tolerance);
+  bool tail_round = false;  // this round's start violates the models by < settings.tail_violation
   for (int round = 0; round < settings.max_rounds; ++round) {
     // A round started with the budget spent (assembling and scanning cost CPU too) would get
     // IPOPT's floor of kMinRoundCpuTime, which a small round may finish within: stop here.
@@ -267,8 +281,19 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
         res.message = "exchange: max_cpu_time reached after round " + std::to_string(round + 1);
       }
     } else {
-      res = solveRoundByIpopt(*problem, tight ? solver : loose, iterations, threadCpuSeconds() - cpu_start, round, out,
-                              solved_cuts, settings.warm_start, start, progress);
+      const bool by_tail = tail_round && settings.tail_mu && settings.warm_start && round > 0;
+      nlp::SolverSettings round_settings = tight ? solver : loose;
+      if (by_tail) round_settings.max_iterations = std::min(round_settings.max_iterations, iterations + settings.tail_max_iterations);
+      res = solveRoundByIpopt(*problem, round_settings, iterations, threadCpuSeconds() - cpu_start, round, out,
+                              solved_cuts, settings.warm_start, start, progress,
+                              by_tail ? settings.tail_mu : std::optional<double>{});
+      if (by_tail && res.status != nlp::SolverStatus::Solved) {
+        // The monotone barrier did not converge within tail_max_iterations (a stalled small mu, e.g.
+        // an active velocity limit): the round again from the same start by the caller's strategy.
+        iterations += res.iterations;
+        res = solveRoundByIpopt(*problem, tight ? solver : loose, iterations, threadCpuSeconds() - cpu_start, round,
+                                out, solved_cuts, settings.warm_start, start, progress, std::optional<double>{});
+      }
     }
     out.solve_time_s += secondsSince(a);
     solved_cuts = out.cuts;
@@ -285,6 +310,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
     if (!tight && (!violated || added == 0)) {
       // A loose round: solve it again to solver.tolerance (same rows, warm start) before deciding.
       tight = true;
+      tail_round = !violated;  // same rows, only a tighter tolerance
       if (round + 1 == settings.max_rounds) {
         out.solver.status = nlp::SolverStatus::IterationLimit;
         out.solver.message = "exchange: " + std::to_string(settings.max_rounds) +
@@ -295,6 +321,7 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
     if (!violated) break;  // no model violated
     double lowest = std::numeric_limits<double>::infinity();
     for (const double w : worst) lowest = std::min(lowest, w);
+    tail_round = lowest > -settings.tail_violation;
     if (added == 0) {
       // Violated only at its own rows at the solver's tolerance: not a missing row.
       out.solver.status = nlp::SolverStatus::Error;

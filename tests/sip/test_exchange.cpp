@@ -320,6 +320,35 @@ TEST(SipExchange, IntermediateToleranceEndsWithATightRoundOnTheSameRows) {
   EXPECT_THROW(sip::solveByExchange(families, sub2, x0, loose, tightSolver()), InputError);
 }
 
+// tail_mu: warm rounds that start within tail_violation of the models (here every warm round, and
+// the tight re-solve) run IPOPT's monotone barrier from a small mu; the optimum is still the
+// closed form -|c|, and the settings are validated.
+TEST(SipExchange, TailRoundsByMonotoneBarrierReachTheClosedFormOptimum) {
+  const Eigen::Vector2d c(1.0, 0.5);
+  DiscFamily family(3);
+  const sip::SemiInfiniteFamily* families[] = {&family};
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
+  x0.head<3>().setConstant(0.25);
+  for (const double violation : {1e-3, 10.0}) {
+    sip::ExchangeSettings tail;
+    tail.intermediate_tolerance = 1e-2;
+    tail.tail_mu = 1e-9;
+    tail.tail_violation = violation;
+    DiscSubproblem sub(c, std::nullopt);
+    const sip::ExchangeResult r = sip::solveByExchange(families, sub, x0, tail, tightSolver());
+    ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+    EXPECT_NEAR(r.solver.objective, -c.norm(), 2e-7) << "tail_violation " << violation;
+    EXPECT_GE(r.worst_margins[0], -1e-7);
+  }
+  sip::ExchangeSettings bad;
+  DiscSubproblem sub(c, std::nullopt);
+  bad.tail_mu = 0.0;
+  EXPECT_THROW(sip::solveByExchange(families, sub, x0, bad, tightSolver()), InputError);
+  bad.tail_mu = 1e-9;
+  bad.tail_violation = -1.0;
+  EXPECT_THROW(sip::solveByExchange(families, sub, x0, bad, tightSolver()), InputError);
+}
+
 TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
   sip::CutSet cuts({2, 1});
   EXPECT_EQ(cuts.familyCount(), 2u);

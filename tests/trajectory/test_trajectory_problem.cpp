@@ -102,6 +102,11 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
     s.default_intermediate_tolerance = bad;
     expectError(s, "default_intermediate_tolerance");
   }
+  for (const double bad : {0.0, -1e-9, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    TrajectorySettings s = squatSettings();
+    s.default_tail_mu = bad;
+    expectError(s, "default_tail_mu");
+  }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
 }

@@ -119,6 +119,17 @@ struct ExchangeSettings {
   /// always a solver.tolerance solve whose scan found no violation. Rows placed from an inexact
   /// round are still valid cuts; it only saves the linearly converging tail of the early rounds.
   std::optional<double> intermediate_tolerance;
+  /// Tail rounds by monotone barrier (RoundSolver::Ipopt, warm_start; empty: every round keeps
+  /// solver.mu_strategy). A warm-started round whose start violates the models by less than
+  /// tail_violation (the scan's lowest margin > -tail_violation), and the tight re-solve of a loose
+  /// round that left nothing violated, are solved with mu_strategy monotone from mu_init =
+  /// *tail_mu: their start is already near the optimum, and the adaptive strategy re-centred it
+  /// (raising mu) before converging. Rounds with larger violations keep the caller's strategy.
+  std::optional<double> tail_mu;
+  double tail_violation = 1e-3;  ///< the start's largest model violation for a tail round (> 0)
+  /// A tail round not Solved within this many iterations is solved again from the same start by
+  /// solver.mu_strategy (its iterations count too).
+  int tail_max_iterations = 40;
 };
 
 /// Optional start of the loop (a previous exchange result of the same problem).

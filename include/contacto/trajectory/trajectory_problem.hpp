@@ -143,6 +143,14 @@ struct TrajectorySettings {
   /// (iterations, tight / 1e-5 / 1e-3): HRP-2 squat 105 / 83 / 94, JVRC-1 116 / 90 / 93, fast
   /// squat 115 / 104 / 83 (docs/benchmarks.md).
   double default_intermediate_tolerance = 1e-3;
+  /// sip::ExchangeSettings::tail_mu where exchange.tail_mu is empty: the rounds that start within
+  /// exchange.tail_violation of every model (the exchange's tail: a few rows, small violations) and
+  /// the tight re-solve are solved by monotone mu from this mu_init instead of the adaptive
+  /// strategy. Measured (setup + solve CPU, adaptive -> monotone 1e-9, taskset -c 1): HRP-2 squat
+  /// 2.57 -> 2.07 s, JVRC-1 2.97 -> 2.32 s, fast squat 2.05 -> 1.49 s, sway repair 17.8 -> 15.4 s,
+  /// objectives within 1.1e-7 relative (docs/benchmarks.md). Applying it to every warm round
+  /// instead: sway repair 60.7 s (rounds with violations ~1 crawl at small mu).
+  double default_tail_mu = 1e-9;
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
   /// How the families are held: continuous-min / continuous-critical through the exchange
   /// (exchange.rule), sampled / hull by fixed rows in one NLP (trajectory_formulation.hpp).
