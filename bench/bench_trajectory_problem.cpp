@@ -79,23 +79,40 @@ void BM_TrajNlp_Update(benchmark::State& state) {
   setCounters(state, setup->intervalCount());
 }
 
+/// The first exchange round's problem of a squat (one initial cut per slot of every family, plus
+/// the fixed rows and the costs), assembled at the first of points(): what both benchmarks below
+/// evaluate. Not movable: the subproblem refers to the evaluation and the families.
+struct FirstRound {
+  explicit FirstRound(std::shared_ptr<const TrajectorySetup> setup)
+      : evaluation(std::move(setup)), families(makeTrajectoryFamilies(evaluation)), xs(points(evaluation)) {
+    std::vector<const TrajectoryFamily*> views;
+    std::vector<std::size_t> slots;
+    for (const auto& f : families) views.push_back(f.get()), slots.push_back(f->slotCount());
+    sip::CutSet cuts(slots);
+    std::vector<sip::Cut> initial;
+    for (std::size_t f = 0; f < families.size(); ++f) {
+      families[f]->initialCuts(xs[0], initial);
+      for (std::size_t s = 0; s < initial.size(); ++s) cuts.add(f, s, initial[s], families[f]->halfWidth(s));
+    }
+    subproblem = std::make_unique<TrajectorySubproblem>(evaluation, std::move(views));
+    problem = &subproblem->assemble(cuts, xs[0]);
+  }
+  FirstRound(const FirstRound&) = delete;
+  FirstRound& operator=(const FirstRound&) = delete;
+
+  TrajectoryEvaluation evaluation;
+  std::vector<std::unique_ptr<TrajectoryFamily>> families;
+  std::vector<Eigen::VectorXd> xs;
+  std::unique_ptr<TrajectorySubproblem> subproblem;
+  nlp::Problem* problem = nullptr;
+};
+
 void BM_TrajNlp_RoundEvaluation(benchmark::State& state) {
   const auto setup = squat(robot(static_cast<int>(state.range(0))), static_cast<int>(state.range(1)),
                            static_cast<int>(state.range(2)));
-  TrajectoryEvaluation e(setup);
-  const auto families = makeTrajectoryFamilies(e);
-  std::vector<const TrajectoryFamily*> fam;
-  std::vector<std::size_t> slots;
-  for (const auto& f : families) fam.push_back(f.get()), slots.push_back(f->slotCount());
-  const auto xs = points(e);
-  sip::CutSet cuts(slots);
-  std::vector<sip::Cut> initial;
-  for (std::size_t f = 0; f < families.size(); ++f) {
-    families[f]->initialCuts(xs[0], initial);
-    for (std::size_t s = 0; s < initial.size(); ++s) cuts.add(f, s, initial[s], families[f]->halfWidth(s));
-  }
-  TrajectorySubproblem sub(e, fam);
-  nlp::Problem& problem = sub.assemble(cuts, xs[0]);
+  FirstRound round(setup);
+  nlp::Problem& problem = *round.problem;
+  const auto& xs = round.xs;
   Eigen::VectorXd g(problem.numConstraints()), jac(problem.jacobianNonZeros()), grad(problem.numVariables());
   std::size_t i = 0;
   double sink = 0.0;
@@ -117,21 +134,9 @@ void BM_TrajNlp_RoundEvaluation(benchmark::State& state) {
 void BM_TrajNlp_Hessian(benchmark::State& state) {
   const auto setup = squat(robot(static_cast<int>(state.range(0))), static_cast<int>(state.range(1)),
                            static_cast<int>(state.range(2)));
-  TrajectoryEvaluation e(setup);
-  const auto families = makeTrajectoryFamilies(e);
-  std::vector<const TrajectoryFamily*> fam;
-  std::vector<std::size_t> slots;
-  for (const auto& f : families) fam.push_back(f.get()), slots.push_back(f->slotCount());
-  const auto xs = points(e);
-  sip::CutSet cuts(slots);
-  std::vector<sip::Cut> initial;
-  for (std::size_t f = 0; f < families.size(); ++f) {
-    families[f]->initialCuts(xs[0], initial);
-    for (std::size_t s = 0; s < initial.size(); ++s) cuts.add(f, s, initial[s], families[f]->halfWidth(s));
-  }
-  TrajectorySubproblem sub(e, fam);
-  nlp::Problem& problem = sub.assemble(cuts, xs[0]);
-  problem.setVariables(xs[0]);
+  FirstRound round(setup);
+  nlp::Problem& problem = *round.problem;
+  problem.setVariables(round.xs[0]);
   const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
   Eigen::VectorXd h(problem.hessianNonZeros());
   for (auto _ : state) {
