@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <string>
 
+#include "contacto/core/cpu_time.hpp"
 #include "contacto/core/error.hpp"
 #include "contacto/forces/force_exchange.hpp"
 #include "contacto/forces/force_expansion.hpp"
@@ -20,13 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
-// CPU time of the calling thread [s].
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 bool isContinuous(ConstraintFormulation f) {
   return f == ConstraintFormulation::ContinuousMin || f == ConstraintFormulation::ContinuousCritical;
