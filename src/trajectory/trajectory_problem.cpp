@@ -32,6 +32,18 @@ constexpr int K = kTrajectoryOrder;
 constexpr int R = K + 1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// BLAS's symmetric rank-k update (Fortran interface; the runtime BLAS of IPOPT and MUMPS).
+extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+                       const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+
+/// upper(C) += A A^T, A = the leading m x k block of `a`, C = the leading m x m block of `c`.
+void rankUpdateUpper(const Eigen::MatrixXd& a, Eigen::Index m, Eigen::Index k, Eigen::MatrixXd& c) {
+  const int mm = static_cast<int>(m), kk = static_cast<int>(k), lda = static_cast<int>(a.rows()),
+            ldc = static_cast<int>(c.rows());
+  const double one = 1.0;
+  dsyrk_("U", "N", &mm, &kk, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
 double power(double x, int m) {
   double r = 1.0;
   for (int i = 0; i < m; ++i) r *= x;
@@ -783,14 +795,13 @@ class EffortCost final : public nlp::CostTerm {
     const Eigen::Index n = qc + fc + s.durationVariables();  // local columns: joint, force (, T)
     local_.resize(n);
     H_.resize(n, n);
-    G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
-    G2_.resize(n - qc, G_.cols());
+    const Eigen::Index outputs = 3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq;
     valid_.reserve(static_cast<std::size_t>(n));
-    C_.resize(n, nodes_.size() * s.nq);
+    C_.resize(n, nodes_.size() * outputs);
     Hc_.resize(n, n);
     support_.reserve(static_cast<std::size_t>(n));
-    group_mask_.reserve(static_cast<std::size_t>(s.nq));
-    group_of_.resize(static_cast<std::size_t>(s.nq));
+    group_mask_.reserve(static_cast<std::size_t>(outputs));
+    group_of_.resize(static_cast<std::size_t>(outputs));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(n);
@@ -829,6 +840,22 @@ class EffortCost final : public nlp::CostTerm {
       }
     }
   }
+  /// The integrands' outputs of interval i of `ev` (each force component, each weighted torque):
+  /// visit(output index, weight, jet of y, Jq, Jf, JT, first row) with the weight per unit dt (the
+  /// quadrature nodes are the caller's). Same outputs and order as forEachIntegrand at one node.
+  template <class Visit>
+  void forEachOutput(const TrajectoryEvaluation& ev, int i, Visit&& visit) const {
+    const TrajectorySetup& s = ev.setup();
+    const auto& kin = ev.kin(i);
+    const auto& F = ev.forces(i);
+    int o = 0;
+    if (force_factor_ > 0.0)
+      for (std::size_t p = 0; p < F.world.size(); ++p)
+        for (int a = 0; a < 3; ++a, ++o)
+          visit(o, force_factor_, F.world[p][a], F.world_q[p], F.world_f[p], F.world_T[p], a * R);
+    for (int c = 0; c < s.nq; ++c)
+      if (torque_weight_[c] > 0.0) visit(o++, torque_weight_[c], kin.torque[c], kin.torque_x, F.torque_f, kin.torque_T, c * R);
+  }
   double value() const override {
     double v = 0.0;
     forEachIntegrand([&](int, double, double w, double y, const Eigen::MatrixXd&, const Eigen::MatrixXd&,
@@ -866,20 +893,28 @@ class EffortCost final : public nlp::CostTerm {
         }
   }
   /// Gradient of interval i's part of the cost w.r.t. its local columns (joint, then force), from `ev`.
+  /// Per output y: sum_g 2 w_g y(sigma_g) dy(sigma_g)/dx = J^T c with c = sum_g 2 w_g y(sigma_g) pw(sigma_g)
+  /// (J: the output's rows of Taylor coefficients): one product with the Jacobian rows per output,
+  /// not one per quadrature node (measured, BM_TrajNlp_RoundEvaluation: docs/benchmarks.md).
   void localGradient(const TrajectoryEvaluation& ev, int i, Eigen::VectorXd& g) const {
     const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
     const bool freeT = e_.tColumn() >= 0;
-    const double T = ev.duration();
+    const double T = ev.duration(), h = ev.kin(i).basis.half_width, W = e_.setup().force_scale;
     g.setZero();
-    forEachIntegrand(ev, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                const Eigen::VectorXd& JT, Eigen::Index row0) {
-      Eigen::Matrix<double, R, 1> c;
-      double pw = 1.0;
-      for (int m = 0; m <= K; ++m, pw *= sig) c[m] = 2.0 * w * y * pw;
+    forEachOutput(ev, i, [&](int, double weight, const Jet<K>& y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                             const Eigen::VectorXd& JT, Eigen::Index row0) {
+      Eigen::Matrix<double, R, 1> c = Eigen::Matrix<double, R, 1>::Zero();
+      double tsum = 0.0;
+      for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
+        const double sig = h * nodes_[gi], w = weights_[gi] * h * T * weight, yv = y.eval(sig);
+        double pw = 1.0;
+        for (int m = 0; m <= K; ++m, pw *= sig) c[m] += 2.0 * w * yv * pw;
+        tsum += w * yv * yv / T;
+      }
       g.head(qc).noalias() += Jq.middleRows(row0, R).transpose() * c;
-      g.segment(qc, Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale);  // C_f in units of W
+      g.segment(qc, Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * W);  // C_f in units of W
       // d (w y^2) / dT with w proportional to T (dt = T ds): 2 w y y_T + w y^2 / T.
-      if (freeT) g[g.size() - 1] += c.dot(JT.segment(row0, R)) + w * y * y / T;
+      if (freeT) g[g.size() - 1] += c.dot(JT.segment(row0, R)) + tsum;
     });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
@@ -903,80 +938,58 @@ class EffortCost final : public nlp::CostTerm {
           M_.col(l) = (g1_ - g0_) / kStep;
         }
       }
-      // H = sum_g 2 w_g of g_g g_g^T = G G^T with the columns sqrt(2 w of) g_g: one symmetric
-      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve). The
-      // integrands without joint columns (the moving points' forces are f~ itself, FED eq. (11))
-      // go to a second update of the force (and T) block only: 48 of the 216 columns on the HRP-2
-      // squat, which the full n x n update spent ~22 % of its flops on.
-      Eigen::Index k = 0, k2 = 0;
-      const double of = std::max(objective_factor, 0.0);
-      const bool freeT = e_.tColumn() >= 0;
-      const double T = e_.duration();
-      const Eigen::MatrixXd& torque_x = e_.kin(i).torque_x;
-      forEachIntegrand(e_, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                  const Eigen::VectorXd& JT, Eigen::Index row0) {
-        if (&Jq == &torque_x) return;  // the torques below, grouped by the joints they depend on
-        Eigen::Matrix<double, R, 1> pw;
-        pw[0] = 1.0;
-        for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
-        const double c = std::sqrt(2.0 * w * of);
-        const bool joints = !Jq.middleRows(row0, R).isZero(0.0);
-        Eigen::Ref<Eigen::VectorXd> col = joints ? Eigen::Ref<Eigen::VectorXd>(G_.col(k).tail(G_.rows() - qc))
-                                                 : Eigen::Ref<Eigen::VectorXd>(G2_.col(k2));
-        if (joints) G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
-        col.head(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
-        // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
-        if (freeT) col[col.size() - 1] = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
-        ++(joints ? k : k2);
-      });
-      H_.setZero();
-      if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
-      if (k2 > 0) H_.bottomRightCorner(G2_.rows(), G2_.rows()).selfadjointView<Eigen::Lower>().rankUpdate(G2_.leftCols(k2));
-      torqueHessian(i, of, qc);
+      outputHessian(i, std::max(objective_factor, 0.0), qc);
       // The interval's columns that are variables, once (not per entry: qColumn was 2.5 % of the solve).
       valid_.clear();
       for (Eigen::Index a = 0; a < local_.size(); ++a)
         if (localColumn(i, a) >= 0) valid_.push_back(a);
-      for (std::size_t ia = 0; ia < valid_.size(); ++ia)
-        for (std::size_t ib = 0; ib <= ia; ++ib) {
-          const Eigen::Index a = valid_[ia], b = valid_[ib];
-          if (probe_ && b < qc)
-            values[n++] = objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b));
-          else
-            values[n++] = H_(a, b);
-        }
+      // H_ holds the upper triangle: entry (a, b), a >= b, is H_(b, a), read down column a.
+      for (std::size_t ia = 0; ia < valid_.size(); ++ia) {
+        const Eigen::Index a = valid_[ia];
+        const double* col = H_.data() + a * H_.rows();
+        if (probe_)
+          for (std::size_t ib = 0; ib <= ia; ++ib) {
+            const Eigen::Index b = valid_[ib];
+            values[n++] = b < qc ? objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b)) : col[b];
+          }
+        else
+          for (std::size_t ib = 0; ib <= ia; ++ib) values[n++] = col[valid_[ib]];
+      }
     }
   }
 
  private:
-  /// The torque integrands' Gauss–Newton terms added to H_. The torque of joint c depends only on
-  /// the joints on its path to the root body and beyond it (jointTorques' backward pass): on the
-  /// HRP-2 squat an arm's torque has half the joint columns. Torques with the same joint support
-  /// share one rank-k update on those columns (and the force and T columns), scattered into H_.
-  void torqueHessian(int i, double of, Eigen::Index qc) const {
+  /// The Gauss–Newton block of interval i into H_ (upper triangle): H = sum over outputs y and
+  /// quadrature nodes g of 2 w_g of d(y_g)/dx d(y_g)/dx^T = C C^T with the columns
+  /// sqrt(2 w_g of) d(y_g)/dx. An output depends only on some joints (a torque on the joints of its
+  /// path to the root body and beyond it, jointTorques' backward pass; the root points' forces on
+  /// the legs' joints; the moving points' forces on f~ alone, FED eq. (11)): outputs with the same
+  /// joint support share one symmetric rank-k update on those columns and every force (and T)
+  /// column, scattered into H_ (measured on the HRP-2 squat: docs/benchmarks.md).
+  void outputHessian(int i, double of, Eigen::Index qc) const {
     const TrajectorySetup& s = e_.setup();
-    const auto& kin = e_.kin(i);
-    const auto& F = e_.forces(i);
     const int nq = s.nq;
     const Eigen::Index n = H_.rows();
     const bool freeT = e_.tColumn() >= 0;
-    const double T = e_.duration(), h = kin.basis.half_width;
-    // Joint support of each torque (bit j: a column of joint j is nonzero in its Jacobian rows).
+    const double T = e_.duration(), h = e_.kin(i).basis.half_width, W = s.force_scale;
+    // Joint support of each output (bit j: a column of joint j is nonzero in its Jacobian rows).
     group_mask_.clear();
-    for (int c = 0; c < nq; ++c) {
-      group_of_[static_cast<std::size_t>(c)] = -1;
-      if (!(torque_weight_[c] > 0.0)) continue;
+    forEachOutput(e_, i, [&](int o, double, const Jet<K>&, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd&,
+                             const Eigen::VectorXd&, Eigen::Index row0) {
       std::uint64_t mask = ~std::uint64_t{0};  // more than 64 coordinates: one group, every column
       if (nq <= 64) {
         mask = 0;
-        for (Eigen::Index col = 0; col < qc; ++col)
-          if (!kin.torque_x.block(c * R, col, R, 1).isZero(0.0)) mask |= std::uint64_t{1} << (col % nq);
+        for (Eigen::Index col = 0; col < qc; ++col) {
+          const std::uint64_t bit = std::uint64_t{1} << (col % nq);
+          if (!(mask & bit) && !Jq.block(row0, col, R, 1).isZero(0.0)) mask |= bit;
+        }
       }
       int g = 0;
       while (g < static_cast<int>(group_mask_.size()) && group_mask_[static_cast<std::size_t>(g)] != mask) ++g;
       if (g == static_cast<int>(group_mask_.size())) group_mask_.push_back(mask);
-      group_of_[static_cast<std::size_t>(c)] = g;
-    }
+      group_of_[static_cast<std::size_t>(o)] = g;
+    });
+    H_.setZero();
     for (std::size_t g = 0; g < group_mask_.size(); ++g) {
       support_.clear();  // local rows of the group: its joints' columns, then every force (and T) column
       for (Eigen::Index col = 0; col < qc; ++col)
@@ -984,30 +997,37 @@ class EffortCost final : public nlp::CostTerm {
       for (Eigen::Index col = qc; col < n; ++col) support_.push_back(col);
       const Eigen::Index m = static_cast<Eigen::Index>(support_.size()), nqs = m - (n - qc);
       Eigen::Index k = 0;
-      for (int c = 0; c < nq; ++c) {
-        if (group_of_[static_cast<std::size_t>(c)] != static_cast<int>(g)) continue;
+      forEachOutput(e_, i, [&](int o, double weight, const Jet<K>& y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                               const Eigen::VectorXd& JT, Eigen::Index row0) {
+        if (group_of_[static_cast<std::size_t>(o)] != static_cast<int>(g)) return;
         for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
-          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * torque_weight_[c];
+          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * weight;
           Eigen::Matrix<double, R, 1> pw;
           pw[0] = 1.0;
           for (int mm = 1; mm <= K; ++mm) pw[mm] = pw[mm - 1] * sig;
           const double cf = std::sqrt(2.0 * w * of);
           const Eigen::Matrix<double, R, 1> cp = cf * pw;
+          double* Ck = C_.col(k).data();
           for (Eigen::Index r = 0; r < nqs; ++r)
-            C_(r, k) = kin.torque_x.block(c * R, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
-          C_.col(k).segment(nqs, F.torque_f.cols()).noalias() =
-              F.torque_f.middleRows(c * R, R).transpose() * (cp * s.force_scale);
-          if (freeT) C_(m - 1, k) = cf * (pw.dot(kin.torque_T.segment(c * R, R)) + 0.5 * kin.torque[c].eval(sig) / T);
+            Ck[r] = Jq.block(row0, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
+          C_.col(k).segment(nqs, Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (cp * W);
+          // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
+          if (freeT) Ck[m - 1] = cf * (pw.dot(JT.segment(row0, R)) + 0.5 * y.eval(sig) / T);
           ++k;
         }
+      });
+      if (k == 0) continue;  // w_f = w_tau = 0
+      if (m == n) {  // every column: straight into H_
+        rankUpdateUpper(C_, m, k, H_);
+        continue;
       }
-      if (k == 0) continue;
-      auto Hc = Hc_.topLeftCorner(m, m);
-      Hc.setZero();
-      Hc.selfadjointView<Eigen::Lower>().rankUpdate(C_.topLeftCorner(m, k));
-      for (Eigen::Index a = 0; a < m; ++a)
-        for (Eigen::Index b = 0; b <= a; ++b)
-          H_(support_[static_cast<std::size_t>(a)], support_[static_cast<std::size_t>(b)]) += Hc(a, b);
+      Hc_.topLeftCorner(m, m).setZero();
+      rankUpdateUpper(C_, m, k, Hc_);
+      for (Eigen::Index b = 0; b < m; ++b) {
+        double* Hb = H_.data() + support_[static_cast<std::size_t>(b)] * n;
+        const double* Hcb = Hc_.data() + b * Hc_.rows();
+        for (Eigen::Index a = 0; a <= b; ++a) Hb[support_[static_cast<std::size_t>(a)]] += Hcb[a];
+      }
     }
   }
 
@@ -1018,12 +1038,12 @@ class EffortCost final : public nlp::CostTerm {
   Eigen::VectorXd nodes_, weights_, torque_weight_;
   double force_factor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
-  mutable Eigen::MatrixXd H_, G_, G2_;  // scratch
+  mutable Eigen::MatrixXd H_;  // scratch: the interval's block (upper triangle)
   mutable std::vector<Eigen::Index> valid_;  // scratch: local columns that are variables
-  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one torque group's columns and its block
+  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one group's columns and its block
   mutable std::vector<Eigen::Index> support_; // scratch: the group's local rows
   mutable std::vector<std::uint64_t> group_mask_;  // scratch: joint support of each group
-  mutable std::vector<int> group_of_;              // scratch: group of each joint's torque (-1: none)
+  mutable std::vector<int> group_of_;              // scratch: group of each output (forEachOutput order)
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
