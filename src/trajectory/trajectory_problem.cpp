@@ -174,10 +174,15 @@ TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup
 }
 
 void TrajectoryEvaluation::link(const nlp::VariableLayout& vars) {
-  q_offset_ = vars.block("C_q").offset;
-  f_offset_ = vars.block("C_f").offset;
-  t_offset_ = setup_->settings.duration_free ? vars.block("T").offset : -1;
-  last_x_.resize(0);  // the next update recomputes (offsets may have moved)
+  const Eigen::Index q = vars.block("C_q").offset, f = vars.block("C_f").offset,
+                     t = setup_->settings.duration_free ? vars.block("T").offset : -1;
+  // Moved offsets: the next update recomputes. Same offsets (every exchange round's problem): the
+  // models at last_x_ stay valid, and the round's first evaluation, at the previous round's
+  // solution, is a cache hit.
+  if (q != q_offset_ || f != f_offset_ || t != t_offset_) last_x_.resize(0);
+  q_offset_ = q;
+  f_offset_ = f;
+  t_offset_ = t;
 }
 
 Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
@@ -366,44 +371,49 @@ void TrajectoryFamily::rowValue(const Slot& slot, const sip::Cut& cut, double& v
 void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                                    Eigen::Ref<Eigen::VectorXd> gf) const {
   const Form f = form(slot, cut);
-  gq.setZero();
-  gf.setZero();
   double pw[R];
   for (int m = 0; m <= K; ++m) pw[m] = power(cut.tau, m);
   const TrajectoryEvaluation::Kin& kin = evaluation_.kin(slot.interval);
   const TrajectoryEvaluation::Forces& F = evaluation_.forces(slot.interval);
   const TrajectorySetup& st = evaluation_.setup();  // C_f is in units of W
-  for (int a = 0; a < f.components; ++a) {
-    const double w = f.scale * f.weights[a];
-    if (w == 0.0) continue;
-    for (int m = 0; m <= K; ++m) {
-      const double c = w * pw[m];
-      switch (kind_) {
-        case TrajectoryFamilyKind::Friction: {
-          const auto p = static_cast<std::size_t>(slot.item);
-          gq += c * F.local_q[p].row(a * R + m).transpose();
-          gf += (c * st.force_scale) * F.local_f[p].row(a * R + m).transpose();
-          break;
-        }
-        case TrajectoryFamilyKind::Torque:
-          gq += c * kin.torque_x.row(slot.item * R + m).transpose();
-          gf += (c * st.force_scale) * F.torque_f.row(slot.item * R + m).transpose();
-          break;
-        case TrajectoryFamilyKind::Drift: {
-          const int h = slot.item / 3, ax = slot.item % 3;
-          const auto p = static_cast<std::size_t>(evaluation_.setup().held_points[static_cast<std::size_t>(h)]);
-          gq += c * kin.points_x[p].row(ax * R + m).transpose();
-          break;
-        }
-        case TrajectoryFamilyKind::Position:
-        case TrajectoryFamilyKind::Velocity: {
-          const int j = kind_ == TrajectoryFamilyKind::Position ? m : m + 1;
-          const double factor = kind_ == TrajectoryFamilyKind::Position ? 1.0 : m + 1.0;
-          const int nq = st.nq;
-          for (int k = 0; k < kin.basis.coefficients.cols(); ++k) gq[k * nq + slot.item] += c * factor * kin.basis.coefficients(j, k);
-          break;
-        }
+  // The row is v . (the quantity's Taylor coefficient rows) with v[a R + m] = scale w_a tau^m: one
+  // transposed product with the Jacobian rows (contiguous down each column), not a row-by-row sum.
+  Eigen::Matrix<double, 3 * R, 1> v;
+  for (int a = 0; a < f.components; ++a)
+    for (int m = 0; m <= K; ++m) v[a * R + m] = f.scale * f.weights[a] * pw[m];
+  const auto vr = v.head(f.components * R);
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction: {
+      const auto p = static_cast<std::size_t>(slot.item);
+      gq.noalias() = F.local_q[p].transpose() * vr;
+      gf.noalias() = F.local_f[p].transpose() * (st.force_scale * vr);
+      return;
+    }
+    case TrajectoryFamilyKind::Torque:
+      gq.noalias() = kin.torque_x.middleRows(slot.item * R, R).transpose() * vr;
+      gf.noalias() = F.torque_f.middleRows(slot.item * R, R).transpose() * (st.force_scale * vr);
+      return;
+    case TrajectoryFamilyKind::Drift: {
+      const int h = slot.item / 3, ax = slot.item % 3;
+      const auto p = static_cast<std::size_t>(st.held_points[static_cast<std::size_t>(h)]);
+      gq.noalias() = kin.points_x[p].middleRows(ax * R, R).transpose() * vr;
+      gf.setZero();
+      return;
+    }
+    case TrajectoryFamilyKind::Position:
+    case TrajectoryFamilyKind::Velocity: {
+      gq.setZero();
+      gf.setZero();
+      const bool position = kind_ == TrajectoryFamilyKind::Position;
+      const int nq = st.nq;
+      for (int m = 0; m <= K; ++m) {
+        const double c = vr[m];
+        if (c == 0.0) continue;
+        const int j = position ? m : m + 1;
+        const double factor = position ? 1.0 : m + 1.0;
+        for (int k = 0; k < kin.basis.coefficients.cols(); ++k) gq[k * nq + slot.item] += c * factor * kin.basis.coefficients(j, k);
       }
+      return;
     }
   }
 }
@@ -548,9 +558,19 @@ class CutRows final : public nlp::ConstraintSet {
     e_.link(vars);
     if (probe_) probe_->link(vars);
   }
-  bool usesColumn(const Row& row, Eigen::Index local) const {
-    return e_.qColumn(row.slot.interval, static_cast<int>(local)) >= 0 &&
-           row.family->usesJointColumn(row.slot, static_cast<int>(local));
+  /// visit(local) for the row's joint columns, ascending: the local columns of the control points
+  /// that are variables (those from kFixedFront on: a tail of the interval's columns), every one or
+  /// (joint limits, TrajectoryFamily::usesJointColumn) its joint's only.
+  template <class Visit>
+  void forEachUsedColumn(const Row& row, Visit&& visit) const {
+    const int nq = e_.setup().nq;
+    const Eigen::Index first = std::max(0, TrajectorySetup::kFixedFront - e_.kin(row.slot.interval).basis.first) *
+                               static_cast<Eigen::Index>(nq);
+    if (row.family->linear()) {
+      for (Eigen::Index c = first + row.slot.item; c < gq_.size(); c += nq) visit(c);
+    } else {
+      for (Eigen::Index c = first; c < gq_.size(); ++c) visit(c);
+    }
   }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -559,8 +579,7 @@ class CutRows final : public nlp::ConstraintSet {
   void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       const int i = rows_[r].slot.interval;
-      for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (usesColumn(rows_[r], c)) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
+      forEachUsedColumn(rows_[r], [&](Eigen::Index c) { pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c))); });
       if (rows_[r].family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
       if (rows_[r].family->dependsOnDuration()) pattern.add(static_cast<Eigen::Index>(r), e_.tColumn());
@@ -570,8 +589,7 @@ class CutRows final : public nlp::ConstraintSet {
     Eigen::Index n = 0;
     for (const Row& row : rows_) {
       row.family->rowGradient(row.slot, row.cut, gq_, gf_);
-      for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (usesColumn(row, c)) values[n++] = gq_[c];
+      forEachUsedColumn(row, [&](Eigen::Index c) { values[n++] = gq_[c]; });
       if (row.family->dependsOnForces())
         for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
       if (row.family->dependsOnDuration()) values[n++] = row.family->rowDurationDerivative(row.slot, row.cut);

@@ -209,6 +209,7 @@ class TrajectoryEvaluation {
 
   const TrajectorySetup& setup() const { return *setup_; }
   /// Offsets of C_q, C_f (and T) in x (from the layout: the components call it in linkWithVariables).
+  /// The current models stay (update at the same x is a cache hit) unless an offset moved.
   void link(const nlp::VariableLayout& vars);
   /// T of the current models (x's T column when free, else settings.duration).
   double duration() const { return duration_; }
