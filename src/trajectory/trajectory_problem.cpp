@@ -277,6 +277,75 @@ TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluati
         break;
     }
   }
+  buildSupports();
+}
+
+namespace {
+/// Coordinates on the path from the root body to contact point p's body (ascending).
+std::vector<int> pathCoordinates(const TrajectorySetup& s, const TrajectoryEvaluation::Kin& kin, std::size_t p) {
+  std::vector<int> c;
+  const int step = kin.partials.point_step[p];
+  if (step >= 0)
+    for (int n : kin.partials.path_steps[static_cast<std::size_t>(step)])
+      c.push_back(s.root.steps()[static_cast<std::size_t>(n)].coordinate);
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  return c;
+}
+}  // namespace
+
+void TrajectoryFamily::buildSupports() {
+  const TrajectorySetup& s = evaluation_.setup();
+  const TrajectoryEvaluation::Kin& kin = evaluation_.kin(0);  // the tree's structure: every interval's
+  const int nq = s.nq, D = s.contacts.reduced_dimension, kf = s.contacts.root_points, n2 = 3 * kf - 6;
+  const int fc = (s.settings.force_degree + 1) * D;
+  std::vector<int> every(static_cast<std::size_t>(nq)), everyForce(static_cast<std::size_t>(fc));
+  for (int c = 0; c < nq; ++c) every[static_cast<std::size_t>(c)] = c;
+  for (int c = 0; c < fc; ++c) everyForce[static_cast<std::size_t>(c)] = c;
+  // The local force columns of moving point j's f~ components (kk D + n2 + 3 j + a).
+  auto movingForceColumns = [&](int j, std::vector<int>& out) {
+    for (int kk = 0; kk <= s.settings.force_degree; ++kk)
+      for (int a = 0; a < 3; ++a) out.push_back(kk * D + n2 + 3 * j + a);
+  };
+  const int points = static_cast<int>(s.contacts.points.size());
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction:
+      for (int p = 0; p < points; ++p) {
+        if (p < kf) {
+          joint_support_.push_back(every);
+          force_support_.push_back(everyForce);
+        } else {
+          joint_support_.push_back(pathCoordinates(s, kin, static_cast<std::size_t>(p)));
+          force_support_.emplace_back();
+          movingForceColumns(p - kf, force_support_.back());
+        }
+      }
+      break;
+    case TrajectoryFamilyKind::Torque:
+      joint_support_.assign(static_cast<std::size_t>(nq), {});
+      force_support_.assign(static_cast<std::size_t>(nq), {});
+      for (const auto& [i, j] : kin.partials.torque_pairs) joint_support_[static_cast<std::size_t>(i)].push_back(j);
+      for (int j = 0; j < points - kf; ++j)  // d tau_i / d f_j = -(J_j^T)_i: coordinate i on point j's path
+        for (int c : pathCoordinates(s, kin, static_cast<std::size_t>(kf + j)))
+          movingForceColumns(j, force_support_[static_cast<std::size_t>(c)]);
+      break;
+    case TrajectoryFamilyKind::Drift:
+      for (int h = 0; h < static_cast<int>(s.held_points.size()); ++h)
+        for (int a = 0; a < 3; ++a) {
+          joint_support_.push_back(pathCoordinates(s, kin, static_cast<std::size_t>(s.held_points[static_cast<std::size_t>(h)])));
+          force_support_.emplace_back();
+        }
+      break;
+    case TrajectoryFamilyKind::Position:
+    case TrajectoryFamilyKind::Velocity:
+      for (int c = 0; c < nq; ++c) joint_support_.push_back({c}), force_support_.emplace_back();
+      break;
+  }
+  for (auto* list : {&joint_support_, &force_support_})
+    for (auto& v : *list) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    }
 }
 
 std::string_view TrajectoryFamily::name() const {
@@ -558,19 +627,16 @@ class CutRows final : public nlp::ConstraintSet {
     e_.link(vars);
     if (probe_) probe_->link(vars);
   }
-  /// visit(local) for the row's joint columns, ascending: the local columns of the control points
-  /// that are variables (those from kFixedFront on: a tail of the interval's columns), every one or
-  /// (joint limits, TrajectoryFamily::usesJointColumn) its joint's only.
+  /// visit(local) for the row's joint columns, ascending: the columns k nq + c of the control
+  /// points that are variables (from kFixedFront on) and the coordinates of the row's structural
+  /// support (TrajectoryFamily::jointSupport: the others are zero at every x).
   template <class Visit>
   void forEachUsedColumn(const Row& row, Visit&& visit) const {
     const int nq = e_.setup().nq;
-    const Eigen::Index first = std::max(0, TrajectorySetup::kFixedFront - e_.kin(row.slot.interval).basis.first) *
-                               static_cast<Eigen::Index>(nq);
-    if (row.family->linear()) {
-      for (Eigen::Index c = first + row.slot.item; c < gq_.size(); c += nq) visit(c);
-    } else {
-      for (Eigen::Index c = first; c < gq_.size(); ++c) visit(c);
-    }
+    const std::vector<int>& support = row.family->jointSupport(row.slot);
+    for (int k = std::max(0, TrajectorySetup::kFixedFront - e_.kin(row.slot.interval).basis.first);
+         static_cast<Eigen::Index>(k) * nq < gq_.size(); ++k)
+      for (int c : support) visit(static_cast<Eigen::Index>(k) * nq + c);
   }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -581,7 +647,7 @@ class CutRows final : public nlp::ConstraintSet {
       const int i = rows_[r].slot.interval;
       forEachUsedColumn(rows_[r], [&](Eigen::Index c) { pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c))); });
       if (rows_[r].family->dependsOnForces())
-        for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
+        for (int c : rows_[r].family->forceSupport(rows_[r].slot)) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, c));
       if (rows_[r].family->dependsOnDuration()) pattern.add(static_cast<Eigen::Index>(r), e_.tColumn());
     }
   }
@@ -591,7 +657,7 @@ class CutRows final : public nlp::ConstraintSet {
       row.family->rowGradient(row.slot, row.cut, gq_, gf_);
       forEachUsedColumn(row, [&](Eigen::Index c) { values[n++] = gq_[c]; });
       if (row.family->dependsOnForces())
-        for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
+        for (int c : row.family->forceSupport(row.slot)) values[n++] = gf_[c];
       if (row.family->dependsOnDuration()) values[n++] = row.family->rowDurationDerivative(row.slot, row.cut);
     }
   }

@@ -296,6 +296,16 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   bool usesJointColumn(const Slot& slot, int local) const {
     return !linear() || local % evaluation_.setup().nq == slot.item;
   }
+  /// The coordinates c whose control points' columns (k nq + c) a row of `slot` can depend on, from
+  /// the kinematic tree (ascending): a moving contact point's friction and a held point's drift the
+  /// coordinates on its path from the root body, a torque the coordinates its derivative pairs with
+  /// (DynamicsDerivatives::torque_pairs), a joint limit its joint; every coordinate for the root
+  /// points' friction (through Newton–Euler). A subset of usesJointColumn's columns.
+  const std::vector<int>& jointSupport(const Slot& slot) const { return joint_support_[static_cast<std::size_t>(slot.item)]; }
+  /// The local force columns a row of `slot` can depend on (ascending; empty unless dependsOnForces):
+  /// a moving point's friction its own f~ components, a torque those of the moving points beyond
+  /// its joint, the root points' friction every column.
+  const std::vector<int>& forceSupport(const Slot& slot) const { return force_support_[static_cast<std::size_t>(slot.item)]; }
 
  private:
   struct Form {
@@ -309,10 +319,12 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// Scaled margin polynomial of a linear form (coefficients in tau, K + 1).
   void marginPolynomial(const Slot& slot, const sip::Cut& cut, double* c) const;
   void scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const;
+  void buildSupports();
 
   TrajectoryFamilyKind kind_;
   TrajectoryEvaluation& evaluation_;
   std::vector<Slot> slots_;
+  std::vector<std::vector<int>> joint_support_, force_support_;  // by slot item
 };
 
 /// The finite NLP of one exchange round: the cut rows of every family in CutSet order, then the
