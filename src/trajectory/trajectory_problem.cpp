@@ -487,42 +487,6 @@ void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen:
   }
 }
 
-void TrajectoryFamily::rowGradientAt(const Slot& slot, const sip::Cut& cut, std::span<const Eigen::Index> qcols, double* gq,
-                                     std::span<const int> fcols, double* gf) const {
-  if (linear()) throw LogicError("TrajectoryFamily::rowGradientAt: joint-limit rows use rowGradient");
-  const Form f = form(slot, cut);
-  const TrajectoryEvaluation::Kin& kin = evaluation_.kin(slot.interval);
-  const TrajectoryEvaluation::Forces& F = evaluation_.forces(slot.interval);
-  const TrajectorySetup& st = evaluation_.setup();
-  Eigen::Matrix<double, 3 * R, 1> v;  // as in rowGradient: v[a R + m] = scale w_a tau^m
-  double pw = 1.0;
-  for (int m = 0; m <= K; ++m, pw *= cut.tau)
-    for (int a = 0; a < f.components; ++a) v[a * R + m] = f.scale * f.weights[a] * pw;
-  const Eigen::Index rows = f.components * R;
-  const auto vr = v.head(rows);
-  const Eigen::MatrixXd* Jq = nullptr;
-  const Eigen::MatrixXd* Jf = nullptr;
-  Eigen::Index row0 = 0;
-  switch (kind_) {
-    case TrajectoryFamilyKind::Friction:
-      Jq = &F.local_q[static_cast<std::size_t>(slot.item)];
-      Jf = &F.local_f[static_cast<std::size_t>(slot.item)];
-      break;
-    case TrajectoryFamilyKind::Torque:
-      Jq = &kin.torque_x, Jf = &F.torque_f, row0 = static_cast<Eigen::Index>(slot.item) * R;
-      break;
-    case TrajectoryFamilyKind::Drift: {
-      const int h = slot.item / 3;
-      Jq = &kin.points_x[static_cast<std::size_t>(st.held_points[static_cast<std::size_t>(h)])];
-      row0 = static_cast<Eigen::Index>(slot.item % 3) * R;
-      break;
-    }
-    default: break;
-  }
-  for (std::size_t i = 0; i < qcols.size(); ++i) gq[i] = Jq->block(row0, qcols[i], rows, 1).col(0).dot(vr);
-  for (std::size_t i = 0; i < fcols.size(); ++i) gf[i] = st.force_scale * Jf->block(row0, fcols[i], rows, 1).col(0).dot(vr);
-}
-
 void TrajectoryFamily::initialCuts(const Eigen::VectorXd& x, std::vector<sip::Cut>& cuts) const {
   evaluation_.update(x);
   cuts.clear();
@@ -647,7 +611,6 @@ class CutRows final : public nlp::ConstraintSet {
     const int qc = (s.settings.joint_degree + 1) * s.nq, fc = (s.settings.force_degree + 1) * s.contacts.reduced_dimension;
     gq_.resize(qc);
     gf_.resize(fc);
-    columns_.reserve(static_cast<std::size_t>(qc));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       for (auto kind : {TrajectoryFamilyKind::Friction, TrajectoryFamilyKind::Torque, TrajectoryFamilyKind::Drift,
@@ -691,17 +654,10 @@ class CutRows final : public nlp::ConstraintSet {
   void jacobianValues(Eigen::Ref<Eigen::VectorXd> values) const override {
     Eigen::Index n = 0;
     for (const Row& row : rows_) {
-      if (row.family->linear()) {
-        row.family->rowGradient(row.slot, row.cut, gq_, gf_);
-        forEachUsedColumn(row, [&](Eigen::Index c) { values[n++] = gq_[c]; });
-      } else {  // the support's columns only (rowGradientAt)
-        columns_.clear();
-        forEachUsedColumn(row, [&](Eigen::Index c) { columns_.push_back(c); });
-        const std::vector<int>& fcols = row.family->dependsOnForces() ? row.family->forceSupport(row.slot) : no_columns_;
-        const auto nqv = static_cast<Eigen::Index>(columns_.size());
-        row.family->rowGradientAt(row.slot, row.cut, columns_, values.data() + n, fcols, values.data() + n + nqv);
-        n += nqv + static_cast<Eigen::Index>(fcols.size());
-      }
+      row.family->rowGradient(row.slot, row.cut, gq_, gf_);
+      forEachUsedColumn(row, [&](Eigen::Index c) { values[n++] = gq_[c]; });
+      if (row.family->dependsOnForces())
+        for (int c : row.family->forceSupport(row.slot)) values[n++] = gf_[c];
       if (row.family->dependsOnDuration()) values[n++] = row.family->rowDurationDerivative(row.slot, row.cut);
     }
   }
@@ -774,8 +730,6 @@ class CutRows final : public nlp::ConstraintSet {
   TrajectoryEvaluation& e_;
   std::vector<Row> rows_;
   mutable Eigen::VectorXd gq_, gf_;  // scratch
-  mutable std::vector<Eigen::Index> columns_;  // scratch: a row's local joint columns
-  const std::vector<int> no_columns_;
   // Constraint curvature by differences (ExactByDifferences only).
   std::unique_ptr<TrajectoryEvaluation> probe_;
   std::vector<std::unique_ptr<TrajectoryFamily>> probe_families_;  // by TrajectoryFamilyKind

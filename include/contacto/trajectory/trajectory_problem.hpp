@@ -39,7 +39,6 @@
 /// C_f is in units of W so that both blocks are O(1).
 #include <memory>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -283,11 +282,6 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// Value and gradient w.r.t. the interval's local columns (joint: q_columns, force: f_columns).
   void rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                    Eigen::Ref<Eigen::VectorXd> gf) const;
-  /// The same gradient at the listed local columns only, into gq[0..qcols) and gf[0..fcols) (the
-  /// cut rows' Jacobian values on their structural support: a moving point's friction row needs 72
-  /// of the 180 joint columns on HRP-2). Not for the joint limits (their rows: rowGradient).
-  void rowGradientAt(const Slot& slot, const sip::Cut& cut, std::span<const Eigen::Index> qcols, double* gq,
-                     std::span<const int> fcols, double* gf) const;
   /// d row / d T at fixed C_q, C_f (free_duration.cpp): friction and torque through the inertial
   /// terms (homogeneous of degree -2 in T), the velocity limits through 1 / T; 0 for the others.
   double rowDurationDerivative(const Slot& slot, const sip::Cut& cut) const;
