@@ -1073,7 +1073,7 @@ class EffortCost final : public nlp::CostTerm {
       if (g == static_cast<int>(group_mask_.size())) group_mask_.push_back(mask);
       group_of_[static_cast<std::size_t>(o)] = g;
     });
-    H_.setZero();
+    for (Eigen::Index a = 0; a < n; ++a) H_.col(a).head(a + 1).setZero();  // the upper triangle: all that is read
     for (std::size_t g = 0; g < group_mask_.size(); ++g) {
       support_.clear();  // local rows of the group: its joints' columns, then every force (and T) column
       for (Eigen::Index col = 0; col < qc; ++col)
