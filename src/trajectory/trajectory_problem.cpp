@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -32,16 +33,18 @@ constexpr int K = kTrajectoryOrder;
 constexpr int R = K + 1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// BLAS's symmetric rank-k update (Fortran interface; the runtime BLAS of IPOPT and MUMPS).
+// BLAS's symmetric rank-k update (Fortran interface; the runtime BLAS of IPOPT and MUMPS), with the
+// hidden lengths of its two character arguments that gfortran-built BLAS expect.
 extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
-                       const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+                       const double* a, const int* lda, const double* beta, double* c, const int* ldc,
+                       std::size_t uplo_len, std::size_t trans_len);
 
 /// upper(C) += A A^T, A = the leading m x k block of `a`, C = the leading m x m block of `c`.
 void rankUpdateUpper(const Eigen::MatrixXd& a, Eigen::Index m, Eigen::Index k, Eigen::MatrixXd& c) {
   const int mm = static_cast<int>(m), kk = static_cast<int>(k), lda = static_cast<int>(a.rows()),
             ldc = static_cast<int>(c.rows());
   const double one = 1.0;
-  dsyrk_("U", "N", &mm, &kk, &one, a.data(), &lda, &one, c.data(), &ldc);
+  dsyrk_("U", "N", &mm, &kk, &one, a.data(), &lda, &one, c.data(), &ldc, 1, 1);
 }
 
 double power(double x, int m) {
