@@ -971,13 +971,32 @@ class EffortCost final : public nlp::CostTerm {
     return l < qc ? e_.qColumn(i, static_cast<int>(l)) : e_.fColumn(i, static_cast<int>(l - qc));
   }
   void hessianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
-    for (int i = 0; i < e_.setup().intervalCount(); ++i)
-      for (Eigen::Index a = 0; a < local_.size(); ++a)
+    // Each interval's global columns once, not localColumn per entry pair, and the entries
+    // reserved: this structure, rebuilt every round, was half of a round's assembly (perf, HRP-2 squat).
+    const int intervals = e_.setup().intervalCount();
+    std::vector<Eigen::Index> global(static_cast<std::size_t>(intervals) * static_cast<std::size_t>(local_.size()));
+    std::size_t total = 0;
+    for (int i = 0; i < intervals; ++i) {
+      std::size_t valid = 0;
+      for (Eigen::Index a = 0; a < local_.size(); ++a) {
+        const Eigen::Index g = localColumn(i, a);
+        global[static_cast<std::size_t>(i) * static_cast<std::size_t>(local_.size()) + static_cast<std::size_t>(a)] = g;
+        if (g >= 0) ++valid;
+      }
+      total += valid * (valid + 1) / 2;
+    }
+    pattern.reserve(pattern.size() + total);
+    for (int i = 0; i < intervals; ++i) {
+      const Eigen::Index* col = global.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(local_.size());
+      for (Eigen::Index a = 0; a < local_.size(); ++a) {
+        const Eigen::Index ga = col[a];
+        if (ga < 0) continue;
         for (Eigen::Index b = 0; b <= a; ++b) {
-          const Eigen::Index ga = localColumn(i, a), gb = localColumn(i, b);
-          if (ga < 0 || gb < 0) continue;
-          pattern.add(std::max(ga, gb), std::min(ga, gb));
+          const Eigen::Index gb = col[b];
+          if (gb >= 0) pattern.add(std::max(ga, gb), std::min(ga, gb));
         }
+      }
+    }
   }
   /// Gradient of interval i's part of the cost w.r.t. its local columns (joint, then force), from `ev`.
   /// Per output y: sum_g 2 w_g y(sigma_g) dy(sigma_g)/dx = J^T c with c = sum_g 2 w_g y(sigma_g) pw(sigma_g)
