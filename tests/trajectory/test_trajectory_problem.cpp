@@ -107,11 +107,6 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
     s.default_tail_mu = bad;
     expectError(s, "default_tail_mu");
   }
-  for (const double bad : {0.0, -1e-12, 1.5, std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_mumps_pivtol = bad;
-    expectError(s, "default_mumps_pivtol");
-  }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
 }

@@ -125,17 +125,8 @@ struct TrajectorySettings {
   /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks, but only after a
   /// failed factorization (MUMPS INFO(1) = -9), redone with twice the workspace, and every round
   /// is a new IPOPT run that starts again from this value. 10 failed 13 of the HRP-2 squat's 97
-  /// factorizations, 17 of JVRC-1's 93; 20 (with default_mumps_pivtol) none on the four examples.
+  /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303 (docs/benchmarks.md).
   int default_mumps_mem_percent = 20;
-  /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
-  /// solver.extra_options has none. IPOPT's 1e-6 delayed 230-300 pivots per factorization of the
-  /// squats' KKT matrix (MUMPS INFOG(13)): each delayed pivot moves a row into its parent front,
-  /// more fill and the failed factorizations above. 1e-12 leaves the ~120 that are exactly zero
-  /// (the rest-at-the-end equality rows, no diagonal) and keeps IPOPT's safeguard: when a solve's
-  /// residual is too large IPOPT refactors with pivtol^(1/2), i.e. its own 1e-6. Measured factor
-  /// entries / flops per factorization (HRP-2 squat): 302 k / 7.5e7 -> 252 k / 6.1e7
-  /// (docs/benchmarks.md "Whole trajectory solves"). Must be in (0, 1].
-  double default_mumps_pivtol = 1e-12;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
