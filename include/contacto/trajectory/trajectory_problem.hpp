@@ -125,8 +125,9 @@ struct TrajectorySettings {
   /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks, but only after a
   /// failed factorization (MUMPS INFO(1) = -9), redone with twice the workspace, and every round
   /// is a new IPOPT run that starts again from this value. 10 failed 13 of the HRP-2 squat's 97
-  /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303 (docs/benchmarks.md).
-  int default_mumps_mem_percent = 20;
+  /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303; 20 still 6 of JVRC-1's and 5
+  /// of the sway repair's; 40 none of the four examples' (docs/benchmarks.md).
+  int default_mumps_mem_percent = 40;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
