@@ -128,6 +128,13 @@ struct TrajectorySettings {
   /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303; 20 still 6 of JVRC-1's and 5
   /// of the sway repair's; 40 none of the four examples' (docs/benchmarks.md).
   int default_mumps_mem_percent = 40;
+  /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
+  /// solver.extra_options has none. IPOPT's own 1e-6 is the default: 1e-12 (fewer delayed pivots,
+  /// HRP-2 squat 302 k -> 252 k factor entries) won 9 % on the squats with the dense cut-row
+  /// structure, but with the rows' kinematic-tree supports it gains < 2 % there and sends the sway
+  /// repair from 16 rounds / 238 iterations / 9.1 s to 18 / 416 / 39 s (docs/benchmarks.md
+  /// "Whole trajectory solves"). Must be in (0, 1].
+  double default_mumps_pivtol = 1e-6;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
@@ -213,6 +220,7 @@ class TrajectoryEvaluation {
 
   const TrajectorySetup& setup() const { return *setup_; }
   /// Offsets of C_q, C_f (and T) in x (from the layout: the components call it in linkWithVariables).
+  /// The current models stay (update at the same x is a cache hit) unless an offset moved.
   void link(const nlp::VariableLayout& vars);
   /// T of the current models (x's T column when free, else settings.duration).
   double duration() const { return duration_; }
@@ -299,6 +307,16 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   bool usesJointColumn(const Slot& slot, int local) const {
     return !linear() || local % evaluation_.setup().nq == slot.item;
   }
+  /// The coordinates c whose control points' columns (k nq + c) a row of `slot` can depend on, from
+  /// the kinematic tree (ascending): a moving contact point's friction and a held point's drift the
+  /// coordinates on its path from the root body, a torque the coordinates its derivative pairs with
+  /// (DynamicsDerivatives::torque_pairs), a joint limit its joint; every coordinate for the root
+  /// points' friction (through Newton–Euler). A subset of usesJointColumn's columns.
+  const std::vector<int>& jointSupport(const Slot& slot) const { return joint_support_[static_cast<std::size_t>(slot.item)]; }
+  /// The local force columns a row of `slot` can depend on (ascending; empty unless dependsOnForces):
+  /// a moving point's friction its own f~ components, a torque those of the moving points beyond
+  /// its joint, the root points' friction every column.
+  const std::vector<int>& forceSupport(const Slot& slot) const { return force_support_[static_cast<std::size_t>(slot.item)]; }
 
  private:
   struct Form {
@@ -312,10 +330,12 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// Scaled margin polynomial of a linear form (coefficients in tau, K + 1).
   void marginPolynomial(const Slot& slot, const sip::Cut& cut, double* c) const;
   void scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const;
+  void buildSupports();
 
   TrajectoryFamilyKind kind_;
   TrajectoryEvaluation& evaluation_;
   std::vector<Slot> slots_;
+  std::vector<std::vector<int>> joint_support_, force_support_;  // by slot item
 };
 
 /// The finite NLP of one exchange round: the cut rows of every family in CutSet order, then the
