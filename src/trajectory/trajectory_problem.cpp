@@ -77,6 +77,8 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   // ExchangeSettings would name their own fields, which the caller did not set).
   if (!(s.default_warm_start_bound_push > 0.0 && s.default_warm_start_bound_push < 0.5))
     throw InputError("trajectory: default_warm_start_bound_push must be in (0, 0.5)");
+  if (!(s.default_mumps_pivtol > 0.0 && s.default_mumps_pivtol <= 1.0))
+    throw InputError("trajectory: default_mumps_pivtol must be in (0, 1]");
   if (!(s.default_tail_mu > 0.0 && std::isfinite(s.default_tail_mu)))
     throw InputError("trajectory: default_tail_mu must be a finite number > 0");
   if (!(s.default_intermediate_tolerance > 0.0 && std::isfinite(s.default_intermediate_tolerance)))
@@ -1264,6 +1266,12 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
   // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
   if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
+  // MUMPS's pivot threshold (TrajectorySettings::default_mumps_pivtol: fewer delayed pivots, less fill).
+  if (!solver.extra_options.count("mumps_pivtol")) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", setup->settings.default_mumps_pivtol);
+    solver.extra_options["mumps_pivtol"] = buf;
+  }
   // MUMPS's scaling: the automatic choice computed a weighted matching (dmumps_mtransw, 11 % of the
   // HRP-2 squat's CPU) and a scaling at every factorization. A cardinality matching
   // (mumps_permuting_scaling 1) without scaling (mumps_scaling 0) gave the same iterations and
