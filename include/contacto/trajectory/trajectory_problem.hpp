@@ -125,8 +125,9 @@ struct TrajectorySettings {
   /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks, but only after a
   /// failed factorization (MUMPS INFO(1) = -9), redone with twice the workspace, and every round
   /// is a new IPOPT run that starts again from this value. 10 failed 13 of the HRP-2 squat's 97
-  /// factorizations, 17 of JVRC-1's 93; 20 (with default_mumps_pivtol) none on the four examples.
-  int default_mumps_mem_percent = 20;
+  /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303; 20 still 6 of JVRC-1's and 5
+  /// of the sway repair's; 40 none of the four examples' (docs/benchmarks.md).
+  int default_mumps_mem_percent = 40;
   /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
   /// solver.extra_options has none. IPOPT's own 1e-6 is the default: 1e-12 (fewer delayed pivots,
   /// HRP-2 squat 302 k -> 252 k factor entries) won 9 % on the squats with the dense cut-row
