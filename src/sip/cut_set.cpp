@@ -1,5 +1,6 @@
 #include "contacto/sip/cut_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -53,6 +54,24 @@ Eigen::Index CutSet::rows(std::size_t family) const {
 }
 
 bool CutSet::sameSlots(const CutSet& other) const { return family_start_ == other.family_start_; }
+
+Eigen::VectorXd CutSet::carryMultipliers(const CutSet& earlier, const Eigen::VectorXd& earlier_lambda,
+                                         double new_row_magnitude) const {
+  if (!(new_row_magnitude >= 0.0 && std::isfinite(new_row_magnitude)))
+    throw LogicError("CutSet::carryMultipliers: new_row_magnitude = " + std::to_string(new_row_magnitude) +
+                     ": expected a finite number >= 0");
+  Eigen::VectorXd lambda = carryMultipliers(earlier, earlier_lambda);
+  Eigen::Index row = 0;
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    const auto old_count = static_cast<Eigen::Index>(earlier.slots_[k].size());
+    const auto count = static_cast<Eigen::Index>(slots_[k].size());
+    double start = -new_row_magnitude;
+    for (Eigen::Index r = row; r < row + old_count; ++r) start = std::min(start, lambda[r]);
+    lambda.segment(row + old_count, count - old_count).setConstant(start);
+    row += count;
+  }
+  return lambda;
+}
 
 Eigen::VectorXd CutSet::carryMultipliers(const CutSet& earlier, const Eigen::VectorXd& earlier_lambda) const {
   if (!sameSlots(earlier))

@@ -65,11 +65,12 @@ bool anyViolation(std::span<const SemiInfiniteFamily* const> families, const std
 }
 
 // One round by IPOPT; rounds after the first restart from the previous primal-dual point (old
-// rows keep their multipliers, new ones start at 0).
+// rows keep their multipliers, new ones start at 0 or as ExchangeSettings::new_cut_multiplier says).
 nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSettings& solver, int iterations,
                                      double elapsed_cpu_s, int round, const ExchangeResult& out,
                                      const CutSet& solved_cuts, bool warm_start, const ExchangeStart& start,
-                                     const nlp::ProgressCallback& progress, const std::optional<double>& tail_mu) {
+                                     const nlp::ProgressCallback& progress, const std::optional<double>& tail_mu,
+                                     const std::optional<double>& new_cut_multiplier) {
   nlp::SolverSettings round_solver = solver;
   round_solver.max_iterations = std::max(0, solver.max_iterations - iterations);
   round_solver.max_cpu_time = std::max(kMinRoundCpuTime, solver.max_cpu_time - elapsed_cpu_s);
@@ -81,7 +82,8 @@ nlp::SolverResults solveRoundByIpopt(nlp::Problem& problem, const nlp::SolverSet
     previous.x = out.x;
     previous.z_lower = Eigen::VectorXd::Zero(out.x.size());
     previous.z_upper = Eigen::VectorXd::Zero(out.x.size());
-    previous.lambda = out.cuts.carryMultipliers(solved_cuts, out.solver.lambda);
+    previous.lambda = new_cut_multiplier ? out.cuts.carryMultipliers(solved_cuts, out.solver.lambda, *new_cut_multiplier)
+                                         : out.cuts.carryMultipliers(solved_cuts, out.solver.lambda);
     warm = &previous;
   }
   round_solver.warm_start = warm != nullptr;
@@ -174,6 +176,9 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
                      ": expected a finite number > 0");
   if (settings.tail_mu && !(*settings.tail_mu > 0.0 && std::isfinite(*settings.tail_mu)))
     throw InputError("exchange: tail_mu = " + std::to_string(*settings.tail_mu) + ": expected a finite number > 0");
+  if (settings.new_cut_multiplier && !(*settings.new_cut_multiplier > 0.0 && std::isfinite(*settings.new_cut_multiplier)))
+    throw InputError("exchange: new_cut_multiplier = " + std::to_string(*settings.new_cut_multiplier) +
+                     ": expected a finite number > 0");
   if (settings.tail_max_iterations < 1)
     throw InputError("exchange: tail_max_iterations = " + std::to_string(settings.tail_max_iterations) +
                      ": expected >= 1");
@@ -286,13 +291,14 @@ ExchangeResult solveByExchange(std::span<const SemiInfiniteFamily* const> famili
       if (by_tail) round_settings.max_iterations = std::min(round_settings.max_iterations, iterations + settings.tail_max_iterations);
       res = solveRoundByIpopt(*problem, round_settings, iterations, threadCpuSeconds() - cpu_start, round, out,
                               solved_cuts, settings.warm_start, start, progress,
-                              by_tail ? settings.tail_mu : std::optional<double>{});
+                              by_tail ? settings.tail_mu : std::optional<double>{}, settings.new_cut_multiplier);
       if (by_tail && res.status != nlp::SolverStatus::Solved) {
         // The monotone barrier did not converge within tail_max_iterations (a stalled small mu, e.g.
         // an active velocity limit): the round again from the same start by the caller's strategy.
         iterations += res.iterations;
         res = solveRoundByIpopt(*problem, tight ? solver : loose, iterations, threadCpuSeconds() - cpu_start, round,
-                                out, solved_cuts, settings.warm_start, start, progress, std::optional<double>{});
+                                out, solved_cuts, settings.warm_start, start, progress, std::optional<double>{},
+                                settings.new_cut_multiplier);
       }
     }
     out.solve_time_s += secondsSince(a);

@@ -67,6 +67,8 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
     throw InputError("trajectory: default_warm_start_bound_push must be in (0, 0.5)");
   if (!(s.default_tail_mu > 0.0 && std::isfinite(s.default_tail_mu)))
     throw InputError("trajectory: default_tail_mu must be a finite number > 0");
+  if (!(s.default_new_cut_multiplier > 0.0 && std::isfinite(s.default_new_cut_multiplier)))
+    throw InputError("trajectory: default_new_cut_multiplier must be a finite number > 0");
   if (!(s.default_intermediate_tolerance > 0.0 && std::isfinite(s.default_intermediate_tolerance)))
     throw InputError("trajectory: default_intermediate_tolerance must be a finite number > 0");
   if (q0.size() != nq || !q0.allFinite()) throw InputError("trajectory: initial posture has the wrong size or is not finite");
@@ -1170,6 +1172,7 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   sip::ExchangeSettings exchange = setup->settings.exchange;
   if (!exchange.intermediate_tolerance) exchange.intermediate_tolerance = setup->settings.default_intermediate_tolerance;
   if (!exchange.tail_mu) exchange.tail_mu = setup->settings.default_tail_mu;
+  if (!exchange.new_cut_multiplier) exchange.new_cut_multiplier = setup->settings.default_new_cut_multiplier;
   const Eigen::VectorXd x0 = evaluation.initialPoint();
   result.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (usesFixedRows(setup->settings.formulation)) {

@@ -349,6 +349,43 @@ TEST(SipExchange, TailRoundsByMonotoneBarrierReachTheClosedFormOptimum) {
   EXPECT_THROW(sip::solveByExchange(families, sub, x0, bad, tightSolver()), InputError);
 }
 
+// new_cut_multiplier: a warm round's new rows start with a multiplier (their slot's most active
+// one, at least the setting) instead of 0. The optimum is still the closed form -|c| whatever the
+// start, for a start far from the optimum (rows violated by ~1) and one near it; the setting is
+// validated.
+TEST(SipExchange, NewCutMultipliersReachTheClosedFormOptimum) {
+  const Eigen::Vector2d c(1.0, 0.5);
+  for (const Eigen::Vector2d start : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.0)}) {
+    sip::ExchangeSettings plain;
+    plain.intermediate_tolerance = 1e-2;
+    plain.tail_mu = 1e-9;
+    const sip::ExchangeResult r0 = solveDisc(c, std::nullopt, plain, nullptr, start);
+    ASSERT_TRUE(nlp::isSolved(r0.solver.status)) << r0.solver.message;
+    for (const double magnitude : {1e-4, 1.0}) {
+      sip::ExchangeSettings s = plain;
+      s.new_cut_multiplier = magnitude;
+      const sip::ExchangeResult r = solveDisc(c, std::nullopt, s, nullptr, start);
+      ASSERT_TRUE(nlp::isSolved(r.solver.status)) << r.solver.message;
+      EXPECT_GT(r.rounds, 1);
+      EXPECT_NEAR(r.solver.objective, -c.norm(), 2e-7) << "start " << start.x() << ", magnitude " << magnitude;
+      EXPECT_LT((r.x.tail<2>() - c / c.norm()).norm(), 1e-3);
+      EXPECT_GE(r.worst_margins[0], -1e-7);
+      // The warm starts are not the plain ones (a multiplier of 1 on rows the plain start puts at 0).
+      if (magnitude == 1.0) EXPECT_NE(r.solver.iterations, r0.solver.iterations) << "start " << start.x();
+    }
+  }
+  for (const double bad : {0.0, -1e-3, std::numeric_limits<double>::infinity()}) {
+    sip::ExchangeSettings s;
+    s.new_cut_multiplier = bad;
+    try {
+      solveDisc(c, std::nullopt, s);
+      ADD_FAILURE() << "no error for new_cut_multiplier " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("new_cut_multiplier"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
   sip::CutSet cuts({2, 1});
   EXPECT_EQ(cuts.familyCount(), 2u);
@@ -371,6 +408,19 @@ TEST(SipCutSet, RowOrderDeduplicationAndMultiplierCarry) {
   expected << 1, 2, 0, 3, 4, 5, 0, 9;
   EXPECT_EQ(lambda, expected);
   EXPECT_THROW(earlier.carryMultipliers(cuts, expected), LogicError);  // not a prefix
+  // New rows from their slot's most active carried multiplier (IPOPT's sign: active rows of
+  // g >= lower are <= 0), or from -magnitude when that is larger in magnitude.
+  Eigen::VectorXd signed_lambda(6);
+  signed_lambda << -0.5, -2e-3, 3, -1e-5, -0.2, 9;  // slot (0, 0): -0.5, -2e-3; (0, 1): 3, -1e-5; (1, 0): -0.2
+  const Eigen::VectorXd seeded = cuts.carryMultipliers(earlier, signed_lambda, 1e-2);
+  Eigen::VectorXd expected_seeded(8);
+  expected_seeded << -0.5, -2e-3, -0.5, 3, -1e-5, -0.2, -0.2, 9;
+  EXPECT_EQ(seeded, expected_seeded);
+  const Eigen::VectorXd floor = cuts.carryMultipliers(earlier, signed_lambda, 1.0);
+  EXPECT_EQ(floor[2], -1.0);
+  EXPECT_EQ(floor[6], -1.0);
+  EXPECT_EQ(cuts.carryMultipliers(earlier, signed_lambda, 0.0)[2], -0.5);
+  EXPECT_THROW(cuts.carryMultipliers(earlier, signed_lambda, -1.0), LogicError);
   // The same correspondence as row indices (the active-set rounds' warm start).
   const std::vector<Eigen::Index> map = cuts.rowMap(earlier, 1);
   EXPECT_EQ(map, (std::vector<Eigen::Index>{0, 1, 3, 4, 5, 7}));

@@ -107,6 +107,11 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
     s.default_tail_mu = bad;
     expectError(s, "default_tail_mu");
   }
+  for (const double bad : {0.0, -3e-4, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    TrajectorySettings s = squatSettings();
+    s.default_new_cut_multiplier = bad;
+    expectError(s, "default_new_cut_multiplier");
+  }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
 }

@@ -57,6 +57,12 @@ class CutSet {
   /// the same in both) are copied. earlier_lambda.size() == earlier.rows() + fixed rows;
   /// LogicError when `earlier` is not a prefix of this set.
   Eigen::VectorXd carryMultipliers(const CutSet& earlier, const Eigen::VectorXd& earlier_lambda) const;
+  /// The same, except that a new row starts at the multiplier of its slot's most active carried
+  /// row, or at -new_row_magnitude when that is smaller in magnitude (the rows are g >= lower:
+  /// IPOPT's multiplier of an active row is <= 0, a carried positive one does not count).
+  /// new_row_magnitude >= 0 (0 with no active row in the slot: the overload above).
+  Eigen::VectorXd carryMultipliers(const CutSet& earlier, const Eigen::VectorXd& earlier_lambda,
+                                   double new_row_magnitude) const;
   /// The same correspondence as row indices: for every row of `earlier` (its cut rows, then
   /// `fixed_rows` fixed rows), its index in this set's rows. LogicError as carryMultipliers.
   std::vector<Eigen::Index> rowMap(const CutSet& earlier, Eigen::Index fixed_rows) const;

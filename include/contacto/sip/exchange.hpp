@@ -130,6 +130,14 @@ struct ExchangeSettings {
   /// A tail round not Solved within this many iterations is solved again from the same start by
   /// solver.mu_strategy (its iterations count too).
   int tail_max_iterations = 40;
+  /// The multiplier magnitude a new cut's row starts with in a warm-started round (RoundSolver::Ipopt,
+  /// warm_start; empty: 0, which IPOPT raises to its warm_start_mult_bound_push): the largest of this
+  /// and the multipliers of the rows its slot already holds (CutSet::carryMultipliers). A new row is
+  /// violated at the start; with a multiplier at the bound push, its slack (pushed to just inside
+  /// its bound) is the cheapest way for the Newton step to absorb the violation, so the step is cut
+  /// to ~push / violation by the fraction-to-boundary rule and the round crawls. A multiplier that
+  /// stiffens the slack lets the step move x instead (measured in docs/benchmarks.md).
+  std::optional<double> new_cut_multiplier;
 };
 
 /// Optional start of the loop (a previous exchange result of the same problem).

@@ -151,6 +151,12 @@ struct TrajectorySettings {
   /// objectives within 1.1e-7 relative (docs/benchmarks.md). Applying it to every warm round
   /// instead: sway repair 60.7 s (rounds with violations ~1 crawl at small mu).
   double default_tail_mu = 1e-9;
+  /// sip::ExchangeSettings::new_cut_multiplier where exchange.new_cut_multiplier is empty: a new
+  /// row starts with its slot's largest multiplier, at least this one (instead of IPOPT's
+  /// warm-start push 1e-5). Measured (rounds / iterations, 0 -> 3e-4): HRP-2 squat 7 / 83 -> 10 / 64,
+  /// JVRC-1 9 / 75 -> 9 / 47, fast squat 9 / 58 -> 10 / 52, sway repair 15 / 281 -> 16 / 186; 1e-4 and
+  /// 1e-3 were each worse on one example (docs/benchmarks.md "Whole trajectory solves").
+  double default_new_cut_multiplier = 3e-4;
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
   /// How the families are held: continuous-min / continuous-critical through the exchange
   /// (exchange.rule), sampled / hull by fixed rows in one NLP (trajectory_formulation.hpp).
