@@ -32,6 +32,18 @@ constexpr int K = kTrajectoryOrder;
 constexpr int R = K + 1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// BLAS's symmetric rank-k update (Fortran interface; the runtime BLAS of IPOPT and MUMPS).
+extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+                       const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+
+/// upper(C) += A A^T, A = the leading m x k block of `a`, C = the leading m x m block of `c`.
+void rankUpdateUpper(const Eigen::MatrixXd& a, Eigen::Index m, Eigen::Index k, Eigen::MatrixXd& c) {
+  const int mm = static_cast<int>(m), kk = static_cast<int>(k), lda = static_cast<int>(a.rows()),
+            ldc = static_cast<int>(c.rows());
+  const double one = 1.0;
+  dsyrk_("U", "N", &mm, &kk, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
 double power(double x, int m) {
   double r = 1.0;
   for (int i = 0; i < m; ++i) r *= x;
@@ -65,6 +77,8 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   // ExchangeSettings would name their own fields, which the caller did not set).
   if (!(s.default_warm_start_bound_push > 0.0 && s.default_warm_start_bound_push < 0.5))
     throw InputError("trajectory: default_warm_start_bound_push must be in (0, 0.5)");
+  if (!(s.default_mumps_pivtol > 0.0 && s.default_mumps_pivtol <= 1.0))
+    throw InputError("trajectory: default_mumps_pivtol must be in (0, 1]");
   if (!(s.default_tail_mu > 0.0 && std::isfinite(s.default_tail_mu)))
     throw InputError("trajectory: default_tail_mu must be a finite number > 0");
   if (!(s.default_new_cut_multiplier > 0.0 && std::isfinite(s.default_new_cut_multiplier)))
@@ -164,10 +178,15 @@ TrajectoryEvaluation::TrajectoryEvaluation(std::shared_ptr<const TrajectorySetup
 }
 
 void TrajectoryEvaluation::link(const nlp::VariableLayout& vars) {
-  q_offset_ = vars.block("C_q").offset;
-  f_offset_ = vars.block("C_f").offset;
-  t_offset_ = setup_->settings.duration_free ? vars.block("T").offset : -1;
-  last_x_.resize(0);  // the next update recomputes (offsets may have moved)
+  const Eigen::Index q = vars.block("C_q").offset, f = vars.block("C_f").offset,
+                     t = setup_->settings.duration_free ? vars.block("T").offset : -1;
+  // Moved offsets: the next update recomputes. Same offsets (every exchange round's problem): the
+  // models at last_x_ stay valid, and the round's first evaluation, at the previous round's
+  // solution, is a cache hit.
+  if (q != q_offset_ || f != f_offset_ || t != t_offset_) last_x_.resize(0);
+  q_offset_ = q;
+  f_offset_ = f;
+  t_offset_ = t;
 }
 
 Eigen::VectorXd TrajectoryEvaluation::initialPoint() const {
@@ -262,6 +281,75 @@ TrajectoryFamily::TrajectoryFamily(TrajectoryFamilyKind kind, TrajectoryEvaluati
         break;
     }
   }
+  buildSupports();
+}
+
+namespace {
+/// Coordinates on the path from the root body to contact point p's body (ascending).
+std::vector<int> pathCoordinates(const TrajectorySetup& s, const TrajectoryEvaluation::Kin& kin, std::size_t p) {
+  std::vector<int> c;
+  const int step = kin.partials.point_step[p];
+  if (step >= 0)
+    for (int n : kin.partials.path_steps[static_cast<std::size_t>(step)])
+      c.push_back(s.root.steps()[static_cast<std::size_t>(n)].coordinate);
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  return c;
+}
+}  // namespace
+
+void TrajectoryFamily::buildSupports() {
+  const TrajectorySetup& s = evaluation_.setup();
+  const TrajectoryEvaluation::Kin& kin = evaluation_.kin(0);  // the tree's structure: every interval's
+  const int nq = s.nq, D = s.contacts.reduced_dimension, kf = s.contacts.root_points, n2 = 3 * kf - 6;
+  const int fc = (s.settings.force_degree + 1) * D;
+  std::vector<int> every(static_cast<std::size_t>(nq)), everyForce(static_cast<std::size_t>(fc));
+  for (int c = 0; c < nq; ++c) every[static_cast<std::size_t>(c)] = c;
+  for (int c = 0; c < fc; ++c) everyForce[static_cast<std::size_t>(c)] = c;
+  // The local force columns of moving point j's f~ components (kk D + n2 + 3 j + a).
+  auto movingForceColumns = [&](int j, std::vector<int>& out) {
+    for (int kk = 0; kk <= s.settings.force_degree; ++kk)
+      for (int a = 0; a < 3; ++a) out.push_back(kk * D + n2 + 3 * j + a);
+  };
+  const int points = static_cast<int>(s.contacts.points.size());
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction:
+      for (int p = 0; p < points; ++p) {
+        if (p < kf) {
+          joint_support_.push_back(every);
+          force_support_.push_back(everyForce);
+        } else {
+          joint_support_.push_back(pathCoordinates(s, kin, static_cast<std::size_t>(p)));
+          force_support_.emplace_back();
+          movingForceColumns(p - kf, force_support_.back());
+        }
+      }
+      break;
+    case TrajectoryFamilyKind::Torque:
+      joint_support_.assign(static_cast<std::size_t>(nq), {});
+      force_support_.assign(static_cast<std::size_t>(nq), {});
+      for (const auto& [i, j] : kin.partials.torque_pairs) joint_support_[static_cast<std::size_t>(i)].push_back(j);
+      for (int j = 0; j < points - kf; ++j)  // d tau_i / d f_j = -(J_j^T)_i: coordinate i on point j's path
+        for (int c : pathCoordinates(s, kin, static_cast<std::size_t>(kf + j)))
+          movingForceColumns(j, force_support_[static_cast<std::size_t>(c)]);
+      break;
+    case TrajectoryFamilyKind::Drift:
+      for (int h = 0; h < static_cast<int>(s.held_points.size()); ++h)
+        for (int a = 0; a < 3; ++a) {
+          joint_support_.push_back(pathCoordinates(s, kin, static_cast<std::size_t>(s.held_points[static_cast<std::size_t>(h)])));
+          force_support_.emplace_back();
+        }
+      break;
+    case TrajectoryFamilyKind::Position:
+    case TrajectoryFamilyKind::Velocity:
+      for (int c = 0; c < nq; ++c) joint_support_.push_back({c}), force_support_.emplace_back();
+      break;
+  }
+  for (auto* list : {&joint_support_, &force_support_})
+    for (auto& v : *list) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    }
 }
 
 std::string_view TrajectoryFamily::name() const {
@@ -356,44 +444,49 @@ void TrajectoryFamily::rowValue(const Slot& slot, const sip::Cut& cut, double& v
 void TrajectoryFamily::rowGradient(const Slot& slot, const sip::Cut& cut, Eigen::Ref<Eigen::VectorXd> gq,
                                    Eigen::Ref<Eigen::VectorXd> gf) const {
   const Form f = form(slot, cut);
-  gq.setZero();
-  gf.setZero();
   double pw[R];
   for (int m = 0; m <= K; ++m) pw[m] = power(cut.tau, m);
   const TrajectoryEvaluation::Kin& kin = evaluation_.kin(slot.interval);
   const TrajectoryEvaluation::Forces& F = evaluation_.forces(slot.interval);
   const TrajectorySetup& st = evaluation_.setup();  // C_f is in units of W
-  for (int a = 0; a < f.components; ++a) {
-    const double w = f.scale * f.weights[a];
-    if (w == 0.0) continue;
-    for (int m = 0; m <= K; ++m) {
-      const double c = w * pw[m];
-      switch (kind_) {
-        case TrajectoryFamilyKind::Friction: {
-          const auto p = static_cast<std::size_t>(slot.item);
-          gq += c * F.local_q[p].row(a * R + m).transpose();
-          gf += (c * st.force_scale) * F.local_f[p].row(a * R + m).transpose();
-          break;
-        }
-        case TrajectoryFamilyKind::Torque:
-          gq += c * kin.torque_x.row(slot.item * R + m).transpose();
-          gf += (c * st.force_scale) * F.torque_f.row(slot.item * R + m).transpose();
-          break;
-        case TrajectoryFamilyKind::Drift: {
-          const int h = slot.item / 3, ax = slot.item % 3;
-          const auto p = static_cast<std::size_t>(evaluation_.setup().held_points[static_cast<std::size_t>(h)]);
-          gq += c * kin.points_x[p].row(ax * R + m).transpose();
-          break;
-        }
-        case TrajectoryFamilyKind::Position:
-        case TrajectoryFamilyKind::Velocity: {
-          const int j = kind_ == TrajectoryFamilyKind::Position ? m : m + 1;
-          const double factor = kind_ == TrajectoryFamilyKind::Position ? 1.0 : m + 1.0;
-          const int nq = st.nq;
-          for (int k = 0; k < kin.basis.coefficients.cols(); ++k) gq[k * nq + slot.item] += c * factor * kin.basis.coefficients(j, k);
-          break;
-        }
+  // The row is v . (the quantity's Taylor coefficient rows) with v[a R + m] = scale w_a tau^m: one
+  // transposed product with the Jacobian rows (contiguous down each column), not a row-by-row sum.
+  Eigen::Matrix<double, 3 * R, 1> v;
+  for (int a = 0; a < f.components; ++a)
+    for (int m = 0; m <= K; ++m) v[a * R + m] = f.scale * f.weights[a] * pw[m];
+  const auto vr = v.head(f.components * R);
+  switch (kind_) {
+    case TrajectoryFamilyKind::Friction: {
+      const auto p = static_cast<std::size_t>(slot.item);
+      gq.noalias() = F.local_q[p].transpose() * vr;
+      gf.noalias() = F.local_f[p].transpose() * (st.force_scale * vr);
+      return;
+    }
+    case TrajectoryFamilyKind::Torque:
+      gq.noalias() = kin.torque_x.middleRows(slot.item * R, R).transpose() * vr;
+      gf.noalias() = F.torque_f.middleRows(slot.item * R, R).transpose() * (st.force_scale * vr);
+      return;
+    case TrajectoryFamilyKind::Drift: {
+      const int h = slot.item / 3, ax = slot.item % 3;
+      const auto p = static_cast<std::size_t>(st.held_points[static_cast<std::size_t>(h)]);
+      gq.noalias() = kin.points_x[p].middleRows(ax * R, R).transpose() * vr;
+      gf.setZero();
+      return;
+    }
+    case TrajectoryFamilyKind::Position:
+    case TrajectoryFamilyKind::Velocity: {
+      gq.setZero();
+      gf.setZero();
+      const bool position = kind_ == TrajectoryFamilyKind::Position;
+      const int nq = st.nq;
+      for (int m = 0; m <= K; ++m) {
+        const double c = vr[m];
+        if (c == 0.0) continue;
+        const int j = position ? m : m + 1;
+        const double factor = position ? 1.0 : m + 1.0;
+        for (int k = 0; k < kin.basis.coefficients.cols(); ++k) gq[k * nq + slot.item] += c * factor * kin.basis.coefficients(j, k);
       }
+      return;
     }
   }
 }
@@ -538,9 +631,16 @@ class CutRows final : public nlp::ConstraintSet {
     e_.link(vars);
     if (probe_) probe_->link(vars);
   }
-  bool usesColumn(const Row& row, Eigen::Index local) const {
-    return e_.qColumn(row.slot.interval, static_cast<int>(local)) >= 0 &&
-           row.family->usesJointColumn(row.slot, static_cast<int>(local));
+  /// visit(local) for the row's joint columns, ascending: the columns k nq + c of the control
+  /// points that are variables (from kFixedFront on) and the coordinates of the row's structural
+  /// support (TrajectoryFamily::jointSupport: the others are zero at every x).
+  template <class Visit>
+  void forEachUsedColumn(const Row& row, Visit&& visit) const {
+    const int nq = e_.setup().nq;
+    const std::vector<int>& support = row.family->jointSupport(row.slot);
+    for (int k = std::max(0, TrajectorySetup::kFixedFront - e_.kin(row.slot.interval).basis.first);
+         static_cast<Eigen::Index>(k) * nq < gq_.size(); ++k)
+      for (int c : support) visit(static_cast<Eigen::Index>(k) * nq + c);
   }
   void setVariables(Eigen::Ref<const Eigen::VectorXd> x) override { e_.update(x); }
   void evaluate(Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -549,10 +649,9 @@ class CutRows final : public nlp::ConstraintSet {
   void jacobianStructure(const nlp::VariableLayout&, nlp::SparsityPattern& pattern) const override {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       const int i = rows_[r].slot.interval;
-      for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (usesColumn(rows_[r], c)) pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c)));
+      forEachUsedColumn(rows_[r], [&](Eigen::Index c) { pattern.add(static_cast<Eigen::Index>(r), e_.qColumn(i, static_cast<int>(c))); });
       if (rows_[r].family->dependsOnForces())
-        for (Eigen::Index c = 0; c < gf_.size(); ++c) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, static_cast<int>(c)));
+        for (int c : rows_[r].family->forceSupport(rows_[r].slot)) pattern.add(static_cast<Eigen::Index>(r), e_.fColumn(i, c));
       if (rows_[r].family->dependsOnDuration()) pattern.add(static_cast<Eigen::Index>(r), e_.tColumn());
     }
   }
@@ -560,10 +659,9 @@ class CutRows final : public nlp::ConstraintSet {
     Eigen::Index n = 0;
     for (const Row& row : rows_) {
       row.family->rowGradient(row.slot, row.cut, gq_, gf_);
-      for (Eigen::Index c = 0; c < gq_.size(); ++c)
-        if (usesColumn(row, c)) values[n++] = gq_[c];
+      forEachUsedColumn(row, [&](Eigen::Index c) { values[n++] = gq_[c]; });
       if (row.family->dependsOnForces())
-        for (Eigen::Index c = 0; c < gf_.size(); ++c) values[n++] = gf_[c];
+        for (int c : row.family->forceSupport(row.slot)) values[n++] = gf_[c];
       if (row.family->dependsOnDuration()) values[n++] = row.family->rowDurationDerivative(row.slot, row.cut);
     }
   }
@@ -785,14 +883,13 @@ class EffortCost final : public nlp::CostTerm {
     const Eigen::Index n = qc + fc + s.durationVariables();  // local columns: joint, force (, T)
     local_.resize(n);
     H_.resize(n, n);
-    G_.resize(n, nodes_.size() * (3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq));
-    G2_.resize(n - qc, G_.cols());
+    const Eigen::Index outputs = 3 * static_cast<Eigen::Index>(s.contacts.points.size()) + s.nq;
     valid_.reserve(static_cast<std::size_t>(n));
-    C_.resize(n, nodes_.size() * s.nq);
+    C_.resize(n, nodes_.size() * outputs);
     Hc_.resize(n, n);
     support_.reserve(static_cast<std::size_t>(n));
-    group_mask_.reserve(static_cast<std::size_t>(s.nq));
-    group_of_.resize(static_cast<std::size_t>(s.nq));
+    group_mask_.reserve(static_cast<std::size_t>(outputs));
+    group_of_.resize(static_cast<std::size_t>(outputs));
     if (constraintCurvature(e)) {
       probe_ = std::make_unique<TrajectoryEvaluation>(e.setupPointer());
       g0_.resize(n);
@@ -831,6 +928,22 @@ class EffortCost final : public nlp::CostTerm {
       }
     }
   }
+  /// The integrands' outputs of interval i of `ev` (each force component, each weighted torque):
+  /// visit(output index, weight, jet of y, Jq, Jf, JT, first row) with the weight per unit dt (the
+  /// quadrature nodes are the caller's). Same outputs and order as forEachIntegrand at one node.
+  template <class Visit>
+  void forEachOutput(const TrajectoryEvaluation& ev, int i, Visit&& visit) const {
+    const TrajectorySetup& s = ev.setup();
+    const auto& kin = ev.kin(i);
+    const auto& F = ev.forces(i);
+    int o = 0;
+    if (force_factor_ > 0.0)
+      for (std::size_t p = 0; p < F.world.size(); ++p)
+        for (int a = 0; a < 3; ++a, ++o)
+          visit(o, force_factor_, F.world[p][a], F.world_q[p], F.world_f[p], F.world_T[p], a * R);
+    for (int c = 0; c < s.nq; ++c)
+      if (torque_weight_[c] > 0.0) visit(o++, torque_weight_[c], kin.torque[c], kin.torque_x, F.torque_f, kin.torque_T, c * R);
+  }
   double value() const override {
     double v = 0.0;
     forEachIntegrand([&](int, double, double w, double y, const Eigen::MatrixXd&, const Eigen::MatrixXd&,
@@ -868,20 +981,28 @@ class EffortCost final : public nlp::CostTerm {
         }
   }
   /// Gradient of interval i's part of the cost w.r.t. its local columns (joint, then force), from `ev`.
+  /// Per output y: sum_g 2 w_g y(sigma_g) dy(sigma_g)/dx = J^T c with c = sum_g 2 w_g y(sigma_g) pw(sigma_g)
+  /// (J: the output's rows of Taylor coefficients): one product with the Jacobian rows per output,
+  /// not one per quadrature node (measured, BM_TrajNlp_RoundEvaluation: docs/benchmarks.md).
   void localGradient(const TrajectoryEvaluation& ev, int i, Eigen::VectorXd& g) const {
     const Eigen::Index qc = (e_.setup().settings.joint_degree + 1) * e_.setup().nq;
     const bool freeT = e_.tColumn() >= 0;
-    const double T = ev.duration();
+    const double T = ev.duration(), h = ev.kin(i).basis.half_width, W = e_.setup().force_scale;
     g.setZero();
-    forEachIntegrand(ev, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                const Eigen::VectorXd& JT, Eigen::Index row0) {
-      Eigen::Matrix<double, R, 1> c;
-      double pw = 1.0;
-      for (int m = 0; m <= K; ++m, pw *= sig) c[m] = 2.0 * w * y * pw;
+    forEachOutput(ev, i, [&](int, double weight, const Jet<K>& y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                             const Eigen::VectorXd& JT, Eigen::Index row0) {
+      Eigen::Matrix<double, R, 1> c = Eigen::Matrix<double, R, 1>::Zero();
+      double tsum = 0.0;
+      for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
+        const double sig = h * nodes_[gi], w = weights_[gi] * h * T * weight, yv = y.eval(sig);
+        double pw = 1.0;
+        for (int m = 0; m <= K; ++m, pw *= sig) c[m] += 2.0 * w * yv * pw;
+        tsum += w * yv * yv / T;
+      }
       g.head(qc).noalias() += Jq.middleRows(row0, R).transpose() * c;
-      g.segment(qc, Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale);  // C_f in units of W
+      g.segment(qc, Jf.cols()).noalias() += Jf.middleRows(row0, R).transpose() * (c * W);  // C_f in units of W
       // d (w y^2) / dT with w proportional to T (dt = T ds): 2 w y y_T + w y^2 / T.
-      if (freeT) g[g.size() - 1] += c.dot(JT.segment(row0, R)) + w * y * y / T;
+      if (freeT) g[g.size() - 1] += c.dot(JT.segment(row0, R)) + tsum;
     });
   }
   void hessianValues(double objective_factor, Eigen::Ref<Eigen::VectorXd> values) const override {
@@ -905,80 +1026,58 @@ class EffortCost final : public nlp::CostTerm {
           M_.col(l) = (g1_ - g0_) / kStep;
         }
       }
-      // H = sum_g 2 w_g of g_g g_g^T = G G^T with the columns sqrt(2 w of) g_g: one symmetric
-      // rank-k update (measured: the rank-1 updates were 14 % of the HRP-2 squat's solve). The
-      // integrands without joint columns (the moving points' forces are f~ itself, FED eq. (11))
-      // go to a second update of the force (and T) block only: 48 of the 216 columns on the HRP-2
-      // squat, which the full n x n update spent ~22 % of its flops on.
-      Eigen::Index k = 0, k2 = 0;
-      const double of = std::max(objective_factor, 0.0);
-      const bool freeT = e_.tColumn() >= 0;
-      const double T = e_.duration();
-      const Eigen::MatrixXd& torque_x = e_.kin(i).torque_x;
-      forEachIntegrand(e_, i, [&](int, double sig, double w, double y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
-                                  const Eigen::VectorXd& JT, Eigen::Index row0) {
-        if (&Jq == &torque_x) return;  // the torques below, grouped by the joints they depend on
-        Eigen::Matrix<double, R, 1> pw;
-        pw[0] = 1.0;
-        for (int m = 1; m <= K; ++m) pw[m] = pw[m - 1] * sig;
-        const double c = std::sqrt(2.0 * w * of);
-        const bool joints = !Jq.middleRows(row0, R).isZero(0.0);
-        Eigen::Ref<Eigen::VectorXd> col = joints ? Eigen::Ref<Eigen::VectorXd>(G_.col(k).tail(G_.rows() - qc))
-                                                 : Eigen::Ref<Eigen::VectorXd>(G2_.col(k2));
-        if (joints) G_.col(k).head(qc).noalias() = Jq.middleRows(row0, R).transpose() * (c * pw);
-        col.head(Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (c * e_.setup().force_scale * pw);
-        // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
-        if (freeT) col[col.size() - 1] = c * (pw.dot(JT.segment(row0, R)) + 0.5 * y / T);
-        ++(joints ? k : k2);
-      });
-      H_.setZero();
-      if (k > 0) H_.selfadjointView<Eigen::Lower>().rankUpdate(G_.leftCols(k));  // k = 0: w_f = w_tau = 0
-      if (k2 > 0) H_.bottomRightCorner(G2_.rows(), G2_.rows()).selfadjointView<Eigen::Lower>().rankUpdate(G2_.leftCols(k2));
-      torqueHessian(i, of, qc);
+      outputHessian(i, std::max(objective_factor, 0.0), qc);
       // The interval's columns that are variables, once (not per entry: qColumn was 2.5 % of the solve).
       valid_.clear();
       for (Eigen::Index a = 0; a < local_.size(); ++a)
         if (localColumn(i, a) >= 0) valid_.push_back(a);
-      for (std::size_t ia = 0; ia < valid_.size(); ++ia)
-        for (std::size_t ib = 0; ib <= ia; ++ib) {
-          const Eigen::Index a = valid_[ia], b = valid_[ib];
-          if (probe_ && b < qc)
-            values[n++] = objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b));
-          else
-            values[n++] = H_(a, b);
-        }
+      // H_ holds the upper triangle: entry (a, b), a >= b, is H_(b, a), read down column a.
+      for (std::size_t ia = 0; ia < valid_.size(); ++ia) {
+        const Eigen::Index a = valid_[ia];
+        const double* col = H_.data() + a * H_.rows();
+        if (probe_)
+          for (std::size_t ib = 0; ib <= ia; ++ib) {
+            const Eigen::Index b = valid_[ib];
+            values[n++] = b < qc ? objective_factor * (a < qc ? 0.5 * (M_(a, b) + M_(b, a)) : M_(a, b)) : col[b];
+          }
+        else
+          for (std::size_t ib = 0; ib <= ia; ++ib) values[n++] = col[valid_[ib]];
+      }
     }
   }
 
  private:
-  /// The torque integrands' Gauss–Newton terms added to H_. The torque of joint c depends only on
-  /// the joints on its path to the root body and beyond it (jointTorques' backward pass): on the
-  /// HRP-2 squat an arm's torque has half the joint columns. Torques with the same joint support
-  /// share one rank-k update on those columns (and the force and T columns), scattered into H_.
-  void torqueHessian(int i, double of, Eigen::Index qc) const {
+  /// The Gauss–Newton block of interval i into H_ (upper triangle): H = sum over outputs y and
+  /// quadrature nodes g of 2 w_g of d(y_g)/dx d(y_g)/dx^T = C C^T with the columns
+  /// sqrt(2 w_g of) d(y_g)/dx. An output depends only on some joints (a torque on the joints of its
+  /// path to the root body and beyond it, jointTorques' backward pass; the root points' forces on
+  /// the legs' joints; the moving points' forces on f~ alone, FED eq. (11)): outputs with the same
+  /// joint support share one symmetric rank-k update on those columns and every force (and T)
+  /// column, scattered into H_ (measured on the HRP-2 squat: docs/benchmarks.md).
+  void outputHessian(int i, double of, Eigen::Index qc) const {
     const TrajectorySetup& s = e_.setup();
-    const auto& kin = e_.kin(i);
-    const auto& F = e_.forces(i);
     const int nq = s.nq;
     const Eigen::Index n = H_.rows();
     const bool freeT = e_.tColumn() >= 0;
-    const double T = e_.duration(), h = kin.basis.half_width;
-    // Joint support of each torque (bit j: a column of joint j is nonzero in its Jacobian rows).
+    const double T = e_.duration(), h = e_.kin(i).basis.half_width, W = s.force_scale;
+    // Joint support of each output (bit j: a column of joint j is nonzero in its Jacobian rows).
     group_mask_.clear();
-    for (int c = 0; c < nq; ++c) {
-      group_of_[static_cast<std::size_t>(c)] = -1;
-      if (!(torque_weight_[c] > 0.0)) continue;
+    forEachOutput(e_, i, [&](int o, double, const Jet<K>&, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd&,
+                             const Eigen::VectorXd&, Eigen::Index row0) {
       std::uint64_t mask = ~std::uint64_t{0};  // more than 64 coordinates: one group, every column
       if (nq <= 64) {
         mask = 0;
-        for (Eigen::Index col = 0; col < qc; ++col)
-          if (!kin.torque_x.block(c * R, col, R, 1).isZero(0.0)) mask |= std::uint64_t{1} << (col % nq);
+        for (Eigen::Index col = 0; col < qc; ++col) {
+          const std::uint64_t bit = std::uint64_t{1} << (col % nq);
+          if (!(mask & bit) && !Jq.block(row0, col, R, 1).isZero(0.0)) mask |= bit;
+        }
       }
       int g = 0;
       while (g < static_cast<int>(group_mask_.size()) && group_mask_[static_cast<std::size_t>(g)] != mask) ++g;
       if (g == static_cast<int>(group_mask_.size())) group_mask_.push_back(mask);
-      group_of_[static_cast<std::size_t>(c)] = g;
-    }
+      group_of_[static_cast<std::size_t>(o)] = g;
+    });
+    H_.setZero();
     for (std::size_t g = 0; g < group_mask_.size(); ++g) {
       support_.clear();  // local rows of the group: its joints' columns, then every force (and T) column
       for (Eigen::Index col = 0; col < qc; ++col)
@@ -986,30 +1085,37 @@ class EffortCost final : public nlp::CostTerm {
       for (Eigen::Index col = qc; col < n; ++col) support_.push_back(col);
       const Eigen::Index m = static_cast<Eigen::Index>(support_.size()), nqs = m - (n - qc);
       Eigen::Index k = 0;
-      for (int c = 0; c < nq; ++c) {
-        if (group_of_[static_cast<std::size_t>(c)] != static_cast<int>(g)) continue;
+      forEachOutput(e_, i, [&](int o, double weight, const Jet<K>& y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                               const Eigen::VectorXd& JT, Eigen::Index row0) {
+        if (group_of_[static_cast<std::size_t>(o)] != static_cast<int>(g)) return;
         for (Eigen::Index gi = 0; gi < nodes_.size(); ++gi) {
-          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * torque_weight_[c];
+          const double sig = h * nodes_[gi], w = weights_[gi] * h * T * weight;
           Eigen::Matrix<double, R, 1> pw;
           pw[0] = 1.0;
           for (int mm = 1; mm <= K; ++mm) pw[mm] = pw[mm - 1] * sig;
           const double cf = std::sqrt(2.0 * w * of);
           const Eigen::Matrix<double, R, 1> cp = cf * pw;
+          double* Ck = C_.col(k).data();
           for (Eigen::Index r = 0; r < nqs; ++r)
-            C_(r, k) = kin.torque_x.block(c * R, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
-          C_.col(k).segment(nqs, F.torque_f.cols()).noalias() =
-              F.torque_f.middleRows(c * R, R).transpose() * (cp * s.force_scale);
-          if (freeT) C_(m - 1, k) = cf * (pw.dot(kin.torque_T.segment(c * R, R)) + 0.5 * kin.torque[c].eval(sig) / T);
+            Ck[r] = Jq.block(row0, support_[static_cast<std::size_t>(r)], R, 1).col(0).dot(cp);
+          C_.col(k).segment(nqs, Jf.cols()).noalias() = Jf.middleRows(row0, R).transpose() * (cp * W);
+          // The residual sqrt(w) y with w proportional to T: d/dT = sqrt(w) (y_T + y / (2 T)).
+          if (freeT) Ck[m - 1] = cf * (pw.dot(JT.segment(row0, R)) + 0.5 * y.eval(sig) / T);
           ++k;
         }
+      });
+      if (k == 0) continue;  // w_f = w_tau = 0
+      if (m == n) {  // every column: straight into H_
+        rankUpdateUpper(C_, m, k, H_);
+        continue;
       }
-      if (k == 0) continue;
-      auto Hc = Hc_.topLeftCorner(m, m);
-      Hc.setZero();
-      Hc.selfadjointView<Eigen::Lower>().rankUpdate(C_.topLeftCorner(m, k));
-      for (Eigen::Index a = 0; a < m; ++a)
-        for (Eigen::Index b = 0; b <= a; ++b)
-          H_(support_[static_cast<std::size_t>(a)], support_[static_cast<std::size_t>(b)]) += Hc(a, b);
+      Hc_.topLeftCorner(m, m).setZero();
+      rankUpdateUpper(C_, m, k, Hc_);
+      for (Eigen::Index b = 0; b < m; ++b) {
+        double* Hb = H_.data() + support_[static_cast<std::size_t>(b)] * n;
+        const double* Hcb = Hc_.data() + b * Hc_.rows();
+        for (Eigen::Index a = 0; a <= b; ++a) Hb[support_[static_cast<std::size_t>(a)]] += Hcb[a];
+      }
     }
   }
 
@@ -1020,12 +1126,12 @@ class EffortCost final : public nlp::CostTerm {
   Eigen::VectorXd nodes_, weights_, torque_weight_;
   double force_factor_ = 0.0;
   mutable Eigen::VectorXd local_;  // scratch
-  mutable Eigen::MatrixXd H_, G_, G2_;  // scratch
+  mutable Eigen::MatrixXd H_;  // scratch: the interval's block (upper triangle)
   mutable std::vector<Eigen::Index> valid_;  // scratch: local columns that are variables
-  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one torque group's columns and its block
+  mutable Eigen::MatrixXd C_, Hc_;            // scratch: one group's columns and its block
   mutable std::vector<Eigen::Index> support_; // scratch: the group's local rows
   mutable std::vector<std::uint64_t> group_mask_;  // scratch: joint support of each group
-  mutable std::vector<int> group_of_;              // scratch: group of each joint's torque (-1: none)
+  mutable std::vector<int> group_of_;              // scratch: group of each output (forEachOutput order)
 };
 
 /// w_jerk int |q'''|^2 dt, exact (Gram matrix of the third derivatives).
@@ -1162,6 +1268,12 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
   // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
   if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
+  // MUMPS's pivot threshold (TrajectorySettings::default_mumps_pivtol: fewer delayed pivots, less fill).
+  if (!solver.extra_options.count("mumps_pivtol")) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", setup->settings.default_mumps_pivtol);
+    solver.extra_options["mumps_pivtol"] = buf;
+  }
   // MUMPS's scaling: the automatic choice computed a weighted matching (dmumps_mtransw, 11 % of the
   // HRP-2 squat's CPU) and a scaling at every factorization. A cardinality matching
   // (mumps_permuting_scaling 1) without scaling (mumps_scaling 0) gave the same iterations and

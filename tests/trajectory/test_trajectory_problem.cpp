@@ -112,6 +112,11 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
     s.default_new_cut_multiplier = bad;
     expectError(s, "default_new_cut_multiplier");
   }
+  for (const double bad : {0.0, -1e-12, 1.5, std::nan("")}) {
+    TrajectorySettings s = squatSettings();
+    s.default_mumps_pivtol = bad;
+    expectError(s, "default_mumps_pivtol");
+  }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
 }

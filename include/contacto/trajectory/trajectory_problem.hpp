@@ -122,8 +122,18 @@ struct TrajectorySettings {
   nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
   /// IPOPT mumps_mem_percent where solver.mumps_mem_percent is empty. MUMPS's default 1000 %
   /// workspace is a large zeroed allocation per factorization (measured: a quarter of the time of
-  /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks.
-  int default_mumps_mem_percent = 10;
+  /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks, but only after a
+  /// failed factorization (MUMPS INFO(1) = -9), redone with twice the workspace, and every round
+  /// is a new IPOPT run that starts again from this value. 10 failed 13 of the HRP-2 squat's 97
+  /// factorizations, 17 of JVRC-1's 93; 20 (with default_mumps_pivtol) none on the four examples.
+  int default_mumps_mem_percent = 20;
+  /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
+  /// solver.extra_options has none. IPOPT's own 1e-6 is the default: 1e-12 (fewer delayed pivots,
+  /// HRP-2 squat 302 k -> 252 k factor entries) won 9 % on the squats with the dense cut-row
+  /// structure, but with the rows' kinematic-tree supports it gains < 2 % there and sends the sway
+  /// repair from 16 rounds / 238 iterations / 9.1 s to 18 / 416 / 39 s (docs/benchmarks.md
+  /// "Whole trajectory solves"). Must be in (0, 1].
+  double default_mumps_pivtol = 1e-6;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
@@ -215,6 +225,7 @@ class TrajectoryEvaluation {
 
   const TrajectorySetup& setup() const { return *setup_; }
   /// Offsets of C_q, C_f (and T) in x (from the layout: the components call it in linkWithVariables).
+  /// The current models stay (update at the same x is a cache hit) unless an offset moved.
   void link(const nlp::VariableLayout& vars);
   /// T of the current models (x's T column when free, else settings.duration).
   double duration() const { return duration_; }
@@ -301,6 +312,16 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   bool usesJointColumn(const Slot& slot, int local) const {
     return !linear() || local % evaluation_.setup().nq == slot.item;
   }
+  /// The coordinates c whose control points' columns (k nq + c) a row of `slot` can depend on, from
+  /// the kinematic tree (ascending): a moving contact point's friction and a held point's drift the
+  /// coordinates on its path from the root body, a torque the coordinates its derivative pairs with
+  /// (DynamicsDerivatives::torque_pairs), a joint limit its joint; every coordinate for the root
+  /// points' friction (through Newton–Euler). A subset of usesJointColumn's columns.
+  const std::vector<int>& jointSupport(const Slot& slot) const { return joint_support_[static_cast<std::size_t>(slot.item)]; }
+  /// The local force columns a row of `slot` can depend on (ascending; empty unless dependsOnForces):
+  /// a moving point's friction its own f~ components, a torque those of the moving points beyond
+  /// its joint, the root points' friction every column.
+  const std::vector<int>& forceSupport(const Slot& slot) const { return force_support_[static_cast<std::size_t>(slot.item)]; }
 
  private:
   struct Form {
@@ -314,10 +335,12 @@ class TrajectoryFamily final : public sip::SemiInfiniteFamily {
   /// Scaled margin polynomial of a linear form (coefficients in tau, K + 1).
   void marginPolynomial(const Slot& slot, const sip::Cut& cut, double* c) const;
   void scanSlot(std::size_t s, sip::ExchangeRule rule, std::vector<sip::Candidate>& out) const;
+  void buildSupports();
 
   TrajectoryFamilyKind kind_;
   TrajectoryEvaluation& evaluation_;
   std::vector<Slot> slots_;
+  std::vector<std::vector<int>> joint_support_, force_support_;  // by slot item
 };
 
 /// The finite NLP of one exchange round: the cut rows of every family in CutSet order, then the
