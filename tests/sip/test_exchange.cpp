@@ -355,7 +355,7 @@ TEST(SipExchange, TailRoundsByMonotoneBarrierReachTheClosedFormOptimum) {
 // validated.
 TEST(SipExchange, NewCutMultipliersReachTheClosedFormOptimum) {
   const Eigen::Vector2d c(1.0, 0.5);
-  for (const Eigen::Vector2d start : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.0)}) {
+  for (const Eigen::Vector2d& start : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.0)}) {
     sip::ExchangeSettings plain;
     plain.intermediate_tolerance = 1e-2;
     plain.tail_mu = 1e-9;
@@ -371,7 +371,9 @@ TEST(SipExchange, NewCutMultipliersReachTheClosedFormOptimum) {
       EXPECT_LT((r.x.tail<2>() - c / c.norm()).norm(), 1e-3);
       EXPECT_GE(r.worst_margins[0], -1e-7);
       // The warm starts are not the plain ones (a multiplier of 1 on rows the plain start puts at 0).
-      if (magnitude == 1.0) EXPECT_NE(r.solver.iterations, r0.solver.iterations) << "start " << start.x();
+      if (magnitude == 1.0) {
+        EXPECT_NE(r.solver.iterations, r0.solver.iterations) << "start " << start.x();
+      }
     }
   }
   for (const double bad : {0.0, -1e-3, std::numeric_limits<double>::infinity()}) {
