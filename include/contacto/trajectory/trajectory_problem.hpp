@@ -122,8 +122,19 @@ struct TrajectorySettings {
   nlp::SolverSettings solver;  ///< its hessian field is set from `hessian`
   /// IPOPT mumps_mem_percent where solver.mumps_mem_percent is empty. MUMPS's default 1000 %
   /// workspace is a large zeroed allocation per factorization (measured: a quarter of the time of
-  /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks.
-  int default_mumps_mem_percent = 10;
+  /// an iteration in memset and page faults); IPOPT enlarges it if MUMPS asks, but only after a
+  /// failed factorization (MUMPS INFO(1) = -9), redone with twice the workspace, and every round
+  /// is a new IPOPT run that starts again from this value. 10 failed 13 of the HRP-2 squat's 97
+  /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303; 20 still 6 of JVRC-1's and 5
+  /// of the sway repair's; 40 none of the four examples' (docs/benchmarks.md).
+  int default_mumps_mem_percent = 40;
+  /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
+  /// solver.extra_options has none. IPOPT's own 1e-6 is the default: 1e-12 (fewer delayed pivots,
+  /// HRP-2 squat 302 k -> 252 k factor entries) won 9 % on the squats with the dense cut-row
+  /// structure, but with the rows' kinematic-tree supports it gains < 2 % there and sends the sway
+  /// repair from 16 rounds / 238 iterations / 9.1 s to 18 / 416 / 39 s (docs/benchmarks.md
+  /// "Whole trajectory solves"). Must be in (0, 1].
+  double default_mumps_pivtol = 1e-6;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
@@ -151,6 +162,12 @@ struct TrajectorySettings {
   /// objectives within 1.1e-7 relative (docs/benchmarks.md). Applying it to every warm round
   /// instead: sway repair 60.7 s (rounds with violations ~1 crawl at small mu).
   double default_tail_mu = 1e-9;
+  /// sip::ExchangeSettings::new_cut_multiplier where exchange.new_cut_multiplier is empty: a new
+  /// row starts with its slot's largest multiplier, at least this one (instead of IPOPT's
+  /// warm-start push 1e-5). Measured (rounds / iterations, 0 -> 3e-4): HRP-2 squat 7 / 83 -> 10 / 64,
+  /// JVRC-1 9 / 75 -> 9 / 47, fast squat 9 / 58 -> 10 / 52, sway repair 15 / 281 -> 16 / 186; 1e-4 and
+  /// 1e-3 were each worse on one example (docs/benchmarks.md "Whole trajectory solves").
+  double default_new_cut_multiplier = 3e-4;
   TrackingSettings tracking;   ///< reference cost and pose goals (tracking.hpp)
   /// How the families are held: continuous-min / continuous-critical through the exchange
   /// (exchange.rule), sampled / hull by fixed rows in one NLP (trajectory_formulation.hpp).
