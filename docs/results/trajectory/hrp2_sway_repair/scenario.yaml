@@ -47,6 +47,6 @@ solver:
   tolerance: 1.0e-6
   acceptable_tolerance: 1.0e-4
   max_iterations: 3000
-  time_limit: 600               # s of CPU time (~120 s needed; the exchange's budget is CPU time)
+  time_limit: 600               # s of CPU time (~7.5 s needed since session 7, 15 s in session 6, 119 s before; the exchange's budget is CPU time)
 output:
   rate: 1000

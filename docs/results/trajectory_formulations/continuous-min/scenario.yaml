@@ -7,13 +7,13 @@
 name: hrp2_squat_trajopt
 description: HRP-2 squat (CoM -10 cm in 2.2 s), motion and forces optimized together
 robot:
-  urdf: /work/wt/results6/data/robots/hrp2/hrp2.urdf
-  posture: /work/wt/results6/data/robots/hrp2/halfsitting.yaml
+  urdf: /work/wt/integ/data/robots/hrp2/hrp2.urdf
+  posture: /work/wt/integ/data/robots/hrp2/halfsitting.yaml
   base_pose:
     position: [0.0, 0.0, 0.648702]
     orientation: [1.0, 0.0, 0.0, 0.0]
 contacts:
-  file: /work/wt/results6/data/robots/hrp2/contacts.yaml
+  file: /work/wt/integ/data/robots/hrp2/contacts.yaml
   surfaces: [RightFoot, LeftFoot]
   root: RightFoot
   mu: 0.7
