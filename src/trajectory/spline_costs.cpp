@@ -54,16 +54,39 @@ void SplineQuadraticCost::checkP(const Eigen::MatrixXd& P, double T) const {
   if (!(T > 0.0) || !std::isfinite(T)) throw NumericError("SplineQuadraticCost: duration must be finite > 0");
 }
 
+// The products into scratch sized once (no allocation in the NLP callbacks that call value and
+// gradient every iteration), in the order the former temporaries had: the same GEMM calls on the
+// same shapes, so the same values bit for bit.
+void SplineQuadraticCost::sizeScratch(const Eigen::MatrixXd& P) const {
+  wp_.resize(P.rows(), P.cols());
+  pg_.resize(P.rows(), G_.cols());
+  if (R_.size() > 0) {
+    pc_.resize(P.rows(), C_.cols());
+    rc_.resize(R_.rows(), C_.rows());
+  }
+}
+
 double SplineQuadraticCost::bracket(const Eigen::MatrixXd& P) const {
-  double b = (weights_.asDiagonal() * P * G_ * P.transpose()).trace();
-  if (R_.size() > 0) b += -2.0 * (weights_.asDiagonal() * P * C_ * R_.transpose()).trace() + reference_term_;
+  sizeScratch(P);
+  wp_ = weights_.asDiagonal() * P;
+  pg_.noalias() = wp_ * G_;
+  double b = (pg_ * P.transpose()).trace();
+  if (R_.size() > 0) {
+    pc_.noalias() = wp_ * C_;
+    b += -2.0 * (pc_ * R_.transpose()).trace() + reference_term_;
+  }
   return b;
 }
 
-Eigen::MatrixXd SplineQuadraticCost::bracketGradient(const Eigen::MatrixXd& P) const {
-  Eigen::MatrixXd g = P * G_;
-  if (R_.size() > 0) g -= R_ * C_.transpose();
-  return 2.0 * (weights_.asDiagonal() * g);
+const Eigen::MatrixXd& SplineQuadraticCost::bracketGradient(const Eigen::MatrixXd& P) const {
+  sizeScratch(P);
+  pg_.noalias() = P * G_;
+  if (R_.size() > 0) {
+    rc_.noalias() = R_ * C_.transpose();
+    pg_ -= rc_;
+  }
+  wp_ = 2.0 * (weights_.asDiagonal() * pg_);
+  return wp_;
 }
 
 double SplineQuadraticCost::value(const Eigen::MatrixXd& P, double T) const {
@@ -74,7 +97,7 @@ double SplineQuadraticCost::value(const Eigen::MatrixXd& P, double T) const {
 void SplineQuadraticCost::gradient(const Eigen::MatrixXd& P, double T, Eigen::MatrixXd& dP, double& dT) const {
   checkP(P, T);
   const double Te = std::pow(T, exponent_);
-  dP = Te * bracketGradient(P);
+  dP = Te * bracketGradient(P);  // before bracket(P): both use the scratch
   dT = exponent_ * std::pow(T, exponent_ - 1) * bracket(P);
 }
 

@@ -84,7 +84,7 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
 // rule: no allocation in solver callbacks): every row kind with cuts, the effort cost's grouped
 // rank-k Hessian (forces and torques weighted), fixed and free duration. A new x each repetition,
 // so the models are recomputed, not a cache hit.
-TEST(TrajectoryProblem, CutRowAndHessianCallbacksAllocateNothing) {
+TEST(TrajectoryProblem, RoundCallbacksButSetVariablesAllocateNothing) {
   const Robot hrp2("hrp2");
   for (const bool free_duration : {false, true}) {
     TrajectorySettings s = squatSettings();
@@ -146,14 +146,13 @@ TEST(TrajectoryProblem, CutRowAndHessianCallbacksAllocateNothing) {
       f += round();
     }
     const char* names[6] = {"setVariables", "objective", "gradient", "constraints", "jacobianValues", "hessianValues"};
-    // Asserted: the cut rows' values and Jacobian (kinematic-tree supports, transposed products) and
-    // the Hessian (the effort cost's grouped dsyrk updates). Not asserted, allocating before this
-    // test was written (left for a later session): setVariables (EndRows: centerOfMassJacobian's
-    // std::vector workspace), objective / gradient and the free-T Hessian (JerkCost: the
-    // temporaries of SplineQuadraticCost::bracket / bracketGradient).
+    // Asserted: every callback but setVariables, which still allocates (EndRows:
+    // centerOfMassJacobian's std::vector workspace, src/motion/whole_body_ik.cpp; left for a later
+    // session). The objective / gradient / free-T Hessian allocated in SplineQuadraticCost's
+    // temporaries (the jerk cost) before its scratch.
     for (int k = 0; k < 6; ++k) {
       std::printf("%s duration: %s %zu allocations in 3 calls\n", free_duration ? "free" : "fixed", names[k], counts[k]);
-      if (k == 3 || k == 4 || (k == 5 && !free_duration)) {
+      if (k > 0) {
         EXPECT_EQ(counts[k], 0u) << names[k] << ", " << (free_duration ? "free" : "fixed") << " duration";
       }
     }

@@ -41,14 +41,17 @@ class SplineQuadraticCost {
   SplineQuadraticCost() = default;
   /// tr(W (P G P^T - 2 P C R^T + R G_r R^T)) and its gradient 2 W (P G - R C^T).
   double bracket(const Eigen::MatrixXd& P) const;
-  Eigen::MatrixXd bracketGradient(const Eigen::MatrixXd& P) const;
+  /// In scratch (valid until the next bracket / bracketGradient call).
+  const Eigen::MatrixXd& bracketGradient(const Eigen::MatrixXd& P) const;
   void checkP(const Eigen::MatrixXd& P, double T) const;
+  void sizeScratch(const Eigen::MatrixXd& P) const;
 
   int exponent_ = 1;
   Eigen::VectorXd weights_;
   Eigen::MatrixXd G_, C_;      // n x n, n x n_ref
   Eigen::MatrixXd R_;          // nq x n_ref (empty for the jerk)
   double reference_term_ = 0.0;  // tr(W R G_r R^T)
+  mutable Eigen::MatrixXd wp_, pg_, pc_, rc_;  // scratch: W P (or the gradient), P G, W P C, R C^T
 };
 
 }  // namespace contacto
