@@ -17,7 +17,8 @@ namespace contacto {
 
 /// c(P, T) = T^e tr(W (P G P^T - 2 P C R^T + R G_r R^T)): jerk (e = -5, no reference) or
 /// reference (e = 1). Variables ordered x = [vec(P) (column-major: control point i, joint c at
-/// i * nq + c); T].
+/// i * nq + c); T]. value / gradient work in member scratch (no allocation per call, for the NLP
+/// callbacks): one object is not for concurrent calls (each NLP term holds its own).
 class SplineQuadraticCost {
  public:
   /// integral of the weighted squared third derivative (degree >= 3 for a nonzero cost).
