@@ -17,13 +17,21 @@ Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
 
 void centerOfMassJacobian(const Model& model, const FixedRoot& root, const Data<double>& data,
                           Eigen::Ref<Eigen::MatrixXd> J) {
+  CenterOfMassJacobianWorkspace work;
+  centerOfMassJacobian(model, root, data, J, work);
+}
+
+void centerOfMassJacobian(const Model& model, const FixedRoot& root, const Data<double>& data,
+                          Eigen::Ref<Eigen::MatrixXd> J, CenterOfMassJacobianWorkspace& work) {
   if (J.rows() != 3 || J.cols() != model.nq())
     throw NumericError("centerOfMassJacobian: expected a 3 x nq = 3 x " + std::to_string(model.nq()) + " matrix");
   const auto& bodies = model.bodies();
   const std::size_t nb = bodies.size();
   // Subtree mass and first moment (sum m c), accumulated leaf-to-root in reverse traversal order.
-  std::vector<double> mass(nb);
-  std::vector<Eigen::Vector3d> moment(nb);
+  std::vector<double>& mass = work.mass;
+  std::vector<Eigen::Vector3d>& moment = work.moment;
+  mass.resize(nb);
+  moment.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     mass[b] = bodies[b].mass;
     moment[b] = bodies[b].mass * data.com[b];

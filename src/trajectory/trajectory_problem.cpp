@@ -832,7 +832,7 @@ class EndRows final : public nlp::ConstraintSet {
     const Eigen::MatrixXd& P = e_.jointSpline().controlPoints();
     forwardKinematics(s.model, s.root, data_, P.col(s.joint_control_points - 1));
     com_ = centerOfMass(s.model, data_);
-    centerOfMassJacobian(s.model, s.root, data_, jc_);
+    centerOfMassJacobian(s.model, s.root, data_, jc_, com_work_);  // no allocation per call
   }
   Eigen::Index column(int cp, int c) const {
     return e_.qOffset() + static_cast<Eigen::Index>(cp - TrajectorySetup::kFixedFront) * e_.setup().nq + c;
@@ -866,6 +866,7 @@ class EndRows final : public nlp::ConstraintSet {
   Data<double> data_;
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
   Eigen::MatrixXd jc_;
+  CenterOfMassJacobianWorkspace com_work_;
 };
 
 /// w_f int |f|^2 dt / (W^2 k) + w_tau int sum_j (tau_j / tau_max,j)^2 dt / n_tau: Gauss–Legendre

@@ -84,7 +84,7 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
 // rule: no allocation in solver callbacks): every row kind with cuts, the effort cost's grouped
 // rank-k Hessian (forces and torques weighted), fixed and free duration. A new x each repetition,
 // so the models are recomputed, not a cache hit.
-TEST(TrajectoryProblem, RoundCallbacksButSetVariablesAllocateNothing) {
+TEST(TrajectoryProblem, RoundCallbacksAllocateNothing) {
   const Robot hrp2("hrp2");
   for (const bool free_duration : {false, true}) {
     TrajectorySettings s = squatSettings();
@@ -146,15 +146,9 @@ TEST(TrajectoryProblem, RoundCallbacksButSetVariablesAllocateNothing) {
       f += round();
     }
     const char* names[6] = {"setVariables", "objective", "gradient", "constraints", "jacobianValues", "hessianValues"};
-    // Asserted: every callback but setVariables, which still allocates (EndRows:
-    // centerOfMassJacobian's std::vector workspace, src/motion/whole_body_ik.cpp; left for a later
-    // session). The objective / gradient / free-T Hessian allocated in SplineQuadraticCost's
-    // temporaries (the jerk cost) before its scratch.
     for (int k = 0; k < 6; ++k) {
       std::printf("%s duration: %s %zu allocations in 3 calls\n", free_duration ? "free" : "fixed", names[k], counts[k]);
-      if (k > 0) {
-        EXPECT_EQ(counts[k], 0u) << names[k] << ", " << (free_duration ? "free" : "fixed") << " duration";
-      }
+      EXPECT_EQ(counts[k], 0u) << names[k] << ", " << (free_duration ? "free" : "fixed") << " duration";
     }
     EXPECT_TRUE(std::isfinite(f) && hv.allFinite() && jv.allFinite() && g.allFinite());
   }

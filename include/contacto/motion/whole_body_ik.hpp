@@ -72,6 +72,15 @@ class WholeBodyIk {
 /// by the subtree's share of the mass (the subtree = the bodies beyond the joint seen from the root).
 void centerOfMassJacobian(const Model& model, const FixedRoot& root, const Data<double>& data,
                           Eigen::Ref<Eigen::MatrixXd> J);
+/// Its subtree masses and first moments (per body), kept by a caller that evaluates it in a solver
+/// callback: sized on the first call, no allocation after.
+struct CenterOfMassJacobianWorkspace {
+  std::vector<double> mass;
+  std::vector<Eigen::Vector3d> moment;
+};
+/// The same with the caller's workspace (same values).
+void centerOfMassJacobian(const Model& model, const FixedRoot& root, const Data<double>& data,
+                          Eigen::Ref<Eigen::MatrixXd> J, CenterOfMassJacobianWorkspace& work);
 
 /// Rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix: the SO(3) logarithm.
 Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R);
