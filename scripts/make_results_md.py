@@ -513,15 +513,16 @@ def main():
     L.append("Regenerate everything on this page (tables, figures, raw tables in `docs/results/`) with one "
              "command:\n\n    ./scripts/results.sh            # QUICK=1 ./scripts/results.sh: coarse, ~10 min\n")
     stage = run.get("stage_time_s", {})
-    L.append("Generated %s from commit %s (%s run). Machine: %s, %s cores **shared with other jobs** "
+    L.append("Page written %s; the %s run was at commit %s. Machine: %s, %s cores **shared with other jobs** "
              "(another engineer was compiling during the run), so timings are noisy. Every solve is bounded: "
              "at most %s IPOPT iterations and %s s (CPU and wall clock); a solve reaching either is *not "
              "solved*, with its status (iteration_limit / time_limit). `contacto compare` keeps the "
-             "scenarios' own cap (500 iterations). IPOPT runs with MUMPS and `mumps_mem_percent=10` "
-             "(same iterates as the default, half the time on these problems). Run time per stage [s]: %s "
+             "scenarios' own cap (500 iterations). IPOPT runs with MUMPS; the studies set `mumps_mem_percent=10` "
+             "(same iterates as the default, half the time on these problems), the trajectory solves keep "
+             "their own default (40, docs/trajectory.md). Run time per stage [s]: %s "
              "(total %s s).\n" % (
-                 time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), run.get("commit") or git_commit(root),
-                 run.get("mode", "?"),
+                 time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), run.get("mode", "?"),
+                 run.get("commit") or git_commit(root),
                  cpu_model(), run.get("cores", os.cpu_count()), run.get("max_iterations", "?"),
                  run.get("time_limit_s", "?"), ", ".join("%s %s" % kv for kv in stage.items()) or "?",
                  sum(stage.values()) if stage else "?"))
