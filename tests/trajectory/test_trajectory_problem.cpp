@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "contacto/contact/contacts_yaml.hpp"
@@ -23,9 +24,11 @@
 #include "contacto/model/kinematics.hpp"
 #include "contacto/model/model.hpp"
 #include "contacto/model/posture.hpp"
+#include "contacto/nlp/variable_layout.hpp"
 #include "contacto/forces/force_evaluation.hpp"
 #include "contacto/nlp/derivative_check.hpp"
 #include "contacto/spline/gauss_legendre.hpp"
+#include "contacto/trajectory/tracking.hpp"
 #include "contacto/trajectory/trajectory_problem.hpp"
 #include "testing/allocation_counter.hpp"
 #include "testing/data.hpp"
@@ -46,6 +49,31 @@ TrajectorySettings squatSettings() {
   return s;
 }
 
+/// The tracking terms of examples/hrp2_sway_repair.yaml's kind (tracking.hpp): w_ref int |q - q_ref|^2
+/// on a reference away from q0 (degree 3, 7 control points, its own knots) and, with a fixed
+/// duration (a free one excludes pose goals), a left-wrist pose goal with orientation mid-motion
+/// and a position-only chest goal at the end.
+void addTracking(TrajectorySettings& s, const Eigen::VectorXd& q0) {
+  const int n = 7;
+  Eigen::MatrixXd P(q0.size(), n);
+  for (int i = 0; i < n; ++i)
+    for (Eigen::Index c = 0; c < q0.size(); ++c)
+      P(c, i) = q0[c] + 0.1 * std::sin(0.9 * i + 0.4 * static_cast<double>(c));
+  s.tracking.weight_reference = 2.5;
+  s.tracking.reference = BSpline(3, BSpline::clampedUniformKnots(3, n, 0.0, 1.0), P);
+  if (s.duration_free) return;
+  PoseGoal hand;
+  hand.link = "LARM_LINK6";
+  hand.point = Eigen::Vector3d(0.02, -0.01, -0.1);
+  hand.s = 0.55;
+  hand.position = Eigen::Vector3d(0.3, 0.25, 0.9);
+  hand.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  PoseGoal chest;
+  chest.link = "CHEST_LINK1";
+  chest.s = 1.0;
+  chest.position = Eigen::Vector3d(0.0, 0.1, 1.0);
+  s.tracking.poses = {hand, chest};
+}
 
 }  // namespace
 
@@ -82,14 +110,104 @@ TEST(TrajectoryProblem, FirstDerivativesOfEveryRowKindAndTheCostMatchCentralDiff
 
 // The round NLP's callbacks (what IPOPT calls every iteration) once the problem is assembled (team
 // rule: no allocation in solver callbacks): every row kind with cuts, the effort cost's grouped
-// rank-k Hessian (forces and torques weighted), fixed and free duration. A new x each repetition,
-// so the models are recomputed, not a cache hit.
+// rank-k Hessian (forces and torques weighted), fixed and free duration, each without and with the
+// tracking terms (the reference cost; pose goals with the fixed duration only, as a free one excludes
+// them). A new x each repetition, so the models are recomputed, not a cache hit.
 TEST(TrajectoryProblem, RoundCallbacksAllocateNothing) {
+  const Robot hrp2("hrp2");
+  for (const bool free_duration : {false, true})
+    for (const bool tracking : {false, true}) {
+      TrajectorySettings s = squatSettings();
+      s.intervals = 3;
+      s.weight_jerk = 1e-3;
+      if (free_duration) {
+        s.duration_free = true;
+        s.duration_min = 0.5;
+        s.duration_max = 4.0;
+        s.weight_duration = 0.3;
+      }
+      if (tracking) addTracking(s, hrp2.q0);
+      const std::string label = std::string(free_duration ? "free" : "fixed") + " duration" +
+                                (tracking ? (free_duration ? ", reference" : ", reference + pose goals") : "");
+      const auto setup = hrp2.setup(s);
+      TrajectoryEvaluation e(setup);
+      const auto families = makeTrajectoryFamilies(e);
+      std::vector<const TrajectoryFamily*> all;
+      std::vector<std::size_t> slots;
+      for (const auto& f : families) all.push_back(f.get()), slots.push_back(f->slotCount());
+      sip::CutSet cuts(slots);
+      for (std::size_t k = 0; k < families.size(); ++k)
+        for (std::size_t slot = 0; slot < families[k]->slotCount(); ++slot) {
+          const double h = families[k]->halfWidth(slot);
+          cuts.add(k, slot, sip::Cut{-0.7 * h, 0.4}, h);
+          cuts.add(k, slot, sip::Cut{0.45 * h, -2.0}, h);
+        }
+      Eigen::VectorXd x = contacto::testing::perturbedStart(e);
+      TrajectorySubproblem sub(e, all);
+      nlp::Problem& problem = sub.assemble(cuts, x);
+      if (tracking) {  // the terms this case is about are in the round's problem
+        bool reference = false, poses = false;
+        for (std::size_t k = 0; k < problem.numCostTerms(); ++k) reference |= problem.costTerm(k).name() == "reference";
+        for (std::size_t k = 0; k < problem.numConstraintSets(); ++k)
+          poses |= problem.constraintSet(k).name() == "pose_goals";
+        ASSERT_TRUE(reference) << label;
+        ASSERT_EQ(poses, !free_duration) << label;
+      }
+      const Eigen::Index n = problem.numVariables(), m = problem.numConstraints();
+      Eigen::VectorXd grad(n), g(m), jv(problem.jacobianNonZeros()), hv(problem.hessianNonZeros());
+      const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(m, -1.0, 0.5);
+      // Allocations of each callback: setVariables, objective, gradient, constraints, Jacobian, Hessian.
+      std::size_t counts[6] = {};
+      auto round = [&] {
+        std::size_t c0 = contacto::testing::allocationCount();
+        auto tick = [&](int k) {
+          const std::size_t c1 = contacto::testing::allocationCount();
+          counts[k] += c1 - c0;
+          c0 = c1;
+        };
+        problem.setVariables(x);
+        tick(0);
+        const double f = problem.objective();
+        tick(1);
+        problem.gradient(grad);
+        tick(2);
+        problem.constraints(g);
+        tick(3);
+        problem.jacobianValues(jv);
+        tick(4);
+        problem.hessianValues(0.7, lambda, hv);
+        tick(5);
+        return f;
+      };
+      round();  // the first call may size lazily built scratch
+      for (std::size_t& c : counts) c = 0;
+      double f = 0.0;
+      for (int rep = 0; rep < 3; ++rep) {
+        x *= 1.0 + 1e-4;  // a new point: every model recomputed
+        f += round();
+      }
+      const char* names[6] = {"setVariables", "objective",      "gradient",
+                              "constraints",  "jacobianValues", "hessianValues"};
+      for (int k = 0; k < 6; ++k) {
+        std::printf("%s: %s %zu allocations in 3 calls\n", label.c_str(), names[k], counts[k]);
+        EXPECT_EQ(counts[k], 0u) << names[k] << ", " << label;
+      }
+      EXPECT_TRUE(std::isfinite(f) && hv.allFinite() && jv.allFinite() && g.allFinite());
+    }
+}
+
+// TrajectoryEvaluation::link keeps the models only while the offsets of C_q, C_f (and T) stay put.
+// Layouts of one size 2n read one vector y = [xa; xb] (xa, xb two points of the default layout
+// [C_q, C_f, (T)], n variables) at different columns: A reads xa; the others move every offset
+// (reading xb) or only one of them (reading xa's blocks but that one from xb). After A, linking to
+// another layout and update(y) (the same vector: a cache hit if link kept the models) must
+// recompute and give the models and rows of a fresh evaluation at the point read; linking to the
+// same layout again keeps them (no recomputation). Fixed and free duration.
+TEST(TrajectoryProblem, LinkingToALayoutWithMovedOffsetsRecomputesTheModels) {
   const Robot hrp2("hrp2");
   for (const bool free_duration : {false, true}) {
     TrajectorySettings s = squatSettings();
     s.intervals = 3;
-    s.weight_jerk = 1e-3;
     if (free_duration) {
       s.duration_free = true;
       s.duration_min = 0.5;
@@ -97,60 +215,110 @@ TEST(TrajectoryProblem, RoundCallbacksAllocateNothing) {
       s.weight_duration = 0.3;
     }
     const auto setup = hrp2.setup(s);
+    const Eigen::Index nQ = setup->jointVariables(), nF = setup->forceVariables(), nT = setup->durationVariables();
+    const Eigen::Index n = nQ + nF + nT;
     TrajectoryEvaluation e(setup);
-    const auto families = makeTrajectoryFamilies(e);
-    std::vector<const TrajectoryFamily*> all;
-    std::vector<std::size_t> slots;
-    for (const auto& f : families) all.push_back(f.get()), slots.push_back(f->slotCount());
-    sip::CutSet cuts(slots);
-    for (std::size_t k = 0; k < families.size(); ++k)
-      for (std::size_t slot = 0; slot < families[k]->slotCount(); ++slot) {
-        const double h = families[k]->halfWidth(slot);
-        cuts.add(k, slot, sip::Cut{-0.7 * h, 0.4}, h);
-        cuts.add(k, slot, sip::Cut{0.45 * h, -2.0}, h);
-      }
-    Eigen::VectorXd x = contacto::testing::perturbedStart(e);
-    TrajectorySubproblem sub(e, all);
-    nlp::Problem& problem = sub.assemble(cuts, x);
-    const Eigen::Index n = problem.numVariables(), m = problem.numConstraints();
-    Eigen::VectorXd grad(n), g(m), jv(problem.jacobianNonZeros()), hv(problem.hessianNonZeros());
-    const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(m, -1.0, 0.5);
-    // Allocations of each callback: setVariables, objective, gradient, constraints, Jacobian, Hessian.
-    std::size_t counts[6] = {};
-    auto round = [&] {
-      std::size_t c0 = contacto::testing::allocationCount();
-      auto tick = [&](int k) {
-        const std::size_t c1 = contacto::testing::allocationCount();
-        counts[k] += c1 - c0;
-        c0 = c1;
-      };
-      problem.setVariables(x);
-      tick(0);
-      const double f = problem.objective();
-      tick(1);
-      problem.gradient(grad);
-      tick(2);
-      problem.constraints(g);
-      tick(3);
-      problem.jacobianValues(jv);
-      tick(4);
-      problem.hessianValues(0.7, lambda, hv);
-      tick(5);
-      return f;
+    const Eigen::VectorXd xa = contacto::testing::perturbedStart(e);
+    Eigen::VectorXd xb = e.initialPoint();  // another point near the start, moved differently
+    for (Eigen::Index i = 0; i < n; ++i) xb[i] += (i < nQ ? 0.03 : 0.04) * std::cos(0.8 * static_cast<double>(i) + 1.1);
+    if (free_duration) {
+      xb[n - 1] = 1.9;
+      ASSERT_NE(xa[n - 1], xb[n - 1]);
+    }
+    Eigen::VectorXd y(2 * n);
+    y << xa, xb;
+
+    // A layout: blocks in order ("pad" blocks take the columns no block reads).
+    auto layout = [](std::initializer_list<std::pair<std::string, Eigen::Index>> blocks) {
+      nlp::VariableLayout l;
+      int pads = 0;
+      for (const auto& [name, size] : blocks)
+        if (size > 0) l.append(name == "pad" ? "pad" + std::to_string(pads++) : name, size);
+      return l;
     };
-    round();  // the first call may size lazily built scratch
-    for (std::size_t& c : counts) c = 0;
-    double f = 0.0;
-    for (int rep = 0; rep < 3; ++rep) {
-      x *= 1.0 + 1e-4;  // a new point: every model recomputed
-      f += round();
+    const nlp::VariableLayout a = layout({{"C_q", nQ}, {"C_f", nF}, {"T", nT}, {"pad", n}});
+    struct Case {
+      std::string name;
+      nlp::VariableLayout vars;
+      bool q_from_b, f_from_b, t_from_b;
+    };
+    std::vector<Case> cases;
+    cases.push_back({"every offset", layout({{"pad", n}, {"C_q", nQ}, {"C_f", nF}, {"T", nT}}), true, true, true});
+    cases.push_back(
+        {"C_q only", layout({{"pad", nQ}, {"C_f", nF}, {"T", nT}, {"C_q", nQ}, {"pad", nF + nT}}), true, false, false});
+    cases.push_back({"C_f only", layout({{"C_q", nQ}, {"pad", nF}, {"T", nT}, {"pad", nQ}, {"C_f", nF}, {"pad", nT}}),
+                     false, true, false});
+    if (free_duration)
+      cases.push_back({"T only", layout({{"C_q", nQ}, {"C_f", nF}, {"pad", n}, {"T", nT}}), false, false, true});
+
+    for (const Case& c : cases) {
+      const std::string label = std::string(free_duration ? "free" : "fixed") + " duration, " + c.name + " moved";
+      ASSERT_EQ(c.vars.size(), a.size()) << label;
+      e.link(a);
+      e.update(y);  // the models at xa
+      e.link(c.vars);
+      const int before = e.updates();
+      e.update(y);
+      EXPECT_EQ(e.updates(), before + 1) << label << ": the update must recompute";
+      e.link(c.vars);
+      e.update(y);
+      EXPECT_EQ(e.updates(), before + 1) << label << ": same offsets, the models stay (cache hit)";
+      EXPECT_EQ(e.qOffset(), c.vars.offset("C_q")) << label;
+      EXPECT_EQ(e.fOffset(), c.vars.offset("C_f")) << label;
+      EXPECT_EQ(e.tColumn(), free_duration ? c.vars.offset("T") : -1) << label;
+
+      Eigen::VectorXd x = xa;  // the point the layout reads, in the default layout
+      if (c.q_from_b) x.head(nQ) = xb.head(nQ);
+      if (c.f_from_b) x.segment(nQ, nF) = xb.segment(nQ, nF);
+      if (c.t_from_b && free_duration) x[n - 1] = xb[n - 1];
+      TrajectoryEvaluation fresh(setup);
+      fresh.update(x);
+      EXPECT_EQ(e.duration(), fresh.duration()) << label;
+      // The interval models: every block the rows, the cost and their derivatives read.
+      double model_diff = 0.0, model_scale = 0.0;
+      auto compare = [&](const auto& u, const auto& v) {
+        ASSERT_EQ(u.rows(), v.rows());
+        ASSERT_EQ(u.cols(), v.cols());
+        if (u.size() == 0) return;
+        model_diff = std::max(model_diff, (u - v).cwiseAbs().maxCoeff());
+        model_scale = std::max(model_scale, v.cwiseAbs().maxCoeff());
+      };
+      for (int i = 0; i < setup->intervalCount(); ++i) {
+        compare(e.kin(i).wrench_x, fresh.kin(i).wrench_x);
+        compare(e.kin(i).wrench_T, fresh.kin(i).wrench_T);
+        compare(e.kin(i).com_x, fresh.kin(i).com_x);
+        compare(e.kin(i).torque_x, fresh.kin(i).torque_x);
+        compare(e.kin(i).torque_T, fresh.kin(i).torque_T);
+        for (std::size_t p = 0; p < e.kin(i).points_x.size(); ++p)
+          compare(e.kin(i).points_x[p], fresh.kin(i).points_x[p]);
+        for (std::size_t p = 0; p < e.forces(i).world_q.size(); ++p) {
+          compare(e.forces(i).world_q[p], fresh.forces(i).world_q[p]);
+          compare(e.forces(i).world_f[p], fresh.forces(i).world_f[p]);
+          compare(e.forces(i).local_q[p], fresh.forces(i).local_q[p]);
+          compare(e.forces(i).local_f[p], fresh.forces(i).local_f[p]);
+        }
+      }
+      // Every family's rows at two cuts per slot (their values read the jets, not only the matrices).
+      const auto families = makeTrajectoryFamilies(e), fresh_families = makeTrajectoryFamilies(fresh);
+      ASSERT_EQ(families.size(), fresh_families.size());
+      double row_diff = 0.0, row_scale = 0.0;
+      for (std::size_t k = 0; k < families.size(); ++k)
+        for (std::size_t slot = 0; slot < families[k]->slotCount(); ++slot) {
+          const double h = families[k]->halfWidth(slot);
+          for (const sip::Cut& cut : {sip::Cut{-0.7 * h, 0.4}, sip::Cut{0.45 * h, -2.0}}) {
+            double u = 0.0, v = 0.0;
+            families[k]->rowValue(families[k]->slots()[slot], cut, u);
+            fresh_families[k]->rowValue(fresh_families[k]->slots()[slot], cut, v);
+            row_diff = std::max(row_diff, std::abs(u - v));
+            row_scale = std::max(row_scale, std::abs(v));
+          }
+        }
+      std::printf("%s: models max |diff| %.3g (scale %.3g), rows max |diff| %.3g (scale %.3g)\n", label.c_str(),
+                  model_diff, model_scale, row_diff, row_scale);
+      EXPECT_LE(model_diff, 1e-12 * model_scale) << label;
+      EXPECT_LE(row_diff, 1e-12 * row_scale) << label;
+      EXPECT_GT(row_scale, 0.0) << label;
     }
-    const char* names[6] = {"setVariables", "objective", "gradient", "constraints", "jacobianValues", "hessianValues"};
-    for (int k = 0; k < 6; ++k) {
-      std::printf("%s duration: %s %zu allocations in 3 calls\n", free_duration ? "free" : "fixed", names[k], counts[k]);
-      EXPECT_EQ(counts[k], 0u) << names[k] << ", " << (free_duration ? "free" : "fixed") << " duration";
-    }
-    EXPECT_TRUE(std::isfinite(f) && hv.allFinite() && jv.allFinite() && g.allFinite());
   }
 }
 
