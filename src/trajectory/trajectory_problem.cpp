@@ -80,8 +80,6 @@ TrajectorySetup::TrajectorySetup(const Model& model_, FixedRoot root_, ContactSe
   // ExchangeSettings would name their own fields, which the caller did not set).
   if (!(s.default_warm_start_bound_push > 0.0 && s.default_warm_start_bound_push < 0.5))
     throw InputError("trajectory: default_warm_start_bound_push must be in (0, 0.5)");
-  if (!(s.default_mumps_pivtol > 0.0 && s.default_mumps_pivtol <= 1.0))
-    throw InputError("trajectory: default_mumps_pivtol must be in (0, 1]");
   if (!(s.default_tail_mu > 0.0 && std::isfinite(s.default_tail_mu)))
     throw InputError("trajectory: default_tail_mu must be a finite number > 0");
   if (!(s.default_new_cut_multiplier > 0.0 && std::isfinite(s.default_new_cut_multiplier)))
@@ -910,31 +908,27 @@ class EffortCost final : public nlp::CostTerm {
   void forEachIntegrand(Visit&& visit) const {
     forEachIntegrand(e_, -1, visit);
   }
-  /// The integrands of `ev`'s models, every interval or only interval `only` (>= 0).
+  /// The integrands of `ev`'s models, every interval or only interval `only` (>= 0): per quadrature
+  /// node, forEachOutput's outputs evaluated there, with the node's weight.
   template <class Visit>
   void forEachIntegrand(const TrajectoryEvaluation& ev, int only, Visit&& visit) const {
     const TrajectorySetup& s = ev.setup();
     const double T = ev.duration();
     for (int i = 0; i < s.intervalCount(); ++i) {
       if (only >= 0 && i != only) continue;
-      const auto& kin = ev.kin(i);
-      const auto& F = ev.forces(i);
-      const double h = kin.basis.half_width;
+      const double h = ev.kin(i).basis.half_width;
       for (Eigen::Index g = 0; g < nodes_.size(); ++g) {
         const double sig = h * nodes_[g], wg = weights_[g] * h * T;
-        if (force_factor_ > 0.0)
-          for (std::size_t p = 0; p < F.world.size(); ++p)
-            for (int a = 0; a < 3; ++a)
-              visit(i, sig, wg * force_factor_, F.world[p][a].eval(sig), F.world_q[p], F.world_f[p], F.world_T[p], a * R);
-        for (int c = 0; c < s.nq; ++c)
-          if (torque_weight_[c] > 0.0)
-            visit(i, sig, wg * torque_weight_[c], kin.torque[c].eval(sig), kin.torque_x, F.torque_f, kin.torque_T, c * R);
+        forEachOutput(ev, i, [&](int, double weight, const Jet<K>& y, const Eigen::MatrixXd& Jq, const Eigen::MatrixXd& Jf,
+                                 const Eigen::VectorXd& JT, Eigen::Index row0) {
+          visit(i, sig, wg * weight, y.eval(sig), Jq, Jf, JT, row0);
+        });
       }
     }
   }
   /// The integrands' outputs of interval i of `ev` (each force component, each weighted torque):
   /// visit(output index, weight, jet of y, Jq, Jf, JT, first row) with the weight per unit dt (the
-  /// quadrature nodes are the caller's). Same outputs and order as forEachIntegrand at one node.
+  /// quadrature nodes are the caller's).
   template <class Visit>
   void forEachOutput(const TrajectoryEvaluation& ev, int i, Visit&& visit) const {
     const TrajectorySetup& s = ev.setup();
@@ -1291,12 +1285,9 @@ TrajectoryResult optimizeTrajectory(std::shared_ptr<const TrajectorySetup> setup
   // automatic choice. Measured (taskset -c 1, --no-figures, user CPU): HRP-2 squat 12.2 -> 8.6 s,
   // JVRC-1 squat 13.2 -> 9.3 s, hrp2_fast_squat 9.3 -> 7.2 s, same iterations (docs/benchmarks.md).
   if (!solver.extra_options.count("mumps_pivot_order")) solver.extra_options["mumps_pivot_order"] = "0";
-  // MUMPS's pivot threshold (TrajectorySettings::default_mumps_pivtol: fewer delayed pivots, less fill).
-  if (!solver.extra_options.count("mumps_pivtol")) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", setup->settings.default_mumps_pivtol);
-    solver.extra_options["mumps_pivtol"] = buf;
-  }
+  // mumps_pivtol stays IPOPT's 1e-6: 1e-12 (fewer delayed pivots) gains < 2 % on the squats with the
+  // cut rows' kinematic-tree supports and sends the sway repair from 186 to ~400 iterations
+  // (docs/benchmarks.md "Whole trajectory solves"); a caller may set it in solver.extra_options.
   // MUMPS's scaling: the automatic choice computed a weighted matching (dmumps_mtransw, 11 % of the
   // HRP-2 squat's CPU) and a scaling at every factorization. A cardinality matching
   // (mumps_permuting_scaling 1) without scaling (mumps_scaling 0) gave the same iterations and
