@@ -335,31 +335,23 @@ TEST(TrajectoryProblem, BadSolveDefaultsAreInputErrorsNamingTheField) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
   };
-  for (const double bad : {0.0, -1e-5, 0.5, std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_warm_start_bound_push = bad;
-    expectError(s, "default_warm_start_bound_push");
-  }
-  for (const double bad : {0.0, -1e-3, std::numeric_limits<double>::infinity(), std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_intermediate_tolerance = bad;
-    expectError(s, "default_intermediate_tolerance");
-  }
-  for (const double bad : {0.0, -1e-9, std::numeric_limits<double>::infinity(), std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_tail_mu = bad;
-    expectError(s, "default_tail_mu");
-  }
-  for (const double bad : {0.0, -3e-4, std::numeric_limits<double>::infinity(), std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_new_cut_multiplier = bad;
-    expectError(s, "default_new_cut_multiplier");
-  }
-  for (const double bad : {0.0, -1e-12, 1.5, std::nan("")}) {
-    TrajectorySettings s = squatSettings();
-    s.default_mumps_pivtol = bad;
-    expectError(s, "default_mumps_pivtol");
-  }
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  const struct {
+    double TrajectorySettings::*field;
+    const char* name;
+    std::vector<double> bad;
+  } cases[] = {
+      {&TrajectorySettings::default_warm_start_bound_push, "default_warm_start_bound_push", {0.0, -1e-5, 0.5, nan}},
+      {&TrajectorySettings::default_intermediate_tolerance, "default_intermediate_tolerance", {0.0, -1e-3, inf, nan}},
+      {&TrajectorySettings::default_tail_mu, "default_tail_mu", {0.0, -1e-9, inf, nan}},
+      {&TrajectorySettings::default_new_cut_multiplier, "default_new_cut_multiplier", {0.0, -3e-4, inf, nan}},
+  };
+  for (const auto& c : cases)
+    for (const double bad : c.bad) {
+      TrajectorySettings s = squatSettings();
+      s.*c.field = bad;
+      expectError(s, c.name);
+    }
   TrajectorySettings s = squatSettings();  // the shipped defaults pass
   EXPECT_NO_THROW(hrp2.setup(s));
 }

@@ -128,13 +128,6 @@ struct TrajectorySettings {
   /// factorizations, 17 of JVRC-1's 93, 21 of the sway repair's 303; 20 still 6 of JVRC-1's and 5
   /// of the sway repair's; 40 none of the four examples' (docs/benchmarks.md).
   int default_mumps_mem_percent = 40;
-  /// IPOPT mumps_pivtol (MUMPS's threshold for 1x1 / 2x2 pivots, CNTL(1)) where
-  /// solver.extra_options has none. IPOPT's own 1e-6 is the default: 1e-12 (fewer delayed pivots,
-  /// HRP-2 squat 302 k -> 252 k factor entries) won 9 % on the squats with the dense cut-row
-  /// structure, but with the rows' kinematic-tree supports it gains < 2 % there and sends the sway
-  /// repair from 16 rounds / 238 iterations / 9.1 s to 18 / 416 / 39 s (docs/benchmarks.md
-  /// "Whole trajectory solves"). Must be in (0, 1].
-  double default_mumps_pivtol = 1e-6;
   /// IPOPT's warm-start bound pushes (nlp::SolverSettings::warm_start_bound_push) of the rounds
   /// after the first, where solver.warm_start_bound_push is empty. Each round adds rows violated
   /// at its start; with the default 1e-9 their slacks and multipliers start at their bounds and
